@@ -1,0 +1,74 @@
+#!/usr/bin/env node
+// Makes a fresh clone runnable: installs what is missing, then builds the WASM core.
+//   node scripts/setup.mjs            npm packages, emscripten, the .wasm files (for `npm start`)
+//   node scripts/setup.mjs --browser  also Chromium (for the browser tests in `npm test`)
+// Only Node's own modules are used here: this runs before node_modules exists.
+import { execFileSync, spawnSync } from 'node:child_process';
+import { existsSync, statSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+const wantBrowser = process.argv.includes('--browser');
+export const CHROMIUM = '/usr/bin/chromium';
+
+function say(msg) {
+  console.log(`[setup] ${msg}`);
+}
+
+function fail(msg) {
+  console.error(`[setup] ${msg}`);
+  process.exit(1);
+}
+
+function has(cmd) {
+  return spawnSync('sh', ['-c', `command -v ${cmd}`], { stdio: 'ignore' }).status === 0;
+}
+
+function run(cmd, args, extraEnv = {}) {
+  execFileSync(cmd, args, { stdio: 'inherit', cwd: root, env: { ...process.env, ...extraEnv } });
+}
+
+/** npm packages from the lock file, when node_modules is missing or older than the lock. */
+function ensureNodeModules() {
+  const lock = join(root, 'package-lock.json');
+  const installed = join(root, 'node_modules', '.package-lock.json');
+  if (existsSync(installed) && statSync(installed).mtimeMs >= statSync(lock).mtimeMs) return;
+  say('installing npm packages from package-lock.json (npm ci)');
+  run('npm', ['ci', '--no-audit', '--no-fund']);
+}
+
+let aptUpdated = false;
+/** Debian packages through apt-get, when this is a Debian-like machine and we are root. */
+function aptInstall(pkg, why) {
+  const isRoot = typeof process.getuid === 'function' && process.getuid() === 0;
+  if (!has('apt-get') || !isRoot) {
+    fail(`${why} is missing. Install it by hand (Debian/Ubuntu: sudo apt-get install ${pkg}); see README.md.`);
+  }
+  const env = { DEBIAN_FRONTEND: 'noninteractive' };
+  if (!aptUpdated) {
+    say('apt-get update');
+    run('apt-get', ['update'], env);
+    aptUpdated = true;
+  }
+  say(`apt-get install ${pkg} (${why})`);
+  run('apt-get', ['install', '-y', pkg], env);
+}
+
+function ensureEmscripten() {
+  if (has('emcc')) return;
+  aptInstall('emscripten', 'emscripten (emcc), which compiles the C++ core');
+  if (!has('emcc')) fail('emcc is still missing after installing emscripten');
+}
+
+function ensureChromium() {
+  if (existsSync(CHROMIUM)) return;
+  aptInstall('chromium', 'Chromium, which runs the browser tests');
+  if (!existsSync(CHROMIUM)) fail(`${CHROMIUM} is still missing after installing chromium`);
+}
+
+ensureNodeModules();
+ensureEmscripten();
+if (wantBrowser) ensureChromium();
+const { buildWasm } = await import('./build-wasm.mjs');
+buildWasm({ log: say });

@@ -1,0 +1,44 @@
+/** Why a track or a query was refused. The numeric values are the C++ core's `kf::Error` codes. */
+export enum TrackErrorCode {
+  NoKeys = 1,
+  NonFiniteTime = 2,
+  NonFinitePosition = 3,
+  NonFiniteRotation = 4,
+  ZeroRotation = 5,
+  TimesNotIncreasing = 6,
+  UnknownPositionMethod = 7,
+  UnknownOrientationMethod = 8,
+  UnknownTangentMode = 9,
+  UnknownEulerOrder = 10,
+  NonFiniteSampleTime = 11,
+  OutOfMemory = 12,
+}
+
+const MESSAGES: Record<TrackErrorCode, (key: number) => string> = {
+  [TrackErrorCode.NoKeys]: () => 'the track has no keys',
+  [TrackErrorCode.NonFiniteTime]: (k) => `key ${k}: time is not a finite number`,
+  [TrackErrorCode.NonFinitePosition]: (k) => `key ${k}: position is not three finite numbers`,
+  [TrackErrorCode.NonFiniteRotation]: (k) => `key ${k}: rotation is not four finite numbers`,
+  [TrackErrorCode.ZeroRotation]: (k) => `key ${k}: rotation quaternion has zero length`,
+  [TrackErrorCode.TimesNotIncreasing]: (k) => `key ${k}: time must be greater than key ${k - 1}'s`,
+  [TrackErrorCode.UnknownPositionMethod]: () => 'unknown position method',
+  [TrackErrorCode.UnknownOrientationMethod]: () => 'unknown orientation method',
+  [TrackErrorCode.UnknownTangentMode]: () => 'unknown Hermite tangent mode',
+  [TrackErrorCode.UnknownEulerOrder]: () => 'unknown Euler order',
+  [TrackErrorCode.NonFiniteSampleTime]: () => 'the sample time is not a finite number',
+  [TrackErrorCode.OutOfMemory]: () => 'the core ran out of memory',
+};
+
+/** A refused track or query: `code` says why, `key` which key (-1 when no key is to blame). */
+export class TrackError extends Error {
+  readonly code: TrackErrorCode;
+  readonly key: number;
+
+  constructor(code: TrackErrorCode, key = -1, detail?: string) {
+    const base = MESSAGES[code]?.(key) ?? `track refused (code ${code})`;
+    super(detail ? `${base}: ${detail}` : base);
+    this.name = 'TrackError';
+    this.code = code;
+    this.key = key;
+  }
+}

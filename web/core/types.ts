@@ -1,0 +1,35 @@
+/** The track document shared by the WASM core, the TS reference, the app, its URL and its files. */
+
+export type Vec3 = [number, number, number];
+/** A quaternion as x, y, z, w (the order of three.js `Quaternion`). */
+export type Quat = [number, number, number, number];
+
+export interface Key {
+  time: number;
+  position: Vec3;
+  rotation: Quat;
+}
+
+export type PositionMethod = 'linear' | 'hermite' | 'bezier' | 'bspline' | 'bspline-interpolating';
+export type OrientationMethod = 'none' | 'euler' | 'slerp';
+export type TangentMode = 'catmull-rom' | 'forward-axis';
+export type EulerOrder = 'XYZ' | 'YXZ' | 'ZXY' | 'ZYX' | 'YZX' | 'XZY';
+
+export interface Track {
+  keys: Key[];
+  position: PositionMethod;
+  orientation: OrientationMethod;
+  /** Hermite only; default 'catmull-rom'. */
+  tangents?: TangentMode;
+  /** Euler interpolation only; default 'XYZ', as three.js `Euler`. */
+  eulerOrder?: EulerOrder;
+}
+
+/** Every method, in the order of the core's enums (the index is the wire code). */
+export const POSITION_METHODS: readonly PositionMethod[] = ['linear', 'hermite', 'bezier', 'bspline', 'bspline-interpolating'];
+export const ORIENTATION_METHODS: readonly OrientationMethod[] = ['none', 'euler', 'slerp'];
+export const TANGENT_MODES: readonly TangentMode[] = ['catmull-rom', 'forward-axis'];
+export const EULER_ORDERS: readonly EulerOrder[] = ['XYZ', 'YXZ', 'ZXY', 'ZYX', 'YZX', 'XZY'];
+
+/** A pose: a column-major 4x4 matrix, the order of three.js `Matrix4.elements`. */
+export type Pose = Float64Array | Float32Array | number[];
