@@ -7,7 +7,7 @@
 export type Weights = { [index: number]: number };
 
 /** Cubic Hermite weights at s: out = [H0, H1, h0, h1] for p_i, p_{i+1}, d·v_i, d·v_{i+1}. */
-export function hermiteBasis(out: Weights, s: number): typeof out {
+export function hermiteBasis<T extends Weights>(out: T, s: number): T {
   const s2 = s * s;
   const s3 = s2 * s;
   out[0] = 2 * s3 - 3 * s2 + 1;
@@ -18,7 +18,7 @@ export function hermiteBasis(out: Weights, s: number): typeof out {
 }
 
 /** Bernstein weights of degree 1, 2 or 3 at u: out[k] = C(m,k)(1-u)^(m-k) u^k. (The slides' (t-1)^3 is a sign error.) */
-export function bernsteinBasis(out: Weights, degree: number, u: number): typeof out {
+export function bernsteinBasis<T extends Weights>(out: T, degree: number, u: number): T {
   const v = 1 - u;
   if (degree === 1) {
     out[0] = v;
@@ -37,7 +37,7 @@ export function bernsteinBasis(out: Weights, degree: number, u: number): typeof 
 }
 
 /** Uniform cubic B-spline weights at s for P_{i-1}, P_i, P_{i+1}, P_{i+2}. */
-export function bsplineBasis(out: Weights, s: number): typeof out {
+export function bsplineBasis<T extends Weights>(out: T, s: number): T {
   const s2 = s * s;
   const s3 = s2 * s;
   const v = 1 - s;

@@ -1,0 +1,30 @@
+import { chromium, type Browser, type Page } from 'playwright-core';
+import { inject } from 'vitest';
+
+/** Debian's Chromium, headless, with WebGL2 through SwiftShader and no calls to the outside. */
+export const CHROMIUM_ARGS = [
+  '--headless', '--no-sandbox', '--disable-background-networking', '--disable-component-update',
+  '--disable-sync', '--no-first-run', '--disable-quic', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+];
+
+export function launchBrowser(): Promise<Browser> {
+  return chromium.launch({ executablePath: '/usr/bin/chromium', args: CHROMIUM_ARGS });
+}
+
+export interface AppPage {
+  page: Page;
+  /** Console errors and uncaught exceptions seen so far. */
+  errors: string[];
+}
+
+/** Opens the built app at `suffix` (query and hash) in a new page and waits until it is ready. */
+export async function openApp(browser: Browser, suffix = '', options: { width?: number; height?: number; locale?: string; base?: string } = {}): Promise<AppPage> {
+  const context = await browser.newContext({ viewport: { width: options.width ?? 1280, height: options.height ?? 800 }, locale: options.locale ?? 'en-US' });
+  const page = await context.newPage();
+  const errors: string[] = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto(`${options.base ?? inject('appUrl')}${suffix}`);
+  await page.waitForFunction(() => (window as unknown as { __keyframeStudio?: { ready?: unknown } }).__keyframeStudio?.ready === true, null, { timeout: 30_000 });
+  return { page, errors };
+}
