@@ -3,7 +3,7 @@
 // Skips a variant whose sources and flags have not changed since its last build (a hash file beside it).
 import { createHash } from 'node:crypto';
 import { execFileSync } from 'node:child_process';
-import { existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readdirSync, readFileSync, renameSync, rmSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -51,7 +51,14 @@ export function buildWasm({ force = false, log = console.log } = {}) {
     const hash = hashOf(v);
     if (!force && existsSync(out) && existsSync(stamp) && readFileSync(stamp, 'utf8') === hash) continue;
     log(`building ${v.name}.wasm`);
-    execFileSync('emcc', [...COMMON, ...v.flags, ...units, '-o', out], { stdio: 'inherit', env: emccEnv() });
+    // Build beside the target, then rename: a test run reading the .wasm meanwhile never sees half a file.
+    const partial = join(outDir, `.${v.name}.${process.pid}.wasm`);
+    try {
+      execFileSync('emcc', [...COMMON, ...v.flags, ...units, '-o', partial], { stdio: 'inherit', env: emccEnv() });
+      renameSync(partial, out);
+    } finally {
+      rmSync(partial, { force: true });
+    }
     writeFileSync(stamp, hash);
     built.push(v.name);
   }

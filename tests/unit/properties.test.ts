@@ -79,7 +79,10 @@ describe.each(samplers)('$name', (sampler) => {
     fc.assert(fc.property(trackArb(1, 8), (t) => {
       const f = sampler.prepare(t);
       const onlyKey = (k: Key) => sampler.prepare({ ...t, keys: [k] })(0, pose());
-      for (const k of t.keys) expect(rotationAngleBetween(f(k.time, pose()), onlyKey(k))).toBeLessThan(2e-6);
+      // Euler reaches a key through three.js's matrix-to-Euler step, whose gimbal branch (|m| > 0.9999999)
+      // is off by up to ~5e-4 rad just short of a 90° middle angle; the other methods are exact.
+      const tolerance = t.orientation === 'euler' ? 1e-3 : 2e-6;
+      for (const k of t.keys) expect(rotationAngleBetween(f(k.time, pose()), onlyKey(k))).toBeLessThan(tolerance);
     }), { numRuns: RUNS });
   });
 

@@ -1,11 +1,14 @@
 import { mat4, quat, vec3, vec4 } from 'gl-matrix';
-import { bernsteinBasis, bsplineBasis, hermiteBasis } from './basis';
+import { bernsteinBasis, bsplineBasis, hermiteBasis, type Derivative } from './basis';
 import { eulerToQuat, quatToEuler } from './eulerAngles';
 import { solveInterpolatingBSpline, bsplineWithPhantoms } from './bsplineControlPoints';
 import { TrackError, TrackErrorCode } from './TrackError';
 import type { EulerOrder, Track } from './types';
 import { validateTrack } from './validateTrack';
 import { v3, v4 } from './float64';
+
+/** Which side of a key's own time a derivative is taken on. */
+export type Side = 'left' | 'right';
 
 /**
  * The plain statement of the interpolation math in double precision: the oracle the WASM core is
@@ -36,7 +39,7 @@ export class ReferenceTrack {
     this.eulerOrder = track.eulerOrder ?? 'XYZ';
     this.times = track.keys.map((k) => k.time);
     this.positions = track.keys.map((k) => vec3.copy(v3(), k.position));
-    this.rotations = track.keys.map((k) => quat.normalize(v4(), k.rotation));
+    this.rotations = track.keys.map((k) => normalizeScaled(v4(), k.rotation));
     this.tangents = (track.tangents ?? 'catmull-rom') === 'forward-axis' ? this.forwardAxisTangents() : this.catmullRomTangents();
     const solved = track.position === 'bspline-interpolating' ? solveInterpolatingBSpline(this.positions) : this.positions;
     this.controlPoints = bsplineWithPhantoms(solved);
@@ -72,34 +75,63 @@ export class ReferenceTrack {
     return { index: lo, s: (time - t[lo]) / (t[lo + 1] - t[lo]) };
   }
 
+  /**
+   * The segment whose motion is under `time` for derivatives: `side` picks, at a key's own time, the
+   * segment after it ('right') or before it ('left'). Null where the pose is held (outside the keys).
+   */
+  segmentForDerivative(time: number, side: Side): { index: number; s: number } | null {
+    const t = this.times;
+    const last = t.length - 1;
+    if (last === 0 || time < t[0] || time > t[last]) return null;
+    if (side === 'right' && time === t[last]) return null;
+    if (side === 'left' && time === t[0]) return null;
+    const seg = this.segmentAt(time);
+    if (side === 'left' && seg.s === 0) return { index: seg.index - 1, s: 1 };
+    return seg;
+  }
+
   /** Writes the interpolated position at `time` into `out`. */
   positionAt(out: vec3, time: number): vec3 {
     if (this.keyCount === 1) return vec3.copy(out, this.positions[0]);
-    const { index: i, s } = this.segmentAt(time);
+    const { index, s } = this.segmentAt(time);
+    return this.positionOnSegment(out, index, s, time, 0);
+  }
+
+  /** Writes the velocity (derivative 1) or acceleration (2) of the position at `time`, per unit time, into `out`. */
+  positionDerivativeAt(out: vec3, time: number, derivative: 1 | 2, side: Side = 'right'): vec3 {
+    const seg = this.segmentForDerivative(time, side);
+    if (seg === null) return vec3.zero(out);
+    return this.positionOnSegment(out, seg.index, seg.s, time, derivative);
+  }
+
+  /** The position (or its time derivative) on segment i at local s (`time` is the same instant, for Bézier's group parameter). */
+  private positionOnSegment(out: vec3, i: number, s: number, time: number, derivative: Derivative): vec3 {
     const p = this.positions;
     const w = this.weights;
+    const d = this.times[i + 1] - this.times[i];
     switch (this.track.position) {
       case 'linear':
-        return vec3.lerp(out, p[i], p[i + 1], s);
-      case 'hermite': {
-        const d = this.times[i + 1] - this.times[i];
-        hermiteBasis(w, s);
+        bernsteinBasis(w, 1, s, derivative);
+        return vec3.scale(out, weightedSum(out, p, i, w, 2), d ** -derivative);
+      case 'hermite':
+        hermiteBasis(w, s, derivative);
         vec3.scale(out, p[i], w[0]);
         vec3.scaleAndAdd(out, out, p[i + 1], w[1]);
         vec3.scaleAndAdd(out, out, this.tangents[i], w[2] * d);
-        return vec3.scaleAndAdd(out, out, this.tangents[i + 1], w[3] * d);
-      }
+        vec3.scaleAndAdd(out, out, this.tangents[i + 1], w[3] * d);
+        return vec3.scale(out, out, d ** -derivative);
       case 'bezier': {
         const a = 3 * Math.floor(i / 3);
         const b = Math.min(a + 3, this.keyCount - 1);
-        const u = (Math.min(Math.max(time, this.times[a]), this.times[b]) - this.times[a]) / (this.times[b] - this.times[a]);
-        bernsteinBasis(w, b - a, u);
-        return weightedSum(out, p, a, w, b - a + 1);
+        const span = this.times[b] - this.times[a];
+        const u = (Math.min(Math.max(time, this.times[a]), this.times[b]) - this.times[a]) / span;
+        bernsteinBasis(w, b - a, u, derivative);
+        return vec3.scale(out, weightedSum(out, p, a, w, b - a + 1), span ** -derivative);
       }
       case 'bspline':
       case 'bspline-interpolating':
-        bsplineBasis(w, s);
-        return weightedSum(out, this.controlPoints, i, w, 4);
+        bsplineBasis(w, s, derivative);
+        return vec3.scale(out, weightedSum(out, this.controlPoints, i, w, 4), d ** -derivative);
     }
   }
 
@@ -110,7 +142,7 @@ export class ReferenceTrack {
     const { index: i, s } = this.segmentAt(time);
     switch (this.track.orientation) {
       case 'none':
-        return quat.copy(out, s < 1 ? r[i] : r[i + 1]);
+        return quat.copy(out, time < this.times[i + 1] ? r[i] : r[i + 1]);
       case 'euler': {
         const e = vec3.lerp(this.euler, this.eulers[i], this.eulers[i + 1], s);
         return eulerToQuat(out, e, this.eulerOrder) as quat;
@@ -118,6 +150,34 @@ export class ReferenceTrack {
       case 'slerp':
         return slerpShortest(out, r[i], r[i + 1], s);
     }
+  }
+
+  /** Writes the angular velocity (world frame, radians per unit time) of the orientation at `time` into `out`. */
+  angularVelocityAt(out: vec3, time: number, side: Side = 'right'): vec3 {
+    const seg = this.segmentForDerivative(time, side);
+    if (seg === null || this.track.orientation === 'none') return vec3.zero(out);
+    const { index: i, s } = seg;
+    const d = this.times[i + 1] - this.times[i];
+    if (this.track.orientation === 'slerp') {
+      // slerp(a, b, s) = (b a⁻¹)^s a: a constant turn about the axis of b a⁻¹.
+      const a = this.rotations[i];
+      const b = quat.dot(a, this.rotations[i + 1]) < 0 ? vec4.negate(v4(), this.rotations[i + 1]) : this.rotations[i + 1];
+      const relative = quat.multiply(v4(), b, quat.invert(v4(), a));
+      const angle = quat.getAxisAngle(out, relative);
+      return vec3.scale(out, out, (angle > Math.PI ? angle - 2 * Math.PI : angle) / d);
+    }
+    // Euler: R = R_A(e_A) R_B(e_B) R_C(e_C) for order "ABC"; ω = ė_A·A + ė_B·R_A B + ė_C·R_A R_B C.
+    const e = vec3.lerp(this.euler, this.eulers[i], this.eulers[i + 1], s);
+    const rate = vec3.scale(v3(), vec3.sub(v3(), this.eulers[i + 1], this.eulers[i]), 1 / d);
+    const frame = quat.identity(v4());
+    vec3.zero(out);
+    for (const letter of this.eulerOrder) {
+      const axis = AXES[letter as 'X' | 'Y' | 'Z'];
+      const k = axis.indexOf(1);
+      vec3.scaleAndAdd(out, out, vec3.transformQuat(v3(), axis, frame), rate[k]);
+      quat.multiply(frame, frame, quat.setAxisAngle(v4(), axis, e[k]));
+    }
+    return out;
   }
 
   private catmullRomTangents(): vec3[] {
@@ -147,11 +207,26 @@ export class ReferenceTrack {
   }
 }
 
+const AXES = { X: [1, 0, 0], Y: [0, 1, 0], Z: [0, 0, 1] } as const;
+
 /** out = Σ_k w[k] · points[first + k] for k < count. */
 function weightedSum(out: vec3, points: readonly vec3[], first: number, w: ArrayLike<number>, count: number): vec3 {
   vec3.zero(out);
   for (let k = 0; k < count; k++) vec3.scaleAndAdd(out, out, points[first + k], w[k]);
   return out;
+}
+
+/**
+ * Normalizes a key's rotation. A squared length that would under- or overflow is first divided by the
+ * largest component, so any finite nonzero q keeps its direction; in the normal range the plain
+ * formula is kept, bit for bit the core's, so both take the same branches (Euler's gimbal test, the
+ * hemisphere of a 180° turn, where a·b is 0 up to rounding).
+ */
+function normalizeScaled(out: quat, q: ArrayLike<number>): quat {
+  const squared = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+  if (squared >= 1e-280 && squared <= 1e280) return quat.normalize(out, q as quat);
+  const m = Math.max(Math.abs(q[0]), Math.abs(q[1]), Math.abs(q[2]), Math.abs(q[3]));
+  return quat.normalize(out, vec4.scale(out, q as quat, 1 / m));
 }
 
 /** sin(x)/x, accurate near 0. */

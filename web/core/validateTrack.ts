@@ -13,7 +13,7 @@ function isFiniteTuple(v: unknown, n: number): v is number[] {
  * Order: methods, then each key in turn (time, position, rotation, then time vs the previous key).
  */
 export function validateTrack(track: Track): Track {
-  if (!POSITION_METHODS.includes(track.position)) throw new TrackError(TrackErrorCode.UnknownPositionMethod, -1, String(track.position));
+  if (!POSITION_METHODS.includes(track?.position)) throw new TrackError(TrackErrorCode.UnknownPositionMethod, -1, String(track.position));
   if (!ORIENTATION_METHODS.includes(track.orientation)) throw new TrackError(TrackErrorCode.UnknownOrientationMethod, -1, String(track.orientation));
   if (track.tangents !== undefined && !TANGENT_MODES.includes(track.tangents)) throw new TrackError(TrackErrorCode.UnknownTangentMode, -1, String(track.tangents));
   if (track.eulerOrder !== undefined && !EULER_ORDERS.includes(track.eulerOrder)) throw new TrackError(TrackErrorCode.UnknownEulerOrder, -1, String(track.eulerOrder));
@@ -24,8 +24,7 @@ export function validateTrack(track: Track): Track {
     if (!isFiniteNumber(k?.time)) throw new TrackError(TrackErrorCode.NonFiniteTime, i);
     if (!isFiniteTuple(k.position, 3)) throw new TrackError(TrackErrorCode.NonFinitePosition, i);
     if (!isFiniteTuple(k.rotation, 4)) throw new TrackError(TrackErrorCode.NonFiniteRotation, i);
-    const [x, y, z, w] = k.rotation;
-    if (x * x + y * y + z * z + w * w === 0) throw new TrackError(TrackErrorCode.ZeroRotation, i);
+    if (k.rotation.every((c) => c === 0)) throw new TrackError(TrackErrorCode.ZeroRotation, i);
     if (i > 0 && !(k.time > keys[i - 1].time)) throw new TrackError(TrackErrorCode.TimesNotIncreasing, i);
   }
   return track;

@@ -1,0 +1,31 @@
+// Why a track or a query was refused. The values are the wire codes of web/core/TrackError.ts.
+#pragma once
+#include <cstdint>
+
+namespace kf {
+
+enum class Error : int32_t {
+  None = 0,
+  NoKeys = 1,
+  NonFiniteTime = 2,
+  NonFinitePosition = 3,
+  NonFiniteRotation = 4,
+  ZeroRotation = 5,
+  TimesNotIncreasing = 6,
+  UnknownPositionMethod = 7,
+  UnknownOrientationMethod = 8,
+  UnknownTangentMode = 9,
+  UnknownEulerOrder = 10,
+  NonFiniteSampleTime = 11,
+  OutOfMemory = 12,
+};
+
+// A refusal says what is wrong and with which key (-1 when no key is to blame).
+struct Refusal {
+  Error error;
+  int32_t key;
+};
+
+constexpr Refusal kAccepted{Error::None, -1};
+
+}  // namespace kf

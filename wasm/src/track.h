@@ -1,0 +1,50 @@
+// The runtime track: what the compile step keeps of the authored keys, laid out for the sampler.
+#pragma once
+#include <cstdint>
+
+#include "basis.h"
+#include "error.h"
+#include "key.h"
+#include "methods.h"
+#include "quat.h"
+#include "slerp.h"
+#include "validate.h"
+#include "vec3.h"
+
+namespace kf {
+
+// Euler angles of a segment's two keys (interpolated linearly, not unwrapped, as the lecture shows).
+struct EulerSpan {
+  Vec3 a, b;
+};
+
+// What a segment's orientation method needs; which member is live is the track's orientation method.
+union RotationSpan {
+  Quat step;  // 'none': the first key's rotation holds over the whole segment
+  EulerSpan euler;
+  SlerpSpan slerp;
+};
+
+// One key interval [t_i, t_{i+1}).
+struct Segment {
+  Cubic position;  // in the local s = (t - t_i) / duration
+  RotationSpan rotation;
+  double duration;  // t_{i+1} - t_i, > 0
+};
+
+// One allocation: this header, then keyCount times, then keyCount - 1 segments.
+struct Track {
+  int32_t keyCount;
+  Methods methods;
+  double firstPose[16];  // the pose before (and, with one key, at any time after) the first key
+  double lastPose[16];   // the pose at and after the last key
+  const double* times;
+  const Segment* segments;
+};
+
+// Validates and compiles authored keys. On refusal returns nullptr; `why` says why (kAccepted otherwise).
+Track* compileTrack(const RawKey* keys, int32_t keyCount, MethodCodes codes, Refusal* why);
+
+void destroyTrack(Track* track);
+
+}  // namespace kf

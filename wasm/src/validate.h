@@ -1,0 +1,22 @@
+// The compile step's checks: what it refuses, and which key is to blame.
+#pragma once
+#include <cstdint>
+
+#include "error.h"
+#include "key.h"
+#include "methods.h"
+
+namespace kf {
+
+// The four method codes as they arrive over the C ABI (unknown names arrive as -1).
+struct MethodCodes {
+  int32_t position, orientation, tangents, eulerOrder;
+};
+
+// Checks the codes in that order; on acceptance fills `methods`. Methods are checked before keys.
+Refusal decodeMethods(MethodCodes codes, Methods* methods);
+
+// Checks each key in index order: time, position, rotation, then that its time exceeds the previous key's.
+Refusal validateKeys(const RawKey* keys, int32_t keyCount);
+
+}  // namespace kf

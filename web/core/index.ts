@@ -1,0 +1,271 @@
+// The bridge to the WASM interpolation core: loads the right .wasm, marshals tracks into its memory,
+// and turns its refusals into TrackErrors. See wasm/README.md for the C ABI underneath.
+import type { CompiledTrack, Core } from './Core';
+import { TrackError, TrackErrorCode } from './TrackError';
+import { EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, TANGENT_MODES, type Pose, type Track } from './types';
+import { instantiateCore, type CoreExports, type CoreInstance, type MemoryViews } from './wasmLoader';
+
+export * from './types';
+export { TrackError, TrackErrorCode } from './TrackError';
+export type { CompiledTrack, Core } from './Core';
+
+/** Which build of the core: 'simd' (-msimd128) or 'scalar'. */
+export type CoreVariant = Core['variant'];
+
+/** How loadCore finds and picks the .wasm. */
+export interface LoadCoreOptions {
+  /** 'auto' (the default) takes 'simd' when the engine validates WASM SIMD, else 'scalar'. */
+  variant?: CoreVariant | 'auto';
+  /**
+   * The folder holding the .wasm files. Default: `wasm/` of the site (vite copies public/wasm there) in the
+   * browser, the repository's public/wasm/ in Node. Relative strings resolve against the page, or the working directory in Node.
+   */
+  wasmBase?: string | URL;
+}
+
+/** The core as loadCore returns it: a Core that also tells its WASM memory size (for leak tests). */
+export interface WasmCore extends Core {
+  /** Bytes of WASM memory; it only grows, so a steady value means nothing leaks. */
+  readonly memoryBytes: number;
+}
+
+/** The .wasm file of each variant, as scripts/build-wasm.mjs names them. */
+export const WASM_FILES: Readonly<Record<CoreVariant, string>> = {
+  scalar: 'keyframe-core.wasm',
+  simd: 'keyframe-core-simd.wasm',
+};
+
+const KEY_DOUBLES = 8; // [time, px, py, pz, qx, qy, qz, qw]
+const POSE_DOUBLES = 16;
+const BYTES_PER_DOUBLE = 8;
+/** The most keys whose wire form fits kf_alloc's int32 byte count. */
+const MAX_KEYS = Math.floor(0x7fffffff / (KEY_DOUBLES * BYTES_PER_DOUBLE));
+const MAX_CURVE_POINTS = Math.floor(0x7fffffff / (3 * BYTES_PER_DOUBLE));
+/** In Node, from this file (web/core/) to the build output; not a literal, so vite leaves it alone. */
+const NODE_WASM_DIR = '../../public/wasm/';
+const NODE_FS = 'node:fs/promises';
+const NODE_URL = 'node:url';
+/** (func (result v128) i32.const 0 i8x16.splat i8x16.popcnt): valid only where WASM SIMD is. */
+const SIMD_PROBE = new Uint8Array([0, 97, 115, 109, 1, 0, 0, 0, 1, 5, 1, 96, 0, 1, 123, 3, 2, 1, 0, 10, 10, 1, 8, 0, 65, 0, 253, 15, 253, 98, 11]);
+
+/** True when this engine runs WASM SIMD (fixed-width, 128-bit). */
+export function simdSupported(): boolean {
+  try {
+    return WebAssembly.validate(SIMD_PROBE);
+  } catch {
+    return false;
+  }
+}
+
+/** True in Node (vitest, scripts); false in a browser. */
+function isNode(): boolean {
+  return typeof process !== 'undefined' && typeof process.versions?.node === 'string' && typeof document === 'undefined';
+}
+
+/** The folder URL the .wasm files are read from. */
+async function wasmFolder(base: string | URL | undefined): Promise<URL> {
+  if (!isNode()) return new URL(base ?? `${import.meta.env?.BASE_URL ?? './'}wasm/`, document.baseURI);
+  if (base === undefined) return new URL(NODE_WASM_DIR, import.meta.url);
+  const { pathToFileURL } = (await import(/* @vite-ignore */ NODE_URL)) as typeof import('node:url');
+  return new URL(base, pathToFileURL(`${process.cwd()}/`));
+}
+
+/** The bytes at `url`: fetched in the browser, read from disk in Node. */
+async function readBytes(url: URL): Promise<BufferSource> {
+  if (isNode()) {
+    const { readFile } = (await import(/* @vite-ignore */ NODE_FS)) as typeof import('node:fs/promises');
+    return readFile(url);
+  }
+  const response = await fetch(url);
+  if (!response.ok) throw new Error(`keyframe-core: fetching ${url.href} answered ${response.status}`);
+  return response.arrayBuffer();
+}
+
+/** Loads the WASM interpolation core (SIMD when available, unless `options.variant` says which). */
+export async function loadCore(options: LoadCoreOptions = {}): Promise<WasmCore> {
+  const wanted = options.variant ?? 'auto';
+  const variant: CoreVariant = wanted === 'auto' ? (simdSupported() ? 'simd' : 'scalar') : wanted;
+  const folder = await wasmFolder(options.wasmBase);
+  const instance = await instantiateCore(await readBytes(new URL(WASM_FILES[variant], folder)));
+  return createCore(instance, variant);
+}
+
+/** What every compiled track of one core shares: the module, its views, and scratch regions in its memory. */
+interface CoreContext {
+  readonly exports: CoreExports;
+  readonly views: MemoryViews;
+  /** 16 doubles kf_track_sample writes into (a byte pointer). */
+  readonly posePointer: number;
+  /** A region for kf_track_sample_curve, grown on demand. */
+  curvePointer: number;
+  curveCapacity: number;
+  /** Frees the WASM side of tracks the app dropped without dispose(). */
+  readonly finalizer: FinalizationRegistry<number>;
+}
+
+/** The Core over one instantiated module: a persistent pose scratch, tracks compiled into its memory. */
+function createCore(instance: CoreInstance, variant: CoreVariant): WasmCore {
+  const { exports, views } = instance;
+  const posePointer = allocDoubles(exports, POSE_DOUBLES);
+  const context: CoreContext = {
+    exports, views, posePointer, curvePointer: 0, curveCapacity: 0,
+    finalizer: new FinalizationRegistry((handle) => exports.kf_track_destroy(handle)),
+  };
+  return {
+    variant,
+    get memoryBytes() {
+      return exports.memory.buffer.byteLength;
+    },
+    compile: (track) => compileTrack(context, track),
+    sample(track, time) {
+      const compiled = compileTrack(context, track);
+      try {
+        return compiled.sample(time, new Float64Array(POSE_DOUBLES));
+      } finally {
+        compiled.dispose();
+      }
+    },
+  };
+}
+
+/** A byte pointer to `count` doubles of WASM memory; TrackError when the core is out of memory. */
+function allocDoubles(exports: CoreExports, count: number): number {
+  const pointer = exports.kf_alloc(count * BYTES_PER_DOUBLE);
+  if (pointer === 0) throw new TrackError(TrackErrorCode.OutOfMemory);
+  // A misaligned pointer would make every Float64Array index fractional: silently lost writes.
+  if (pointer % BYTES_PER_DOUBLE !== 0) throw new Error(`keyframe-core: kf_alloc returned a misaligned ${pointer}`);
+  return pointer;
+}
+
+/** The wire code of a method name: its index in `names`, or -1 (which the core refuses) for anything else. */
+function methodCode(names: readonly string[], name: unknown): number {
+  return typeof name === 'string' ? names.indexOf(name) : -1;
+}
+
+/** Like methodCode, but a missing optional field means the first (default) name. */
+function optionalMethodCode(names: readonly string[], name: unknown): number {
+  return name === undefined ? 0 : methodCode(names, name);
+}
+
+/** A number as is; anything else as NaN, so the core refuses it as non-finite (no coercion of strings). */
+function numberOrNaN(value: unknown): number {
+  return typeof value === 'number' ? value : NaN;
+}
+
+/** Writes an array of exactly `length` numbers; any other shape becomes NaNs for the core to refuse. */
+function writeTuple(f64: Float64Array, at: number, value: unknown, length: number): void {
+  const ok = Array.isArray(value) && value.length === length;
+  for (let k = 0; k < length; k++) f64[at + k] = ok ? numberOrNaN((value as unknown[])[k]) : NaN;
+}
+
+/** Writes keys in the wire layout at double index `at`; the core validates them, in its order. */
+function writeKeys(f64: Float64Array, at: number, keys: readonly unknown[]): void {
+  for (let i = 0; i < keys.length; i++) {
+    const key = keys[i] as { time?: unknown; position?: unknown; rotation?: unknown } | null | undefined;
+    const base = at + i * KEY_DOUBLES;
+    f64[base] = numberOrNaN(key?.time);
+    writeTuple(f64, base + 1, key?.position, 3);
+    writeTuple(f64, base + 4, key?.rotation, 4);
+  }
+}
+
+/** Validates and compiles `track` in the core; any malformed document becomes a TrackError. */
+function compileTrack(context: CoreContext, track: Track): CompiledTrack {
+  const { exports } = context;
+  const doc = (typeof track === 'object' && track !== null ? track : {}) as Partial<Record<keyof Track, unknown>>;
+  const keys: readonly unknown[] = Array.isArray(doc.keys) ? doc.keys : [];
+  if (keys.length > MAX_KEYS) throw new TrackError(TrackErrorCode.OutOfMemory, -1, `${keys.length} keys`);
+  const keysPointer = keys.length > 0 ? allocDoubles(exports, keys.length * KEY_DOUBLES) : 0;
+  let handle = 0;
+  try {
+    writeKeys(context.views.f64, keysPointer / BYTES_PER_DOUBLE, keys); // the view after kf_alloc: it may have grown memory
+    handle = exports.kf_track_create(
+      keysPointer, keys.length,
+      methodCode(POSITION_METHODS, doc.position), methodCode(ORIENTATION_METHODS, doc.orientation),
+      optionalMethodCode(TANGENT_MODES, doc.tangents), optionalMethodCode(EULER_ORDERS, doc.eulerOrder),
+    );
+  } finally {
+    if (keysPointer !== 0) exports.kf_free(keysPointer);
+  }
+  if (handle === 0) throw refusal(exports.kf_last_error(), exports.kf_last_error_key(), doc);
+  return new WasmCompiledTrack(context, handle);
+}
+
+/** The field an unknown-method refusal is about, so its message can quote the offending value (as the reference does). */
+const METHOD_FIELDS: Partial<Record<TrackErrorCode, keyof Track>> = {
+  [TrackErrorCode.UnknownPositionMethod]: 'position',
+  [TrackErrorCode.UnknownOrientationMethod]: 'orientation',
+  [TrackErrorCode.UnknownTangentMode]: 'tangents',
+  [TrackErrorCode.UnknownEulerOrder]: 'eulerOrder',
+};
+
+/** The TrackError for the core's refusal `code` of `doc`. */
+function refusal(code: TrackErrorCode, key: number, doc: Partial<Record<keyof Track, unknown>>): TrackError {
+  const field = METHOD_FIELDS[code];
+  return new TrackError(code, key, field ? String(doc[field]) : undefined);
+}
+
+/** The curve scratch region, grown (doubling) to hold `count` points; a byte pointer. */
+function curveScratch(context: CoreContext, count: number): number {
+  if (count <= context.curveCapacity) return context.curvePointer;
+  const capacity = Math.min(MAX_CURVE_POINTS, Math.max(count, 2 * context.curveCapacity, 256));
+  const pointer = allocDoubles(context.exports, capacity * 3);
+  context.exports.kf_free(context.curvePointer);
+  context.curvePointer = pointer;
+  context.curveCapacity = capacity;
+  return pointer;
+}
+
+/** Copies `count` doubles from WASM memory (double index `from`) into `out` at `offset`. */
+function copyOut(f64: Float64Array, from: number, out: Pose, offset: number, count: number): void {
+  for (let k = 0; k < count; k++) out[offset + k] = f64[from + k];
+}
+
+/** A track living in WASM memory; sampling goes straight to the core and allocates nothing. */
+class WasmCompiledTrack implements CompiledTrack {
+  readonly startTime: number;
+  readonly endTime: number;
+  private handle: number;
+
+  constructor(private readonly context: CoreContext, handle: number) {
+    this.handle = handle;
+    this.startTime = context.exports.kf_track_start_time(handle);
+    this.endTime = context.exports.kf_track_end_time(handle);
+    context.finalizer.register(this, handle, this);
+  }
+
+  sample<T extends Pose>(time: number, out: T, offset = 0): T {
+    const handle = this.live();
+    if (!(offset >= 0 && offset + POSE_DOUBLES <= out.length)) throw new RangeError(`sample: out has no room for 16 numbers at ${offset}`);
+    const { exports, views, posePointer } = this.context;
+    const code = typeof time === 'number' ? exports.kf_track_sample(handle, time, posePointer) : TrackErrorCode.NonFiniteSampleTime;
+    if (code !== 0) throw new TrackError(code);
+    copyOut(views.f64, posePointer / BYTES_PER_DOUBLE, out, offset, POSE_DOUBLES);
+    return out;
+  }
+
+  sampleCurve<T extends Float32Array | Float64Array>(t0: number, t1: number, count: number, out: T): T {
+    const handle = this.live();
+    if (!Number.isInteger(count) || count < 0 || count > MAX_CURVE_POINTS) throw new RangeError(`sampleCurve: bad count ${count}`);
+    if (out.length < 3 * count) throw new RangeError(`sampleCurve: out has room for ${Math.floor(out.length / 3)} of ${count} points`);
+    if (typeof t0 !== 'number' || typeof t1 !== 'number') throw new TrackError(TrackErrorCode.NonFiniteSampleTime);
+    const pointer = curveScratch(this.context, count);
+    const code = this.context.exports.kf_track_sample_curve(handle, t0, t1, count, pointer);
+    if (code !== 0) throw new TrackError(code);
+    copyOut(this.context.views.f64, pointer / BYTES_PER_DOUBLE, out, 0, 3 * count);
+    return out;
+  }
+
+  dispose(): void {
+    if (this.handle === 0) return;
+    this.context.finalizer.unregister(this);
+    this.context.exports.kf_track_destroy(this.handle);
+    this.handle = 0;
+  }
+
+  /** The handle, or a throw once disposed (the WASM memory behind it may already hold another track). */
+  private live(): number {
+    if (this.handle === 0) throw new Error('CompiledTrack: used after dispose()');
+    return this.handle;
+  }
+}
