@@ -1,0 +1,43 @@
+import { Inflate } from 'fflate';
+
+export type InflateResult =
+  | { readonly ok: true; readonly bytes: Uint8Array }
+  | { readonly ok: false; readonly reason: 'tooLarge' | 'invalid' };
+
+/** Compressed bytes fed per step: deflate expands at most ~1032×, so one step adds ~1 MB at worst. */
+const STEP = 1024;
+
+/**
+ * Raw DEFLATE `data` expanded, stopping as soon as the output passes `maxBytes` (a deflate bomb
+ * costs a few steps, not its full size). 'invalid' for corrupt or truncated data.
+ */
+export function inflateBounded(data: Uint8Array, maxBytes: number): InflateResult {
+  const chunks: Uint8Array[] = [];
+  let size = 0;
+  let ended = false;
+  const inflate = new Inflate((chunk, final) => {
+    chunks.push(chunk);
+    size += chunk.length;
+    ended ||= final;
+  });
+  try {
+    for (let at = 0; at < data.length && size <= maxBytes; at += STEP) {
+      inflate.push(data.subarray(at, at + STEP), at + STEP >= data.length);
+    }
+  } catch {
+    return { ok: false, reason: 'invalid' };
+  }
+  if (size > maxBytes) return { ok: false, reason: 'tooLarge' };
+  if (!ended) return { ok: false, reason: 'invalid' };
+  return { ok: true, bytes: concat(chunks, size) };
+}
+
+function concat(chunks: readonly Uint8Array[], size: number): Uint8Array {
+  const bytes = new Uint8Array(size);
+  let at = 0;
+  for (const chunk of chunks) {
+    bytes.set(chunk, at);
+    at += chunk.length;
+  }
+  return bytes;
+}
