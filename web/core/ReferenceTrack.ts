@@ -163,8 +163,7 @@ export class ReferenceTrack {
       const a = this.rotations[i];
       const b = quat.dot(a, this.rotations[i + 1]) < 0 ? vec4.negate(v4(), this.rotations[i + 1]) : this.rotations[i + 1];
       const relative = quat.multiply(v4(), b, quat.invert(v4(), a));
-      const angle = quat.getAxisAngle(out, relative);
-      return vec3.scale(out, out, (angle > Math.PI ? angle - 2 * Math.PI : angle) / d);
+      return vec3.scale(out, rotationVector(out, relative, false), 1 / d);
     }
     // Euler: R = R_A(e_A) R_B(e_B) R_C(e_C) for order "ABC"; ω = ė_A·A + ė_B·R_A B + ė_C·R_A R_B C.
     const e = vec3.lerp(this.euler, this.eulers[i], this.eulers[i + 1], s);
@@ -227,6 +226,20 @@ function normalizeScaled(out: quat, q: ArrayLike<number>): quat {
   if (squared >= 1e-280 && squared <= 1e280) return quat.normalize(out, q as quat);
   const m = Math.max(Math.abs(q[0]), Math.abs(q[1]), Math.abs(q[2]), Math.abs(q[3]));
   return quat.normalize(out, vec4.scale(out, q as quat, 1 / m));
+}
+
+/**
+ * The rotation vector (axis × angle) of unit quaternion q, accurate for small angles too. `shortest`
+ * takes q or -q, whichever turns less (angle in [0, π]); otherwise q's own way (the slerp path's,
+ * where a 180° turn has w = 0 up to rounding).
+ */
+export function rotationVector(out: vec3, q: ArrayLike<number>, shortest = true): vec3 {
+  const sign = shortest && q[3] < 0 ? -1 : 1;
+  const sine = Math.hypot(q[0], q[1], q[2]);
+  const angle = 2 * Math.atan2(sine, sign * q[3]);
+  // angle / sine → 2 / w as the angle → 0.
+  const k = sine > 1e-12 ? (sign * angle) / sine : 2 / (sign * q[3]);
+  return vec3.set(out, k * q[0], k * q[1], k * q[2]);
 }
 
 /** sin(x)/x, accurate near 0. */
