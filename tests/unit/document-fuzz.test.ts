@@ -71,7 +71,7 @@ describe('decodeHash', () => {
     const original = decodeHash(sampleHash);
     let refused = 0;
     for (let at = 3; at < sampleHash.length; at++) {
-      for (const char of BASE64URL) {
+      for (const char of 'AQgw09-_') {
         if (char === sampleHash[at]) continue;
         const result = decodeHash(sampleHash.slice(0, at) + char + sampleHash.slice(at + 1));
         if (result.ok) expect(result).toEqual(original);

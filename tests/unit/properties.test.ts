@@ -110,7 +110,9 @@ describe.each(samplers)('$name', (sampler) => {
   });
 
   it('slerp does not change when a key\'s quaternion is negated', () => {
-    fc.assert(fc.property(keysArb(2, 8), fc.nat(), fc.double({ min: 0, max: 1, noNaN: true }), (keys, pick, u) => {
+    // An exact 180° turn (a·b = 0) has two shortest arcs, and negating a key picks the other: left out.
+    const unambiguous = (keys: Key[]) => keys.every((k, i) => i === 0 || Math.abs(unitDot(keys[i - 1].rotation, k.rotation)) > 1e-6);
+    fc.assert(fc.property(keysArb(2, 8).filter(unambiguous), fc.nat(), fc.double({ min: 0, max: 1, noNaN: true }), (keys, pick, u) => {
       const flipped = keys.map((k, i) => (i === pick % keys.length ? { ...k, rotation: k.rotation.map((c) => -c) as Key['rotation'] } : k));
       const time = keys[0].time + u * (keys[keys.length - 1].time - keys[0].time);
       expect(maxDiff(at(track(keys, 'hermite'), time), at(track(flipped, 'hermite'), time))).toBeLessThan(1e-9);
@@ -128,6 +130,11 @@ describe.each(samplers)('$name', (sampler) => {
     }), { numRuns: RUNS });
   });
 });
+
+/** The dot product of two quaternions after normalizing them. */
+function unitDot(a: readonly number[], b: readonly number[]): number {
+  return (a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]) / (Math.hypot(...a) * Math.hypot(...b));
+}
 
 /** First and second derivatives of p (vector) with respect to the local s of the segment of length `d` beside `t` (negative d: the left one), by one-sided second-order differences. */
 function oneSidedDerivatives(p: (t: number) => number[], t: number, d: number): { d1: number[]; d2: number[] } {
