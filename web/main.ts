@@ -1,0 +1,204 @@
+// Keyframe Studio: wires the core, the document store, the 3D scene and the UI together.
+import './styles.css';
+import { loadCore, type Core } from './core/index';
+import { fitModel } from './scene/fitModel';
+import { ModelFactory } from './scene/ModelFactory';
+import { ObjModelLoader } from './scene/ObjModelLoader';
+import { StudioScene } from './scene/StudioScene';
+import { TrackSampler } from './scene/TrackSampler';
+import { DocumentStore } from './state/DocumentStore';
+import { EditorState } from './state/EditorState';
+import { KeyCommands } from './state/KeyCommands';
+import { Playback } from './state/Playback';
+import { copyDocument, defaultDocument } from './state/StudioDocument';
+import { checkCapabilities } from './ui/capabilities';
+import { formatSeconds } from './ui/dom';
+import { createActions } from './ui/EditorActions';
+import { HelpOverlay } from './ui/HelpOverlay';
+import { Menu } from './ui/Menu';
+import { MethodBadge } from './ui/MethodBadge';
+import { modelErrorMessage, refusalMessage } from './ui/messages';
+import { ModelFileInput } from './ui/ModelFileInput';
+import { Shortcuts } from './ui/Shortcuts';
+import { detectLanguage, Localizer, type StringId } from './ui/strings';
+import { installTestHook } from './ui/TestHook';
+import { Timeline } from './ui/Timeline';
+import { Toast } from './ui/Toast';
+import { Toolbar } from './ui/Toolbar';
+import { showUnsupportedPage } from './ui/UnsupportedPage';
+
+const hook = installTestHook();
+const app = document.getElementById('app')!;
+
+start().catch((error: unknown) => fail('unsupported.startFailed', error));
+
+/** Replaces the page by a message saying why the app could not start. */
+function fail(id: StringId, error: unknown): void {
+  console.error(error);
+  const detail = error instanceof Error ? error.message : String(error);
+  showUnsupportedPage(app, [{ id, params: { detail } }], 'unsupported.startTitle', 'unsupported.reload');
+  hook.reject(error);
+}
+
+async function start(): Promise<void> {
+  const caps = checkCapabilities();
+  if (!caps.webgl2 || !caps.wasm) {
+    const problems: { id: StringId }[] = [];
+    if (!caps.webgl2) problems.push({ id: 'unsupported.webgl2' });
+    if (!caps.wasm) problems.push({ id: 'unsupported.wasm' });
+    showUnsupportedPage(app, problems);
+    hook.reject(new Error('WebGL 2 or WebAssembly is missing'));
+    return;
+  }
+
+  let core: Core;
+  try {
+    core = await loadCore();
+  } catch (error) {
+    fail('unsupported.coreFailed', error);
+    return;
+  }
+  const viewport = document.getElementById('viewport')!;
+  const overlay = document.getElementById('overlay')!;
+  const localizer = new Localizer(detectLanguage(navigator.language));
+  document.documentElement.lang = localizer.language;
+
+  // State: the document (every edit through the store, checked by compiling it), the editor, the playhead.
+  const sampler = new TrackSampler(core);
+  const store = new DocumentStore(defaultDocument(), (doc) => sampler.use(doc.track));
+  const editor = new EditorState();
+  const playback = new Playback(store.document.track.keys[0].time);
+  const keys = new KeyCommands(store, editor);
+  const toast = new Toast(overlay, () => localizer.t('toast.close'));
+  store.onRefused(({ error }) => toast.show(refusalMessage(localizer, error), 'error'));
+
+  // The 3D scene.
+  const scene = new StudioScene(viewport, sampler, (i, t) => localizer.t('key.label', { n: i + 1, t: formatSeconds(t) }), {
+    onMove: (index, position) => store.preview({ type: 'moveKey', index, position }),
+    onRotate: (index, rotation) => store.preview({ type: 'rotateKey', index, rotation }),
+    onRelease: () => store.commit(),
+    onKey: (index) => keys.select(index),
+    onGround: (x, z) => keys.addAt(x, z, scene.restingHeight()),
+    onNothing: () => {},
+  });
+  const defaultModel = () => fitModel(new ModelFactory().createAirplane())!;
+  scene.setModel(defaultModel());
+
+  // Models from files.
+  const loader = new ObjModelLoader();
+  const importModel = async (files: File[]): Promise<void> => {
+    try {
+      const loaded = await loader.load(files);
+      scene.setModel(loaded.model);
+      toast.show(localizer.t('model.loaded', { name: loaded.name }), 'info');
+      if (loaded.brokenMaterialFile) toast.show(localizer.t('model.mtlBroken', { name: loaded.brokenMaterialFile }), 'error');
+    } catch (error) {
+      toast.show(modelErrorMessage(localizer, error), 'error');
+    }
+  };
+  const fileInput = new ModelFileInput(app, localizer, (files) => void importModel(files));
+
+  // The UI.
+  const help = new HelpOverlay(app, localizer);
+  const actions = createActions({
+    store, editor, keys, playback, help,
+    span: () => ({ start: sampler.startTime, end: sampler.endTime }),
+    openModelPicker: () => fileInput.open(),
+    frameAll: () => scene.frameAll(store.document.track.keys),
+    snapChanged: (on) => toast.show(localizer.t('notice.snap', { state: localizer.t(on ? 'state.on' : 'state.off') }), 'info'),
+  });
+  new Shortcuts(actions, () => help.isOpen);
+  const toolbar = new Toolbar(overlay, localizer, actions);
+  const badge = new MethodBadge(overlay, localizer);
+  const menu = new Menu(overlay, localizer, {
+    edit: (edit) => store.apply(edit),
+    setLanguage: (language) => (localizer.language = language),
+    loadModel: () => fileInput.open(),
+    defaultModel: () => {
+      scene.setModel(defaultModel());
+      toast.show(localizer.t('model.default'), 'info');
+    },
+  });
+  const timeline = new Timeline(app, localizer, {
+    seek: (time) => {
+      playback.pause();
+      playback.seek(time);
+    },
+    selectKey: (index) => keys.select(index),
+    dragKeyTime: (index, time) => store.preview({ type: 'retimeKey', index, time, clamp: true }),
+    releaseKeyTime: () => store.commit(),
+    typeKeyTime: (index, time) => store.apply({ type: 'retimeKey', index, time, clamp: false }),
+    playPause: actions.playPause,
+    toStart: actions.toStart,
+    toEnd: actions.toEnd,
+  });
+
+  // The shown pose follows the time and the track at once (not a frame later), so what a reader sees is current.
+  let shownTime = NaN;
+  let shownTrack: unknown = null;
+  const pose = (): void => {
+    const track = store.document.track;
+    if (playback.time === shownTime && track === shownTrack) return;
+    scene.showTime(playback.time);
+    timeline.setTime(playback.time, playback.playing);
+    shownTime = playback.time;
+    shownTrack = track;
+  };
+  playback.onSeeked(pose);
+
+  const show = (): void => {
+    keys.keepSelectionValid();
+    const doc = store.document;
+    scene.show(doc, editor.value);
+    pose();
+    timeline.setKeys(doc.track.keys, editor.selected);
+    timeline.setSnap(editor.value.snap);
+    menu.setDocument(doc);
+    toolbar.setState(editor.value, doc.track.keys.length);
+    badge.setTrack(doc.track);
+  };
+  store.subscribe(show);
+  editor.subscribe(show);
+  localizer.bind(() => scene.markers.relabel());
+  show();
+  // A newcomer sees motion at once (unless the system asks for less motion).
+  if (!window.matchMedia('(prefers-reduced-motion: reduce)').matches) playback.play(sampler.startTime, sampler.endTime);
+
+  // Every frame: advance the playhead, pose the object from the core, draw if anything changed.
+  let last = performance.now();
+  let firstFrame = true;
+  scene.stage.renderer.setAnimationLoop((now: number) => {
+    const dt = Math.min(0.25, Math.max(0, (now - last) / 1000)); // no leap after a hidden tab
+    last = now;
+    const view = store.document.view;
+    playback.advance(dt, sampler.startTime, sampler.endTime, view.playbackSpeed, view.loop);
+    pose();
+    timeline.setTime(playback.time, playback.playing);
+    if (scene.render() && firstFrame) {
+      firstFrame = false;
+      hook.resolve();
+    }
+  });
+
+  const stage = scene.stage;
+  const screen = (x: number, y: number, z: number) => stage.worldToScreen(x, y, z, { x: 0, y: 0 });
+  hook.connect({
+    document: () => copyDocument(store.document),
+    time: () => playback.time,
+    playing: () => playback.playing,
+    selectedKey: () => editor.selected,
+    language: () => localizer.language,
+    animatedMatrix: () => Array.from(scene.animated.matrix.elements),
+    sampleCore: (time) => Array.from(sampler.sample(time, new Float64Array(16))),
+    keyScreenPosition: (i) => {
+      const key = store.document.track.keys[i];
+      return key ? screen(...key.position) : null;
+    },
+    worldToScreen: ([x, y, z]) => screen(x, y, z),
+    groundToScreen: (x, z) => screen(x, 0, z),
+    gizmoHandleScreenPosition: (axis) => scene.gizmo.translateHandleScreenPosition(axis),
+    playheadScreenPosition: () => timeline.playheadScreenPosition(),
+    timelineTimeToScreenX: (t) => timeline.timeToScreenX(t),
+    timelineKeyScreenPosition: (i) => timeline.keyScreenPosition(i),
+  });
+}

@@ -1,0 +1,72 @@
+import { Plane, Raycaster, Vector2, Vector3 } from 'three';
+import type { KeyMarkers } from './KeyMarkers';
+import { GROUND_HALF_SIZE, type Stage } from './Stage';
+
+/** A press that moves less than this (CSS pixels) is a click; more is an orbit drag. */
+export const CLICK_TOLERANCE = 5;
+
+export interface PickHandlers {
+  onKey(index: number): void;
+  onGround(x: number, z: number): void;
+  onNothing(): void;
+}
+
+/**
+ * Turns clicks on the canvas into key picks and ground points, leaving drags to the orbit
+ * controls and presses on the gizmo to the gizmo.
+ */
+export class KeyPicker {
+  private readonly raycaster = new Raycaster();
+  private readonly ndc = new Vector2();
+  private readonly floor = new Plane(new Vector3(0, 1, 0), 0);
+  private readonly hit = new Vector3();
+  private press: { x: number; y: number; id: number } | null = null;
+
+  constructor(
+    private readonly stage: Stage,
+    private readonly markers: KeyMarkers,
+    /** True while the pointer is on a gizmo handle or dragging it. */
+    private readonly gizmoBusy: () => boolean,
+    private readonly handlers: PickHandlers,
+  ) {
+    const canvas = stage.renderer.domElement;
+    canvas.addEventListener('pointerdown', (e) => this.onDown(e));
+    canvas.addEventListener('pointerup', (e) => this.onUp(e));
+    canvas.addEventListener('pointercancel', () => (this.press = null));
+  }
+
+  /** The key under a viewport point, or null. */
+  keyAt(clientX: number, clientY: number): number | null {
+    this.aim(clientX, clientY);
+    return this.markers.pick(this.raycaster);
+  }
+
+  /** The ground point under a viewport point into `out`, or null off the ground. */
+  groundAt(clientX: number, clientY: number, out: Vector3): Vector3 | null {
+    this.aim(clientX, clientY);
+    if (!this.raycaster.ray.intersectPlane(this.floor, out)) return null;
+    return Math.abs(out.x) <= GROUND_HALF_SIZE && Math.abs(out.z) <= GROUND_HALF_SIZE ? out : null;
+  }
+
+  private onDown(e: PointerEvent): void {
+    // The gizmo's own listener ran first (it was attached earlier) and knows whether it took the press.
+    this.press = e.button === 0 && e.isPrimary && !this.gizmoBusy() ? { x: e.clientX, y: e.clientY, id: e.pointerId } : null;
+  }
+
+  private onUp(e: PointerEvent): void {
+    const press = this.press;
+    this.press = null;
+    if (!press || press.id !== e.pointerId || e.button !== 0) return;
+    if (Math.hypot(e.clientX - press.x, e.clientY - press.y) > CLICK_TOLERANCE) return;
+    const key = this.keyAt(e.clientX, e.clientY);
+    if (key !== null) return this.handlers.onKey(key);
+    const ground = this.groundAt(e.clientX, e.clientY, this.hit);
+    if (ground) return this.handlers.onGround(ground.x, ground.z);
+    this.handlers.onNothing();
+  }
+
+  private aim(clientX: number, clientY: number): void {
+    this.stage.pointerToNdc(clientX, clientY, this.ndc);
+    this.raycaster.setFromCamera(this.ndc, this.stage.camera);
+  }
+}

@@ -1,0 +1,115 @@
+import { Box3, Mesh, Vector3, type Material, type Object3D, type Texture } from 'three';
+import type { Key, Track } from '../core/types';
+import type { EditorFields } from '../state/EditorState';
+import type { StudioDocument } from '../state/StudioDocument';
+import { AnimatedObject } from './AnimatedObject';
+import { MODEL_SIZE, restingHeight } from './fitModel';
+import { KeyGizmo, type GizmoHandlers } from './KeyGizmo';
+import { KeyMarkers, type KeyLabeler } from './KeyMarkers';
+import { KeyPicker, type PickHandlers } from './KeyPicker';
+import { Stage } from './Stage';
+import type { TrackSampler } from './TrackSampler';
+import { Trajectory } from './Trajectory';
+
+export type StudioSceneHandlers = GizmoHandlers & PickHandlers;
+
+/** The 3D side of the editor: the stage with the animated object, the keys, the trajectory and the gizmo. */
+export class StudioScene {
+  readonly stage: Stage;
+  readonly animated = new AnimatedObject();
+  readonly markers: KeyMarkers;
+  readonly trajectory = new Trajectory();
+  readonly gizmo: KeyGizmo;
+  readonly picker: KeyPicker;
+  private model: Object3D | null = null;
+  private modelRestingHeight = MODEL_SIZE / 2;
+  private shownTrack: Track | null = null;
+  private readonly box = new Box3();
+  private readonly point = new Vector3();
+
+  constructor(container: HTMLElement, private readonly sampler: TrackSampler, labeler: KeyLabeler, handlers: StudioSceneHandlers) {
+    this.stage = new Stage(container);
+    this.markers = new KeyMarkers(labeler);
+    this.stage.scene.add(this.animated.root, this.markers.root, this.trajectory.root);
+    this.stage.onResize((w, h) => this.trajectory.setResolution(w, h));
+    // The gizmo listens to the canvas before the picker, so the picker can tell a gizmo press.
+    this.gizmo = new KeyGizmo(this.stage, handlers);
+    this.picker = new KeyPicker(this.stage, this.markers, () => this.gizmo.busy, handlers);
+    this.gizmo.controls.addEventListener('change', () => this.stage.invalidate());
+  }
+
+  /** Uses `model` (already fitted to the standard size) for the animated object and the key copies. */
+  setModel(model: Object3D): void {
+    this.modelRestingHeight = restingHeight(model); // measured before it is posed anywhere
+    const old = this.model;
+    this.model = model;
+    this.animated.setModel(model);
+    this.markers.setModel(model);
+    if (old) disposeModel(old);
+    this.stage.invalidate();
+  }
+
+  /** How high a key's origin sits when the model rests on the floor. */
+  restingHeight(): number {
+    return this.modelRestingHeight;
+  }
+
+  /** Shows the document and the editor state (after any change of either). */
+  show(doc: StudioDocument, editor: EditorFields): void {
+    const { track, view } = doc;
+    const selected = editor.selected !== null && editor.selected < track.keys.length ? editor.selected : null;
+    this.markers.update(track.keys, selected);
+    this.markers.setVisible(view.showKeys, view.showLabels);
+    if (track !== this.shownTrack) {
+      this.trajectory.update(track, this.sampler.current);
+      this.shownTrack = track;
+    }
+    this.trajectory.setVisible(view.showTrajectory);
+    this.gizmo.setMode(editor.gizmoMode);
+    this.gizmo.setSpace(editor.gizmoSpace);
+    this.gizmo.setSnap(editor.snap);
+    this.gizmo.attach(selected, selected !== null ? track.keys[selected] : null);
+    this.stage.invalidate();
+  }
+
+  /** Poses the animated object at `time`, exactly as the core samples it. */
+  showTime(time: number): void {
+    this.sampler.sample(time, this.animated.poseElements);
+    this.animated.poseChanged();
+    this.stage.invalidate();
+  }
+
+  /** Draws a frame when something changed; returns whether it drew. */
+  render(): boolean {
+    return this.stage.renderIfNeeded();
+  }
+
+  /** Points the camera at all the keys. */
+  frameAll(keys: readonly Key[]): void {
+    this.box.makeEmpty();
+    for (const k of keys) this.box.expandByPoint(this.point.fromArray(k.position));
+    this.box.expandByScalar(MODEL_SIZE);
+    const center = this.box.getCenter(new Vector3());
+    const radius = this.box.getSize(new Vector3()).length() / 2;
+    const camera = this.stage.camera;
+    const distance = radius / Math.sin((camera.fov * Math.PI) / 360);
+    const direction = camera.position.clone().sub(this.stage.orbit.target).normalize();
+    this.stage.orbit.target.copy(center);
+    camera.position.copy(center).addScaledVector(direction, distance);
+    this.stage.orbit.update();
+    this.stage.invalidate();
+  }
+}
+
+/** Frees the GPU side of a model that is no longer shown (geometries, materials, their textures). */
+function disposeModel(model: Object3D): void {
+  model.traverse((o) => {
+    if (!(o instanceof Mesh)) return;
+    o.geometry.dispose();
+    const materials: Material[] = Array.isArray(o.material) ? o.material : [o.material];
+    for (const m of materials) {
+      for (const value of Object.values(m)) if ((value as Texture | null)?.isTexture) (value as Texture).dispose();
+      m.dispose();
+    }
+  });
+}

@@ -1,0 +1,290 @@
+import type { Key } from '../core/types';
+import { MIN_KEY_GAP } from '../state/StudioDocument';
+import { button, element, followPointer, formatSeconds } from './dom';
+import { icon } from './icons';
+import type { Localizer } from './strings';
+
+export interface TimelineHandlers {
+  /** The playhead was put at `time` by the user. */
+  seek(time: number): void;
+  selectKey(index: number): void;
+  /** A key marker is being dragged to `time` (one step of a continuous edit). */
+  dragKeyTime(index: number, time: number): void;
+  /** The marker drag ended. */
+  releaseKeyTime(): void;
+  /** A time was typed for key `index`. */
+  typeKeyTime(index: number, time: number): void;
+  playPause(): void;
+  toStart(): void;
+  toEnd(): void;
+}
+
+/** Space at the ends of the track, in CSS pixels (so the first and last markers are easy to grab). */
+const PADDING = 18;
+/** A marker press that moves less than this is a click (select), more a drag (retime). */
+const DRAG_THRESHOLD = 3;
+const TIME_SNAP = 0.1;
+/** Ruler spacing in CSS pixels: labelled ticks at least this far apart, small ticks at least that far. */
+const MIN_LABEL_SPACING = 44;
+const MIN_TICK_SPACING = 9;
+/** Small ticks as a fraction of the labelled step, finest first. */
+const MINOR_FRACTIONS = [0.1, 0.2, 0.5, 1];
+
+/** The smallest of 1, 2, 5 × 10^k (seconds) that is at least `min` (and at least 1 s). */
+function niceStep(min: number): number {
+  if (min <= 1) return 1;
+  const power = 10 ** Math.floor(Math.log10(min));
+  return [1, 2, 5, 10].map((m) => m * power).find((step) => step >= min)!;
+}
+
+/**
+ * The timeline at the bottom: transport buttons, the current time, a ruler to scrub, the keys
+ * as markers at their times (drag to retime), and a field to type the selected key's time.
+ */
+export class Timeline {
+  readonly root = element('div', 'timeline');
+  private readonly startButton = button('tl-button', () => this.handlers.toStart());
+  private readonly playButton = button('tl-button play', () => this.handlers.playPause());
+  private readonly endButton = button('tl-button', () => this.handlers.toEnd());
+  private readonly readout = element('div', 'tl-readout');
+  private readonly track = element('div', 'tl-track');
+  private readonly ruler = element('div', 'tl-ruler');
+  private readonly lane = element('div', 'tl-lane');
+  private readonly span = element('div', 'tl-span');
+  private readonly playhead = element('div', 'tl-playhead');
+  private readonly fieldLabel = element('label', 'tl-field-label');
+  private readonly field = element('input', 'tl-field');
+  private readonly fieldUnit = element('span', 'tl-field-unit');
+  private markers: HTMLElement[] = [];
+
+  private keys: readonly Key[] = [];
+  private selected: number | null = null;
+  private time = 0;
+  private playing = false;
+  private viewEnd = 6;
+  private snap = false;
+  /** The view end is kept while a marker is dragged, so the scale does not move under the pointer. */
+  private dragging = false;
+  private shownTime = NaN;
+  /** The scale the ruler was last drawn for ("end|width"), so a drag does not rebuild it every step. */
+  private rulerScale = '';
+
+  constructor(parent: HTMLElement, private readonly localizer: Localizer, private readonly handlers: TimelineHandlers) {
+    this.field.type = 'number';
+    this.field.step = '0.05';
+    this.field.min = '0';
+    this.field.id = 'key-time-field';
+    this.fieldLabel.htmlFor = this.field.id;
+    this.startButton.append(icon('toStart'));
+    this.endButton.append(icon('toEnd'));
+    this.track.append(this.ruler, this.span, this.lane, this.playhead);
+    this.playhead.append(element('div', 'tl-playhead-handle'));
+    const transport = element('div', 'tl-transport');
+    transport.append(this.startButton, this.playButton, this.endButton, this.readout);
+    const keyField = element('div', 'tl-key-field');
+    keyField.append(this.fieldLabel, this.field, this.fieldUnit);
+    this.root.append(transport, this.track, keyField);
+    this.root.setAttribute('role', 'group');
+    parent.append(this.root);
+
+    this.listenScrub();
+    this.listenField();
+    new ResizeObserver(() => this.layout()).observe(this.track);
+    localizer.bind(() => this.relabel());
+  }
+
+  /** Shows the document's keys and the selection. */
+  setKeys(keys: readonly Key[], selected: number | null): void {
+    this.keys = keys;
+    this.selected = selected;
+    if (!this.dragging) this.viewEnd = Math.max(2, Math.ceil(keys[keys.length - 1].time + 1));
+    while (this.markers.length < keys.length) this.markers.push(this.addMarker(this.markers.length));
+    while (this.markers.length > keys.length) this.markers.pop()?.remove();
+    this.layout();
+    this.updateField();
+  }
+
+  setSnap(on: boolean): void {
+    this.snap = on;
+  }
+
+  /** Called every frame: moves the playhead (touching the DOM only when the time changed). */
+  setTime(time: number, playing: boolean): void {
+    if (playing !== this.playing) {
+      this.playing = playing;
+      this.relabelPlay();
+    }
+    this.time = time;
+    if (time === this.shownTime) return;
+    this.shownTime = time;
+    this.playhead.style.transform = `translateX(${this.timeToX(time)}px)`;
+    this.readout.textContent = this.localizer.t('timeline.time', { t: formatSeconds(time) });
+  }
+
+  /** Viewport x (CSS pixels) of `time` on the track. */
+  timeToScreenX(time: number): number {
+    return this.track.getBoundingClientRect().left + this.timeToX(time);
+  }
+
+  /** Viewport centre of the playhead's handle. */
+  playheadScreenPosition(): { x: number; y: number } {
+    const r = this.playhead.firstElementChild!.getBoundingClientRect();
+    return { x: r.left + r.width / 2, y: r.top + r.height / 2 };
+  }
+
+  /** Viewport centre of key `index`'s marker, or null. */
+  keyScreenPosition(index: number): { x: number; y: number } | null {
+    const m = this.markers[index];
+    if (!m) return null;
+    const r = m.getBoundingClientRect();
+    return { x: r.left + r.width / 2, y: r.top + r.height / 2 };
+  }
+
+  private get trackWidth(): number {
+    return Math.max(1, this.track.clientWidth - 2 * PADDING);
+  }
+
+  private timeToX(time: number): number {
+    return PADDING + (Math.min(Math.max(time, 0), this.viewEnd) / this.viewEnd) * this.trackWidth;
+  }
+
+  private xToTime(clientX: number): number {
+    const x = clientX - this.track.getBoundingClientRect().left - PADDING;
+    return Math.min(Math.max((x / this.trackWidth) * this.viewEnd, 0), this.viewEnd);
+  }
+
+  private layout(): void {
+    this.drawRuler();
+    this.markers.forEach((m, i) => {
+      const key = this.keys[i];
+      if (!key) return;
+      m.style.left = `${this.timeToX(key.time)}px`;
+      m.classList.toggle('selected', i === this.selected);
+    });
+    const first = this.keys[0]?.time ?? 0;
+    const last = this.keys[this.keys.length - 1]?.time ?? 0;
+    this.span.style.left = `${this.timeToX(first)}px`;
+    this.span.style.width = `${this.timeToX(last) - this.timeToX(first)}px`;
+    this.shownTime = NaN;
+    this.setTime(this.time, this.playing);
+  }
+
+  private drawRuler(): void {
+    const scale = `${this.viewEnd}|${this.trackWidth}`;
+    if (scale === this.rulerScale) return;
+    this.rulerScale = scale;
+    const pxPerSecond = this.trackWidth / this.viewEnd;
+    const major = niceStep(MIN_LABEL_SPACING / pxPerSecond);
+    const minor = major * MINOR_FRACTIONS.find((f) => f * major * pxPerSecond >= MIN_TICK_SPACING)!;
+    const ticks: HTMLElement[] = [];
+    for (let i = 0; i * minor <= this.viewEnd + 1e-9; i++) {
+      const t = i * minor;
+      const isMajor = Math.abs(t / major - Math.round(t / major)) < 1e-6;
+      const tick = element('div', isMajor ? 'tl-tick major' : 'tl-tick');
+      tick.style.left = `${this.timeToX(t)}px`;
+      if (isMajor) tick.append(element('span', 'tl-tick-label', String(Math.round(t))));
+      ticks.push(tick);
+    }
+    this.ruler.replaceChildren(...ticks);
+  }
+
+  private addMarker(index: number): HTMLElement {
+    const m = element('div', 'tl-key');
+    m.append(element('span', 'tl-key-number', String(index + 1)));
+    m.addEventListener('pointerdown', (e) => this.onMarkerDown(e, index));
+    this.lane.append(m);
+    return m;
+  }
+
+  private onMarkerDown(e: PointerEvent, index: number): void {
+    if (e.button !== 0) return;
+    e.stopPropagation();
+    e.preventDefault();
+    const marker = e.currentTarget as HTMLElement;
+    const startX = e.clientX;
+    const startTime = this.keys[index].time;
+    const pxPerSecond = this.trackWidth / this.viewEnd;
+    let moved = false;
+    this.handlers.selectKey(index);
+    followPointer(marker, e, (ev) => {
+      if (!moved && Math.abs(ev.clientX - startX) < DRAG_THRESHOLD) return;
+      if (!moved) {
+        moved = true;
+        this.dragging = true;
+        marker.classList.add('dragging');
+      }
+      let time = startTime + (ev.clientX - startX) / pxPerSecond;
+      if (this.snap || ev.shiftKey) time = Math.round(time / TIME_SNAP) * TIME_SNAP;
+      this.handlers.dragKeyTime(index, Math.max(0, time));
+    }, () => {
+      marker.classList.remove('dragging');
+      if (!moved) return this.handlers.seek(this.keys[index].time);
+      this.dragging = false;
+      this.handlers.releaseKeyTime();
+    });
+  }
+
+  /** Press and drag anywhere on the track (not on a marker) to move the playhead. */
+  private listenScrub(): void {
+    this.track.addEventListener('pointerdown', (e) => {
+      if (e.button !== 0) return;
+      e.preventDefault();
+      this.track.classList.add('scrubbing');
+      this.handlers.seek(this.xToTime(e.clientX));
+      followPointer(this.track, e, (ev) => this.handlers.seek(this.xToTime(ev.clientX)), () => this.track.classList.remove('scrubbing'));
+    });
+  }
+
+  private listenField(): void {
+    const submit = (): void => {
+      if (this.selected === null) return;
+      const value = this.field.value.trim() === '' ? NaN : Number(this.field.value);
+      if (value !== this.keys[this.selected]?.time) this.handlers.typeKeyTime(this.selected, value);
+      this.updateField(true); // shows the time actually in force (unchanged when refused), so no second 'change'
+    };
+    this.field.addEventListener('change', submit);
+    this.field.addEventListener('keydown', (e) => {
+      if (e.key === 'Enter') {
+        e.preventDefault();
+        submit();
+        this.field.blur();
+      } else if (e.key === 'Escape') {
+        this.updateField(true);
+        this.field.blur();
+      }
+    });
+  }
+
+  /** Shows the selected key's time; `force` overwrites what is being typed. */
+  private updateField(force = false): void {
+    const key = this.selected !== null ? this.keys[this.selected] : undefined;
+    this.field.disabled = !key;
+    if (force || document.activeElement !== this.field || !key) this.field.value = key ? formatSeconds(key.time) : '';
+    if (key) {
+      const prev = this.keys[this.selected! - 1];
+      this.field.min = String(prev ? prev.time + MIN_KEY_GAP : 0);
+    }
+    this.relabelField();
+  }
+
+  private relabel(): void {
+    this.startButton.title = this.localizer.t('timeline.start') + ' (Home)';
+    this.endButton.title = this.localizer.t('timeline.end') + ' (End)';
+    this.root.setAttribute('aria-label', this.localizer.t('timeline.label'));
+    this.fieldUnit.textContent = this.localizer.t('timeline.seconds');
+    this.relabelPlay();
+    this.relabelField();
+    this.shownTime = NaN;
+    this.setTime(this.time, this.playing);
+  }
+
+  private relabelPlay(): void {
+    this.playButton.replaceChildren(icon(this.playing ? 'pause' : 'play'));
+    this.playButton.title = this.localizer.t(this.playing ? 'timeline.pause' : 'timeline.play') + ' (Space)';
+    this.playButton.classList.toggle('playing', this.playing);
+  }
+
+  private relabelField(): void {
+    this.fieldLabel.textContent = this.selected !== null ? this.localizer.t('timeline.keyTime', { n: this.selected + 1 }) : this.localizer.t('timeline.noKey');
+  }
+}

@@ -1,0 +1,32 @@
+/** Line icons (24×24, stroked), drawn as SVG so they never depend on a font having the glyph. */
+const ICONS = {
+  play: 'M8 5.5v13l10.5-6.5z',
+  pause: 'M8 5v14M16 5v14',
+  toStart: 'M6 5v14M19 5.5v13L9 12z',
+  toEnd: 'M18 5v14M5 5.5v13L15 12z',
+  add: 'M12 5v14M5 12h14',
+  duplicate: 'M9 9h10v10H9zM5 15V5h10',
+  delete: 'M5 7h14M10 7V4.5h4V7M7 7l1 12.5h8L17 7',
+  move: 'M12 3v18M3 12h18M12 3l-3 3M12 3l3 3M12 21l-3-3M12 21l3-3M3 12l3-3M3 12l3 3M21 12l-3-3M21 12l-3 3',
+  rotate: 'M19 12a7 7 0 1 1-2.05-4.95M19 4.5V8h-3.5',
+  axes: 'M6 18V5M6 18h13M6 18l8-6M6 5l-2 2.5M6 5l2 2.5M19 18l-2.5-2M19 18l-2.5 2',
+  snap: 'M4 4h4v4H4zM10 4h4v4h-4zM16 4h4v4h-4zM4 10h4v4H4zM10 10h4v4h-4zM16 10h4v4h-4zM4 16h4v4H4zM10 16h4v4h-4zM16 16h4v4h-4z',
+  upload: 'M12 15V4M8 8l4-4 4 4M5 14v5h14v-5',
+  help: 'M9.5 9a2.5 2.5 0 1 1 3.5 2.3c-.6.3-1 .9-1 1.6V14M12 17.5v.5M12 21a9 9 0 1 1 0-18 9 9 0 0 1 0 18z',
+} as const;
+
+export type IconName = keyof typeof ICONS;
+
+const SVG = 'http://www.w3.org/2000/svg';
+
+/** An inline SVG icon (its drawing is a constant of this file; nothing from outside goes in). */
+export function icon(name: IconName): SVGSVGElement {
+  const svg = document.createElementNS(SVG, 'svg');
+  svg.setAttribute('viewBox', '0 0 24 24');
+  svg.setAttribute('class', `icon icon-${name}`);
+  svg.setAttribute('aria-hidden', 'true');
+  const path = document.createElementNS(SVG, 'path');
+  path.setAttribute('d', ICONS[name]);
+  svg.append(path);
+  return svg;
+}

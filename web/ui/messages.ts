@@ -1,0 +1,21 @@
+import { TrackError } from '../core/TrackError';
+import { EditRefused } from '../state/EditRefused';
+import { ModelLoadError } from '../scene/ObjModelLoader';
+import { isStringId, type Localizer } from './strings';
+
+/** The words for a refused edit: our own reasons, the core's TrackError codes, or anything else. */
+export function refusalMessage(localizer: Localizer, error: unknown): string {
+  if (error instanceof EditRefused) return localizer.t(`refusal.${error.reason}`, error.params);
+  if (error instanceof TrackError) {
+    const id = `trackError.${error.code}`;
+    const message = isStringId(id) ? localizer.t(id, { key: error.key + 1, prev: error.key }) : error.message;
+    return localizer.t('refusal.core', { message });
+  }
+  return localizer.t('refusal.unknown', { message: error instanceof Error ? error.message : String(error) });
+}
+
+/** The words for a model file that could not be used. */
+export function modelErrorMessage(localizer: Localizer, error: unknown): string {
+  if (error instanceof ModelLoadError) return localizer.t(`model.${error.reason}`, error.params);
+  return localizer.t('model.broken', { name: '?', detail: error instanceof Error ? error.message : String(error) });
+}
