@@ -67,8 +67,18 @@ function ensureChromium() {
   if (!existsSync(CHROMIUM)) fail(`${CHROMIUM} is still missing after installing chromium`);
 }
 
+/** A Japanese font, so the browser tests' screenshots show the Japanese UI as a person sees it. */
+function ensureJapaneseFont() {
+  const fonts = spawnSync('fc-list', [':lang=ja'], { encoding: 'utf8' });
+  if (fonts.status === 0 && fonts.stdout.trim() !== '') return;
+  aptInstall('fonts-ipafont-gothic', 'a Japanese font for the browser');
+}
+
 ensureNodeModules();
 ensureEmscripten();
-if (wantBrowser) ensureChromium();
+if (wantBrowser) {
+  ensureChromium();
+  ensureJapaneseFont();
+}
 const { buildWasm } = await import('./build-wasm.mjs');
 buildWasm({ log: say });

@@ -15,7 +15,8 @@ declare module 'vitest' {
 }
 
 export default async function setup(project: TestProject): Promise<() => Promise<void>> {
-  const dist = join(process.cwd(), 'dist');
+  // KF_DIST lets a developer test another build folder while dist/ is in use.
+  const dist = process.env.KF_DIST ?? join(process.cwd(), 'dist');
   if (!existsSync(join(dist, 'index.html'))) throw new Error('dist/ is missing: run `vite build` before the browser tests (npm test does)');
   const { url, server } = await startStaticServer(dist, ['/', SUB_PATH]);
   project.provide('appUrl', `${url}/`);
