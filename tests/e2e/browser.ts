@@ -17,14 +17,35 @@ export interface AppPage {
   errors: string[];
 }
 
-/** Opens the built app at `suffix` (query and hash) in a new page and waits until it is ready. */
-export async function openApp(browser: Browser, suffix = '', options: { width?: number; height?: number; locale?: string; base?: string } = {}): Promise<AppPage> {
-  const context = await browser.newContext({ viewport: { width: options.width ?? 1280, height: options.height ?? 800 }, locale: options.locale ?? 'en-US' });
+export interface OpenOptions {
+  width?: number;
+  height?: number;
+  locale?: string;
+  /** The app's URL (default: the root one, inject('appUrl')). */
+  base?: string;
+  /** 'reduce' asks for reduced motion: the app then starts still instead of playing. */
+  reducedMotion?: 'reduce' | 'no-preference';
+  /** A script run in the page before the app's own (e.g. to take a browser feature away). */
+  initScript?: string;
+  /** Wait for `__keyframeStudio.ready` (default true; false for a page that cannot start). */
+  waitForReady?: boolean;
+}
+
+/** Opens the built app at `suffix` (query and hash) in a new page (in its own context) and waits until it is ready. */
+export async function openApp(browser: Browser, suffix = '', options: OpenOptions = {}): Promise<AppPage> {
+  const context = await browser.newContext({
+    viewport: { width: options.width ?? 1280, height: options.height ?? 800 },
+    locale: options.locale ?? 'en-US',
+    reducedMotion: options.reducedMotion ?? 'no-preference',
+  });
   const page = await context.newPage();
   const errors: string[] = [];
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.on('pageerror', (e) => errors.push(String(e)));
+  if (options.initScript) await page.addInitScript(options.initScript);
   await page.goto(`${options.base ?? inject('appUrl')}${suffix}`);
-  await page.waitForFunction(() => (window as unknown as { __keyframeStudio?: { ready?: unknown } }).__keyframeStudio?.ready === true, null, { timeout: 30_000 });
+  if (options.waitForReady ?? true) {
+    await page.waitForFunction(() => (window as unknown as { __keyframeStudio?: { ready?: unknown } }).__keyframeStudio?.ready === true, null, { timeout: 30_000 });
+  }
   return { page, errors };
 }

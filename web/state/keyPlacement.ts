@@ -13,8 +13,10 @@ export interface KeyPlacement {
   readonly after: number;
 }
 
-const forward = vec3.create();
-const offset = vec3.create();
+// Float64 scratch vectors: gl-matrix's vec3.create() is a Float32Array, which rounded a new key's
+// position to single precision (a duplicate at y 2.7 sat at 2.700000047683716).
+const forward = new Float64Array(3);
+const offset = new Float64Array(3);
 
 /** The key's front (local +Z) into `out`. */
 function frontOf(out: vec3, key: Key): vec3 {

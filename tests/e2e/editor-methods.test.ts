@@ -1,0 +1,136 @@
+// Choosing the interpolation methods from the menu and by number keys, in a real browser: the shown
+// pose at a fixed time is the core's, and changes with the method as the lecture says it must.
+import type { Browser } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { OrientationMethod, PositionMethod } from '../../web/core/types';
+import { App, maxDifference } from './appDriver';
+import { launchBrowser } from './browser';
+
+/** Each position method with its menu text and number key (web/ui/strings.ts, web/ui/Shortcuts.ts). */
+const POSITIONS: readonly { method: PositionMethod; label: string; key: string }[] = [
+  { method: 'linear', label: 'Linear', key: '1' },
+  { method: 'hermite', label: 'Hermite', key: '2' },
+  { method: 'bezier', label: 'Bézier', key: '3' },
+  { method: 'bspline', label: 'B-spline', key: '4' },
+  { method: 'bspline-interpolating', label: 'Interpolating B-spline', key: '5' },
+];
+const ORIENTATIONS: readonly { method: OrientationMethod; label: string; key: string }[] = [
+  { method: 'none', label: 'None', key: '7' },
+  { method: 'euler', label: 'Euler angles', key: '8' },
+  { method: 'slerp', label: 'Quaternion slerp', key: '9' },
+];
+/** A time between keys 2 and 3, where every method gives its own pose. */
+const FIXED_TIME = 2.4;
+
+const translation = (m: readonly number[]) => [m[12], m[13], m[14]];
+/** The 3×3 part of a column-major 4×4 matrix. */
+const linear = (m: readonly number[]) => [0, 1, 2, 4, 5, 6, 8, 9, 10].map((i) => m[i]);
+
+let browser: Browser;
+beforeAll(async () => {
+  browser = await launchBrowser();
+});
+afterAll(async () => {
+  await browser?.close();
+});
+
+/** Opens the app and puts the playhead near FIXED_TIME by clicking the timeline; returns the time it got. */
+async function openAtFixedTime(): Promise<{ app: App; time: number }> {
+  const app = await App.open(browser);
+  await app.click(await app.timelinePoint(FIXED_TIME));
+  await app.waitFor((h, t) => Math.abs(h.time() - t) < 0.02, FIXED_TIME);
+  return { app, time: await app.time() };
+}
+
+/** Waits until the document uses the two methods; then checks the shown pose against the core and returns it. */
+async function poseWith(app: App, position: PositionMethod, orientation: OrientationMethod, time: number): Promise<number[]> {
+  await app.waitFor((h, [p, o]) => h.document().track.position === p && h.document().track.orientation === o, [position, orientation] as const);
+  const shown = await app.expectShownPoseFromCore();
+  expect(shown.time, 'the playhead stays put').toBe(time);
+  return shown.pose;
+}
+
+/** Asserts that every two of `values` differ by more than `min` somewhere. */
+function expectAllDifferent(values: readonly number[][], names: readonly string[], min: number): void {
+  for (let i = 0; i < values.length; i++) {
+    for (let j = i + 1; j < values.length; j++) expect(maxDifference(values[i], values[j]), `${names[i]} vs ${names[j]}`).toBeGreaterThan(min);
+  }
+}
+
+describe('interpolation methods', () => {
+  it('all 5 × 3 method pairs, chosen in the menu and by number keys, pose the object as the core does', async () => {
+    const { app, time } = await openAtFixedTime();
+    expect(await app.menuSelect('Euler order').isDisabled(), 'the Euler order only applies to Euler angles').toBe(true);
+
+    // The menu: a person's choice in each drop-down.
+    const byMenu = new Map<string, number[]>();
+    for (const p of POSITIONS) {
+      await app.chooseInMenu('Position', p.label);
+      for (const o of ORIENTATIONS) {
+        await app.chooseInMenu('Orientation', o.label);
+        byMenu.set(`${p.method}|${o.method}`, await poseWith(app, p.method, o.method, time));
+        await expectBadge(app, 1, o.label);
+      }
+      await expectBadge(app, 0, p.label);
+    }
+    const pose = (p: PositionMethod, o: OrientationMethod) => byMenu.get(`${p}|${o}`)!;
+
+    // Where the object is depends on the position method only, how it is turned on the orientation method only ...
+    for (const p of POSITIONS) {
+      for (const o of ORIENTATIONS) {
+        expect(maxDifference(translation(pose(p.method, o.method)), translation(pose(p.method, 'slerp'))), `${p.method}|${o.method} position`).toBeLessThan(1e-12);
+        expect(maxDifference(linear(pose(p.method, o.method)), linear(pose('hermite', o.method))), `${p.method}|${o.method} turn`).toBeLessThan(1e-12);
+      }
+    }
+    // ... and between keys every method gives its own.
+    expectAllDifferent(POSITIONS.map((p) => translation(pose(p.method, 'slerp'))), POSITIONS.map((p) => p.method), 1e-3);
+    expectAllDifferent(ORIENTATIONS.map((o) => linear(pose('hermite', o.method))), ORIENTATIONS.map((o) => o.method), 1e-3);
+
+    // The number keys choose the same methods, in another order.
+    for (const o of [...ORIENTATIONS].reverse()) {
+      await app.press(o.key);
+      for (const p of [...POSITIONS].reverse()) {
+        await app.press(p.key);
+        const byKey = await poseWith(app, p.method, o.method, time);
+        expect(maxDifference(byKey, pose(p.method, o.method)), `keys ${p.key} ${o.key} vs the menu`).toBeLessThan(1e-12);
+      }
+    }
+    // The menu shows what the keys chose (lil-gui's options carry the shown names).
+    expect(await app.menuSelect('Position').inputValue()).toBe(POSITIONS[0].label);
+    expect(await app.menuSelect('Orientation').inputValue()).toBe(ORIENTATIONS[0].label);
+    await app.finish();
+  });
+
+  it('6 switches the Hermite tangents and 0 the Euler order, and the pose follows', async () => {
+    const { app, time } = await openAtFixedTime();
+    const hermite = await poseWith(app, 'hermite', 'slerp', time);
+    await app.press('6');
+    await app.waitFor((h) => h.document().track.tangents === 'forward-axis');
+    const forwardAxis = await poseWith(app, 'hermite', 'slerp', time);
+    expect(maxDifference(translation(forwardAxis), translation(hermite)), 'key-front tangents vs Catmull-Rom').toBeGreaterThan(1e-3);
+    expect(await app.menuSelect('Hermite tangents').inputValue()).toBe('Key front (+Z)');
+    await expectBadge(app, 0, 'Hermite · Key front (+Z)');
+
+    await app.chooseInMenu('Orientation', 'Euler angles');
+    const xyz = await poseWith(app, 'hermite', 'euler', time);
+    expect(await app.menuSelect('Euler order').isDisabled()).toBe(false);
+    await app.press('0');
+    await app.waitFor((h) => h.document().track.eulerOrder === 'YXZ');
+    const yxz = await poseWith(app, 'hermite', 'euler', time);
+    expect(maxDifference(linear(yxz), linear(xyz)), 'Euler YXZ vs XYZ').toBeGreaterThan(1e-3);
+    expect(maxDifference(translation(yxz), translation(xyz)), 'the order does not move the object').toBeLessThan(1e-12);
+    await app.chooseInMenu('Euler order', 'ZYX');
+    await app.waitFor((h) => h.document().track.eulerOrder === 'ZYX');
+    await poseWith(app, 'hermite', 'euler', time);
+    await expectBadge(app, 1, 'Euler angles · ZYX');
+    await app.finish();
+  });
+});
+
+/** The method badge at the top shows `text` for the position (part 0) or the orientation (part 1), alone or followed by its detail. */
+async function expectBadge(app: App, part: 0 | 1, text: string): Promise<void> {
+  await app.page.waitForFunction(([i, t]) => {
+    const shown = document.querySelectorAll('.method-badge .badge-value')[i]?.textContent ?? '';
+    return shown === t || shown.startsWith(`${t} · `);
+  }, [part, text] as const, { timeout: 5000 });
+}
