@@ -1,31 +1,43 @@
 // Keyframe Studio: wires the core, the document store, the 3D scene and the UI together.
 import './styles.css';
 import { loadCore, type Core } from './core/index';
-import { fitModel } from './scene/fitModel';
-import { ModelFactory } from './scene/ModelFactory';
 import { ObjModelLoader } from './scene/ObjModelLoader';
 import { StudioScene } from './scene/StudioScene';
 import { TrackSampler } from './scene/TrackSampler';
+import { fromSavedDocument } from './state/documentIo';
 import { DocumentStore } from './state/DocumentStore';
 import { EditorState } from './state/EditorState';
 import { KeyCommands } from './state/KeyCommands';
 import { Playback } from './state/Playback';
+import { checkSavable } from './state/savableDocument';
+import { SlotStorage } from './state/SlotStorage';
+import { readStartDocument } from './state/startDocument';
 import { copyDocument, defaultDocument } from './state/StudioDocument';
+import { UndoHistory } from './state/UndoHistory';
+import { createBuiltinModel } from './ui/builtinModels';
 import { checkCapabilities } from './ui/capabilities';
 import { formatSeconds } from './ui/dom';
+import { editRefusalMessage } from './ui/documentMessages';
+import { DEFAULT_MODEL } from './ui/DocumentSession';
+import { DocumentUi } from './ui/DocumentUi';
 import { createActions } from './ui/EditorActions';
+import { EmbedPlayer } from './ui/EmbedPlayer';
+import { embedOptions } from './ui/embedOptions';
 import { HelpOverlay } from './ui/HelpOverlay';
 import { Menu } from './ui/Menu';
 import { MethodBadge } from './ui/MethodBadge';
-import { modelErrorMessage, refusalMessage } from './ui/messages';
+import { modelErrorMessage } from './ui/messages';
 import { ModelFileInput } from './ui/ModelFileInput';
 import { Shortcuts } from './ui/Shortcuts';
 import { detectLanguage, Localizer, type StringId } from './ui/strings';
+import { TeachingMenu } from './ui/TeachingMenu';
+import { TeachingViews } from './ui/TeachingViews';
 import { installTestHook } from './ui/TestHook';
 import { Timeline } from './ui/Timeline';
 import { Toast } from './ui/Toast';
 import { Toolbar } from './ui/Toolbar';
 import { showUnsupportedPage } from './ui/UnsupportedPage';
+import { readCamera } from './ui/stageCamera';
 
 const hook = installTestHook();
 const app = document.getElementById('app')!;
@@ -60,17 +72,31 @@ async function start(): Promise<void> {
   }
   const viewport = document.getElementById('viewport')!;
   const overlay = document.getElementById('overlay')!;
+  // `index.html?embed#d=…`: the player for an iframe on a course page, not the editor.
+  const embed = embedOptions(location.search);
+  if (embed) {
+    new EmbedPlayer({ core, app, viewport, overlay, options: embed, hook });
+    return;
+  }
   const localizer = new Localizer(detectLanguage(navigator.language));
   document.documentElement.lang = localizer.language;
 
   // State: the document (every edit through the store, checked by compiling it), the editor, the playhead.
   const sampler = new TrackSampler(core);
-  const store = new DocumentStore(defaultDocument(), (doc) => sampler.use(doc.track));
+  // The start document: a shared link, else the autosaved work (web/state/startDocument.ts). Every document
+  // the store holds passes the format's validator too, so it can always be autosaved and opened again.
+  const storage = new SlotStorage();
+  const start = readStartDocument(location.hash, storage);
+  const store = new DocumentStore(start.document ? fromSavedDocument(start.document) : defaultDocument(), (doc) => {
+    checkSavable(doc);
+    sampler.use(doc.track);
+  });
+  const history = new UndoHistory(store);
   const editor = new EditorState();
   const playback = new Playback(store.document.track.keys[0].time);
   const keys = new KeyCommands(store, editor);
   const toast = new Toast(overlay, () => localizer.t('toast.close'));
-  store.onRefused(({ error }) => toast.show(refusalMessage(localizer, error), 'error'));
+  store.onRefused(({ error }) => toast.show(editRefusalMessage(localizer, error), 'error'));
 
   // The 3D scene.
   const scene = new StudioScene(viewport, sampler, (i, t) => localizer.t('key.label', { n: i + 1, t: formatSeconds(t) }), {
@@ -81,7 +107,7 @@ async function start(): Promise<void> {
     onGround: (x, z) => keys.addAt(x, z, scene.restingHeight()),
     onNothing: () => {},
   });
-  const defaultModel = () => fitModel(new ModelFactory().createAirplane())!;
+  const defaultModel = () => createBuiltinModel(DEFAULT_MODEL)!;
   scene.setModel(defaultModel());
 
   // Models from files.
@@ -90,18 +116,36 @@ async function start(): Promise<void> {
     try {
       const loaded = await loader.load(files);
       scene.setModel(loaded.model);
+      documents.session.modelShown(null);
       toast.show(localizer.t('model.loaded', { name: loaded.name }), 'info');
       if (loaded.brokenMaterialFile) toast.show(localizer.t('model.mtlBroken', { name: loaded.brokenMaterialFile }), 'error');
     } catch (error) {
       toast.show(modelErrorMessage(localizer, error), 'error');
     }
   };
-  const fileInput = new ModelFileInput(app, localizer, (files) => void importModel(files));
+  // Dropped files: a .json document opens, model files load (web/ui/DocumentFileIo.ts sorts them).
+  const fileInput = new ModelFileInput(app, localizer, (files) => void documents.session.openFiles(files, (models) => void importModel(models)));
 
   // The UI.
   const help = new HelpOverlay(app, localizer);
+  // The teaching views: compare every method, plot the motion, show how the curve is built; the examples.
+  const teaching = new TeachingViews({
+    core, store, scene, overlay, localizer,
+    seek: (time) => {
+      playback.pause();
+      playback.seek(time);
+    },
+    presetOpened: () => {
+      keys.select(null);
+      scene.frameAll(store.document.track.keys);
+      playback.seek(sampler.startTime);
+      playback.play(sampler.startTime, sampler.endTime);
+    },
+  });
+  const teachingMenu = new TeachingMenu(localizer, { set: (patch) => teaching.state.set(patch), openPreset: (id) => teaching.openPreset(id) });
+  teaching.state.subscribe((fields) => teachingMenu.setState(fields));
   const actions = createActions({
-    store, editor, keys, playback, help,
+    store, editor, keys, playback, help, teaching,
     span: () => ({ start: sampler.startTime, end: sampler.endTime }),
     openModelPicker: () => fileInput.open(),
     frameAll: () => scene.frameAll(store.document.track.keys),
@@ -112,10 +156,14 @@ async function start(): Promise<void> {
   const badge = new MethodBadge(overlay, localizer);
   const menu = new Menu(overlay, localizer, {
     edit: (edit) => store.apply(edit),
+    preview: (edit) => store.preview(edit),
+    commit: () => store.commit(),
     setLanguage: (language) => (localizer.language = language),
     loadModel: () => fileInput.open(),
+    extend: (gui) => teachingMenu.build(gui),
     defaultModel: () => {
       scene.setModel(defaultModel());
+      documents.session.modelShown(DEFAULT_MODEL);
       toast.show(localizer.t('model.default'), 'info');
     },
   });
@@ -131,6 +179,11 @@ async function start(): Promise<void> {
     playPause: actions.playPause,
     toStart: actions.toStart,
     toEnd: actions.toEnd,
+  });
+  // Undo/redo, save/open, share, embed, autosave and the way back to the user's own work.
+  const documents = new DocumentUi({
+    app, overlay, toolbar: toolbar.root, store, history, playback, stage: scene.stage, toast, localizer, storage, start,
+    showModel: (model) => scene.setModel(model), startTime: () => sampler.startTime, modal: () => help.isOpen,
   });
 
   // The shown pose follows the time and the track at once (not a frame later), so what a reader sees is current.
@@ -174,6 +227,7 @@ async function start(): Promise<void> {
     playback.advance(dt, sampler.startTime, sampler.endTime, view.playbackSpeed, view.loop);
     pose();
     timeline.setTime(playback.time, playback.playing);
+    teaching.frame(playback.time);
     if (scene.render() && firstFrame) {
       firstFrame = false;
       hook.resolve();
@@ -184,6 +238,8 @@ async function start(): Promise<void> {
   const screen = (x: number, y: number, z: number) => stage.worldToScreen(x, y, z, { x: 0, y: 0 });
   hook.connect({
     document: () => copyDocument(store.document),
+    savedDocument: () => documents.session.current,
+    camera: () => readCamera(stage) ?? null,
     time: () => playback.time,
     playing: () => playback.playing,
     selectedKey: () => editor.selected,
@@ -200,5 +256,6 @@ async function start(): Promise<void> {
     playheadScreenPosition: () => timeline.playheadScreenPosition(),
     timelineTimeToScreenX: (t) => timeline.timeToScreenX(t),
     timelineKeyScreenPosition: (i) => timeline.keyScreenPosition(i),
+    teaching: () => teaching.snapshot(),
   });
 }

@@ -1,4 +1,8 @@
+import type { BatchOptions, BatchSampler } from './BatchSampler';
 import type { Pose, Track } from './types';
+
+/** Which segment a derivative at a key's own time is taken on: the one after the key or the one before. */
+export type MotionSide = 'left' | 'right';
 
 /** A track compiled into WASM memory: validated once, then sampled every frame without allocation. */
 export interface CompiledTrack {
@@ -9,6 +13,12 @@ export interface CompiledTrack {
   sample<T extends Pose>(time: number, out: T, offset?: number): T;
   /** Writes `count` positions (x, y, z) sampled at even times over [t0, t1] into `out`; returns `out`. */
   sampleCurve<T extends Float32Array | Float64Array>(t0: number, t1: number, count: number, out: T): T;
+  /**
+   * Writes the analytic motion at `time` into `out` at `offset` (9 numbers): velocity (0–2), acceleration (3–5) and
+   * world-frame angular velocity (6–8, rad per unit time). At a key's own time `side` takes the segment after it
+   * ('right') or before it ('left'); 0 where the pose is held. Returns `out`. Throws TrackError for a non-finite time.
+   */
+  sampleMotion<T extends Pose>(time: number, side: MotionSide, out: T, offset?: number): T;
   /** Frees the WASM memory; the handle is unusable afterwards. */
   dispose(): void;
 }
@@ -19,6 +29,8 @@ export interface Core {
   compile(track: Track): CompiledTrack;
   /** One-off pose at `time` as 16 numbers (column-major 4x4, as three.js `Matrix4.elements`). */
   sample(track: Track, time: number): Float64Array;
+  /** Many tracks sampled together into float 4x4 matrices (for a three.js InstancedMesh); SIMD where the build has it. */
+  createBatch(options?: BatchOptions): BatchSampler;
   /** Which build was loaded: 'simd' or 'scalar'. */
   readonly variant: 'simd' | 'scalar';
 }

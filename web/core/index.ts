@@ -1,13 +1,18 @@
 // The bridge to the WASM interpolation core: loads the right .wasm, marshals tracks into its memory,
 // and turns its refusals into TrackErrors. See wasm/README.md for the C ABI underneath.
-import type { CompiledTrack, Core } from './Core';
+import { batchExports } from './batchExports';
+import { BatchSampler, type BatchOptions, type TrackWire, type WireTrackCall } from './BatchSampler';
+import type { CompiledTrack, Core, MotionSide } from './Core';
+import { MOTION_DOUBLES, MOTION_SIDES, MOTION_UNKNOWN_SIDE, motionExports } from './motionExports';
 import { TrackError, TrackErrorCode } from './TrackError';
 import { EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, TANGENT_MODES, type Pose, type Track } from './types';
 import { instantiateCore, type CoreExports, type CoreInstance, type MemoryViews } from './wasmLoader';
 
 export * from './types';
 export { TrackError, TrackErrorCode } from './TrackError';
-export type { CompiledTrack, Core } from './Core';
+export type { CompiledTrack, Core, MotionSide } from './Core';
+export { BatchSampler, type BatchOptions } from './BatchSampler';
+export { BatchError, BatchErrorCode } from './BatchError';
 
 /** Which build of the core: 'simd' (-msimd128) or 'scalar'. */
 export type CoreVariant = Core['variant'];
@@ -117,6 +122,7 @@ function createCore(instance: CoreInstance, variant: CoreVariant): WasmCore {
       return exports.memory.buffer.byteLength;
     },
     compile: (track) => compileTrack(context, track),
+    createBatch: (options = {}) => createBatch(context, options),
     sample(track, time) {
       const compiled = compileTrack(context, track);
       try {
@@ -169,17 +175,21 @@ function writeKeys(f64: Float64Array, at: number, keys: readonly unknown[]): voi
   }
 }
 
-/** Validates and compiles `track` in the core; any malformed document becomes a TrackError. */
-function compileTrack(context: CoreContext, track: Track): CompiledTrack {
+/** Any value as the fields of a track document (a malformed one has none), for marshalling. */
+function asDocument(track: unknown): Partial<Record<keyof Track, unknown>> {
+  return (typeof track === 'object' && track !== null ? track : {}) as Partial<Record<keyof Track, unknown>>;
+}
+
+/** Calls `call` with `track`'s wire arguments (kf_track_create's) while its keys are in WASM memory; returns what it returns. */
+function withWireTrack<T>(context: CoreContext, track: Track, call: WireTrackCall<T>): T {
   const { exports } = context;
-  const doc = (typeof track === 'object' && track !== null ? track : {}) as Partial<Record<keyof Track, unknown>>;
+  const doc = asDocument(track);
   const keys: readonly unknown[] = Array.isArray(doc.keys) ? doc.keys : [];
   if (keys.length > MAX_KEYS) throw new TrackError(TrackErrorCode.OutOfMemory, -1, `${keys.length} keys`);
   const keysPointer = keys.length > 0 ? allocDoubles(exports, keys.length * KEY_DOUBLES) : 0;
-  let handle = 0;
   try {
     writeKeys(context.views.f64, keysPointer / BYTES_PER_DOUBLE, keys); // the view after kf_alloc: it may have grown memory
-    handle = exports.kf_track_create(
+    return call(
       keysPointer, keys.length,
       methodCode(POSITION_METHODS, doc.position), methodCode(ORIENTATION_METHODS, doc.orientation),
       optionalMethodCode(TANGENT_MODES, doc.tangents), optionalMethodCode(EULER_ORDERS, doc.eulerOrder),
@@ -187,8 +197,23 @@ function compileTrack(context: CoreContext, track: Track): CompiledTrack {
   } finally {
     if (keysPointer !== 0) exports.kf_free(keysPointer);
   }
-  if (handle === 0) throw refusal(exports.kf_last_error(), exports.kf_last_error_key(), doc);
+}
+
+/** Validates and compiles `track` in the core; any malformed document becomes a TrackError. */
+function compileTrack(context: CoreContext, track: Track): CompiledTrack {
+  const { exports } = context;
+  const handle = withWireTrack(context, track, (...wire) => exports.kf_track_create(...wire));
+  if (handle === 0) throw refusal(exports.kf_last_error(), exports.kf_last_error_key(), asDocument(track));
   return new WasmCompiledTrack(context, handle);
+}
+
+/** A batch sampler in this core's memory, on its SIMD path unless told otherwise or the build lacks it. */
+function createBatch(context: CoreContext, options: BatchOptions): BatchSampler {
+  const wire: TrackWire = {
+    with: (track, call) => withWireTrack(context, track, call),
+    refusal: (code, track) => refusal(code, context.exports.kf_last_error_key(), asDocument(track)),
+  };
+  return new BatchSampler(batchExports(context.exports), wire, options);
 }
 
 /** The field an unknown-method refusal is about, so its message can quote the offending value (as the reference does). */
@@ -253,6 +278,20 @@ class WasmCompiledTrack implements CompiledTrack {
     const code = this.context.exports.kf_track_sample_curve(handle, t0, t1, count, pointer);
     if (code !== 0) throw new TrackError(code);
     copyOut(this.context.views.f64, pointer / BYTES_PER_DOUBLE, out, 0, 3 * count);
+    return out;
+  }
+
+  sampleMotion<T extends Pose>(time: number, side: MotionSide, out: T, offset = 0): T {
+    const handle = this.live();
+    if (!(offset >= 0 && offset + MOTION_DOUBLES <= out.length)) throw new RangeError(`sampleMotion: out has no room for 9 numbers at ${offset}`);
+    const sideCode = MOTION_SIDES.indexOf(side);
+    if (sideCode < 0) throw new RangeError(`sampleMotion: the side must be 'left' or 'right', not ${String(side)}`);
+    // The pose scratch holds 16 doubles, room for the 9 of a motion: nothing else runs in between.
+    const { exports, views, posePointer } = this.context;
+    const code = typeof time === 'number' ? motionExports(exports).kf_track_sample_motion(handle, time, sideCode, posePointer) : TrackErrorCode.NonFiniteSampleTime;
+    if (code === MOTION_UNKNOWN_SIDE) throw new RangeError(`sampleMotion: the core refused the side ${sideCode}`);
+    if (code !== 0) throw new TrackError(code);
+    copyOut(views.f64, posePointer / BYTES_PER_DOUBLE, out, offset, MOTION_DOUBLES);
     return out;
   }
 

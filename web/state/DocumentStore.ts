@@ -1,4 +1,5 @@
 import { applyEdit } from './applyEdit';
+import { canonicalStudioDocument } from './canonicalStudioDocument';
 import type { Edit } from './Edit';
 import { Emitter } from './Emitter';
 import type { StudioDocument } from './StudioDocument';
@@ -26,6 +27,7 @@ export type DocumentValidator = (candidate: StudioDocument) => void;
  * The one place that changes the document. `apply(edit)` makes one committed step; a drag calls
  * `preview(edit)` on every move and `commit()` (or `cancel()`) at the end, so that the whole drag
  * is one step for a history built on `DocumentChange.before` of the non-transient changes.
+ * The document is always canonical (web/state/canonicalStudioDocument.ts).
  */
 export class DocumentStore {
   private current: StudioDocument;
@@ -36,8 +38,9 @@ export class DocumentStore {
   private readonly refusals = new Emitter<Refusal>();
 
   constructor(initial: StudioDocument, private readonly validate: DocumentValidator = () => {}) {
-    validate(initial);
-    this.current = initial;
+    const doc = canonicalStudioDocument(initial);
+    validate(doc);
+    this.current = doc;
   }
 
   get document(): StudioDocument {
@@ -101,7 +104,8 @@ export class DocumentStore {
 
   private attempt(edit: Edit): StudioDocument | null {
     try {
-      const next = applyEdit(this.current, edit);
+      // Kept canonical (as a link or file stores it), so saving and opening change nothing the user sees.
+      const next = canonicalStudioDocument(applyEdit(this.current, edit), this.current);
       this.validate(next);
       return next;
     } catch (error) {

@@ -1,5 +1,6 @@
 import type { Key, Track } from '../core/types';
 import type { Edit } from './Edit';
+import { MAX_MAGNITUDE } from './documentSchema';
 import { EditRefused } from './EditRefused';
 import { freezeDocument, MAX_PLAYBACK_SPEED, MIN_KEY_GAP, MIN_PLAYBACK_SPEED, TIME_STEP, type StudioDocument } from './StudioDocument';
 
@@ -47,18 +48,26 @@ export function applyEdit(doc: StudioDocument, edit: Edit): StudioDocument {
   }
 }
 
-/** Where a key at `index` may be put in time: after the previous key and before the next, by MIN_KEY_GAP. */
+/**
+ * Where a key at `index` may be put in time: after the previous key and before the next by MIN_KEY_GAP,
+ * not before 0 and within the format's limit. An opened document may hold keys closer than that, or
+ * before 0 (the format allows it): such a key may stay where it is and move away, never past a neighbour.
+ */
 export function timeRange(keys: readonly Key[], index: number): { min: number; max: number } {
-  const min = index > 0 ? keys[index - 1].time + MIN_KEY_GAP : 0;
-  const max = index < keys.length - 1 ? keys[index + 1].time - MIN_KEY_GAP : Infinity;
+  const time = keys[index].time;
+  const prev = keys[index - 1]?.time;
+  const next = keys[index + 1]?.time;
+  const min = prev !== undefined ? prev + Math.min(MIN_KEY_GAP, time - prev) : Math.min(0, time);
+  const max = next !== undefined ? next - Math.min(MIN_KEY_GAP, next - time) : MAX_MAGNITUDE;
   return { min, max };
 }
 
 function retime(keys: readonly Key[], index: number, time: number, clamp: boolean): number {
   const { min, max } = timeRange(keys, index);
-  if (clamp) return Math.min(max, Math.max(min, time));
+  // A drag of the first key is bounded by the timeline instead, which starts at 0 or at an opened document's earlier first key.
+  if (clamp) return Math.min(max, Math.max(index === 0 ? -MAX_MAGNITUDE : min, time));
   if (time < min || time > max) {
-    throw new EditRefused('timeCollision', { key: index + 1, min: round(min), max: Number.isFinite(max) ? round(max) : '∞' });
+    throw new EditRefused('timeCollision', { key: index + 1, min: round(min), max: round(max) });
   }
   return time;
 }

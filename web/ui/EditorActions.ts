@@ -21,6 +21,8 @@ export interface ActionDeps {
   readonly frameAll: () => void;
   /** Tells the user that snapping was turned on or off. */
   readonly snapChanged: (on: boolean) => void;
+  /** The teaching views' switches (web/ui/TeachingViews.ts). */
+  readonly teaching: { toggleCompare(): void; togglePlots(): void; toggleConstruction(): void };
 }
 
 /** What every action does: the one table shared by the shortcuts, the toolbar and the help. */
@@ -68,6 +70,9 @@ export function createActions(d: ActionDeps): ActionTable {
     toggleTrajectory: toggleView('showTrajectory'),
     toggleKeys: toggleView('showKeys'),
     toggleLabels: toggleView('showLabels'),
+    toggleCompare: () => d.teaching.toggleCompare(),
+    togglePlots: () => d.teaching.togglePlots(),
+    toggleConstruction: () => d.teaching.toggleConstruction(),
     frameAll: d.frameAll,
     loadModel: d.openModelPicker,
     help: () => d.help.toggle(),

@@ -6,9 +6,14 @@ import { LANGUAGE_NAMES, LANGUAGES, type Language, type Localizer, type StringId
 
 export interface MenuHandlers {
   edit(edit: Edit): void;
+  /** One moment of a continuous edit (the speed slider while it moves); `commit` ends it, as one undo step. */
+  preview(edit: Edit): void;
+  commit(): void;
   setLanguage(language: Language): void;
   loadModel(): void;
   defaultModel(): void;
+  /** Adds more folders (the teaching views'), on every rebuild, before the language choice. */
+  extend?(gui: GUI): void;
 }
 
 /** Options as lil-gui wants them: { shown label: value }. */
@@ -92,12 +97,15 @@ export class Menu {
 
     const playback = gui.addFolder(t('menu.playback'));
     playback.add(p, 'playbackSpeed', MIN_PLAYBACK_SPEED, MAX_PLAYBACK_SPEED, 0.05).name(t('menu.speed'))
-      .onChange((playbackSpeed: number) => this.handlers.edit({ type: 'setView', options: { playbackSpeed } }));
+      .onChange((playbackSpeed: number) => this.handlers.preview({ type: 'setView', options: { playbackSpeed } }))
+      .onFinishChange(() => this.handlers.commit());
     blurAfter(playback.add(p, 'loop').name(t('menu.loop')).onChange((loop: boolean) => this.handlers.edit({ type: 'setView', options: { loop } })));
 
     const model = gui.addFolder(t('menu.model'));
     model.add(p, 'loadModel').name(t('menu.loadModel'));
     model.add(p, 'defaultModel').name(t('menu.defaultModel'));
+
+    this.handlers.extend?.(gui);
 
     blurAfter(gui.add(p, 'language', choices(LANGUAGES, (l) => LANGUAGE_NAMES[l])).name(t('menu.language'))
       .onChange((language: Language) => queueMicrotask(() => this.handlers.setLanguage(language))));

@@ -1,4 +1,6 @@
+import type { CameraView, SavedDocument } from '../state/documentSchema';
 import type { StudioDocument } from '../state/StudioDocument';
+import type { TeachingSnapshot } from './TeachingViews';
 
 export interface ScreenPoint {
   readonly x: number;
@@ -13,6 +15,8 @@ export interface ScreenPoint {
  * - `ready`: true once the core is loaded and the first frame is drawn; `whenReady` resolves then (and
  *   rejects if the app cannot start); `isReady()` is `ready` as a function.
  * - `document()`: a deep copy of the current document `{ track, view }`.
+ * - `savedDocument()`: the document as a link or file saves it (`{ v, track, view, camera?, model? }`).
+ * - `camera()`: where the camera is and what it looks at, or null when that cannot be saved.
  * - `time()`: the playhead time in seconds; `playing()`: whether it runs.
  * - `selectedKey()`: index of the selected key or null; `language()`: 'ja' | 'en'.
  * - `animatedMatrix()`: the 16 numbers (column-major) of the shown object's matrix.
@@ -24,12 +28,16 @@ export interface ScreenPoint {
  * - `playheadScreenPosition()`: the playhead's handle on the timeline.
  * - `timelineTimeToScreenX(t)`: the x of time t on the timeline (its y: `playheadScreenPosition().y`).
  * - `timelineKeyScreenPosition(i)`: key i's marker on the timeline, or null.
+ * - `teaching()`: what the teaching views show (compare paths and ghosts, plot series and continuity
+ *   badges, the construction and basis weights); see TeachingSnapshot in web/ui/TeachingViews.ts.
  */
 export interface KeyframeStudioHook {
   readonly ready: boolean;
   readonly whenReady: Promise<void>;
   isReady(): boolean;
   document(): StudioDocument;
+  savedDocument(): SavedDocument;
+  camera(): CameraView | null;
   time(): number;
   playing(): boolean;
   selectedKey(): number | null;
@@ -43,10 +51,12 @@ export interface KeyframeStudioHook {
   playheadScreenPosition(): ScreenPoint;
   timelineTimeToScreenX(time: number): number;
   timelineKeyScreenPosition(index: number): ScreenPoint | null;
+  /** Null where the teaching views do not run (the embedded player). */
+  teaching(): TeachingSnapshot | null;
 }
 
 /** The readers behind the hook, given by the app once it runs. */
-export type HookReaders = Omit<KeyframeStudioHook, 'ready' | 'whenReady' | 'isReady'>;
+export type HookReaders = Omit<KeyframeStudioHook, 'ready' | 'whenReady' | 'isReady' | 'teaching'> & { teaching?: () => TeachingSnapshot };
 
 declare global {
   interface Window {
@@ -76,6 +86,8 @@ export function installTestHook(): { connect(readers: HookReaders): void; resolv
     whenReady: promise,
     isReady: () => ready,
     document: read('document'),
+    savedDocument: read('savedDocument'),
+    camera: read('camera'),
     time: read('time'),
     playing: read('playing'),
     selectedKey: read('selectedKey'),
@@ -89,6 +101,10 @@ export function installTestHook(): { connect(readers: HookReaders): void; resolv
     playheadScreenPosition: read('playheadScreenPosition'),
     timelineTimeToScreenX: read('timelineTimeToScreenX'),
     timelineKeyScreenPosition: read('timelineKeyScreenPosition'),
+    teaching: () => {
+      if (!readers) throw new Error('Keyframe Studio is not ready yet: wait for __keyframeStudio.ready');
+      return readers.teaching?.() ?? null;
+    },
   });
   Object.defineProperty(window, '__keyframeStudio', { value: hook, writable: false, enumerable: false, configurable: false });
   return {

@@ -61,6 +61,8 @@ export class Timeline {
   private selected: number | null = null;
   private time = 0;
   private playing = false;
+  /** The shown time span: from 0 (or an earlier first key, which an opened document may have) to past the last key. */
+  private viewStart = 0;
   private viewEnd = 6;
   private snap = false;
   /** The view end is kept while a marker is dragged, so the scale does not move under the pointer. */
@@ -97,7 +99,10 @@ export class Timeline {
   setKeys(keys: readonly Key[], selected: number | null): void {
     this.keys = keys;
     this.selected = selected;
-    if (!this.dragging) this.viewEnd = Math.max(2, Math.ceil(keys[keys.length - 1].time + 1));
+    if (!this.dragging) {
+      this.viewStart = Math.min(0, Math.floor(keys[0].time));
+      this.viewEnd = Math.max(this.viewStart + 2, Math.ceil(keys[keys.length - 1].time + 1));
+    }
     while (this.markers.length < keys.length) this.markers.push(this.addMarker(this.markers.length));
     while (this.markers.length > keys.length) this.markers.pop()?.remove();
     this.layout();
@@ -144,13 +149,17 @@ export class Timeline {
     return Math.max(1, this.track.clientWidth - 2 * PADDING);
   }
 
+  private get viewSpan(): number {
+    return this.viewEnd - this.viewStart;
+  }
+
   private timeToX(time: number): number {
-    return PADDING + (Math.min(Math.max(time, 0), this.viewEnd) / this.viewEnd) * this.trackWidth;
+    return PADDING + ((Math.min(Math.max(time, this.viewStart), this.viewEnd) - this.viewStart) / this.viewSpan) * this.trackWidth;
   }
 
   private xToTime(clientX: number): number {
     const x = clientX - this.track.getBoundingClientRect().left - PADDING;
-    return Math.min(Math.max((x / this.trackWidth) * this.viewEnd, 0), this.viewEnd);
+    return Math.min(Math.max(this.viewStart + (x / this.trackWidth) * this.viewSpan, this.viewStart), this.viewEnd);
   }
 
   private layout(): void {
@@ -170,14 +179,14 @@ export class Timeline {
   }
 
   private drawRuler(): void {
-    const scale = `${this.viewEnd}|${this.trackWidth}`;
+    const scale = `${this.viewStart}|${this.viewEnd}|${this.trackWidth}`;
     if (scale === this.rulerScale) return;
     this.rulerScale = scale;
-    const pxPerSecond = this.trackWidth / this.viewEnd;
+    const pxPerSecond = this.trackWidth / this.viewSpan;
     const major = niceStep(MIN_LABEL_SPACING / pxPerSecond);
     const minor = major * MINOR_FRACTIONS.find((f) => f * major * pxPerSecond >= MIN_TICK_SPACING)!;
     const ticks: HTMLElement[] = [];
-    for (let i = 0; i * minor <= this.viewEnd + 1e-9; i++) {
+    for (let i = Math.ceil(this.viewStart / minor); i * minor <= this.viewEnd + 1e-9; i++) {
       const t = i * minor;
       const isMajor = Math.abs(t / major - Math.round(t / major)) < 1e-6;
       const tick = element('div', isMajor ? 'tl-tick major' : 'tl-tick');
@@ -203,7 +212,7 @@ export class Timeline {
     const marker = e.currentTarget as HTMLElement;
     const startX = e.clientX;
     const startTime = this.keys[index].time;
-    const pxPerSecond = this.trackWidth / this.viewEnd;
+    const pxPerSecond = this.trackWidth / this.viewSpan;
     let moved = false;
     this.handlers.selectKey(index);
     followPointer(marker, e, (ev) => {
@@ -215,7 +224,7 @@ export class Timeline {
       }
       let time = startTime + (ev.clientX - startX) / pxPerSecond;
       if (this.snap || ev.shiftKey) time = Math.round(time / TIME_SNAP) * TIME_SNAP;
-      this.handlers.dragKeyTime(index, Math.max(0, time));
+      this.handlers.dragKeyTime(index, Math.max(this.viewStart, time));
     }, () => {
       marker.classList.remove('dragging');
       if (!moved) return this.handlers.seek(this.keys[index].time);

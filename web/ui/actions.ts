@@ -9,6 +9,7 @@ export type ActionId =
   | 'addKey' | 'duplicateKey' | 'deleteKey' | 'previousKey' | 'nextKey' | 'escape'
   | 'translate' | 'rotate' | 'toggleSpace' | 'toggleSnap'
   | 'toggleTrajectory' | 'toggleKeys' | 'toggleLabels'
+  | 'toggleCompare' | 'togglePlots' | 'toggleConstruction'
   | 'frameAll' | 'loadModel' | 'help';
 
 /** What each action does (built once by the app). */

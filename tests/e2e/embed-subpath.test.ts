@@ -1,0 +1,66 @@
+// The built site from a sub-folder of a course web server, in a real browser: the editor and the player
+// load their scripts, styles and .wasm from there, and the Embed button's snippet, pasted into a course
+// page, shows the player of the current document.
+import type { Server } from 'node:http';
+import type { Browser } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { App } from './appDriver';
+import { launchBrowser } from './browser';
+import { playerFrame, received, startHost } from './embed-helpers';
+
+let browser: Browser;
+let host: { url: string; server: Server };
+beforeAll(async () => {
+  browser = await launchBrowser();
+  host = await startHost();
+});
+afterAll(async () => {
+  await browser?.close();
+  await new Promise((resolve) => host?.server.close(resolve));
+});
+
+describe('a sub-folder of a web server', () => {
+  it('serves the editor with its .wasm from the sub-folder, and the Embed snippet works pasted into a page', async () => {
+    const base = inject('subPathUrl');
+    const requests: string[] = [];
+    const app = await App.open(browser, { base, initScript: '' });
+    app.page.on('request', (r) => requests.push(r.url()));
+    await app.page.reload();
+    await app.page.waitForFunction(() => window.__keyframeStudio?.ready === true);
+    const wasm = requests.filter((u) => u.endsWith('.wasm'));
+    expect(wasm.length, 'the core was fetched').toBeGreaterThan(0);
+    for (const url of requests.filter((u) => /\.(wasm|js|css)$/.test(u))) expect(url.startsWith(base), url).toBe(true);
+
+    await app.press('1'); // linear, to see it arrive in the player
+    await app.toolButton('embed').click();
+    const dialog = app.page.locator('dialog.embed-dialog');
+    await dialog.waitFor({ state: 'visible' });
+    const snippet = dialog.locator('textarea.kf-copy-field');
+    expect(await snippet.inputValue()).toMatch(new RegExp(`^<iframe src="${base.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}\\?embed#d=[\\w-]+" width="640" height="360" title="Keyframe animation \\(Keyframe Studio\\)" style="border:0" loading="lazy" allowfullscreen></iframe>$`));
+    const [width, height] = await dialog.locator('input.kf-size').all();
+    await width.fill('480');
+    await height.fill('270');
+    await dialog.locator('input[type=checkbox]').check();
+    const html = await snippet.inputValue();
+    expect(html).toContain('?embed=menu#d=');
+    expect(html).toContain('width="480" height="270"');
+    await app.screenshot('embed-3-embed-dialog');
+    await app.press('Escape');
+    await app.finish();
+
+    // Pasted into a course page (another site), the snippet plays the document from the sub-folder.
+    const context = await browser.newContext({ viewport: { width: 800, height: 500 }, reducedMotion: 'reduce' });
+    const page = await context.newPage();
+    const errors: string[] = [];
+    page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+    await page.goto(`${host.url}?html=${encodeURIComponent(html)}`);
+    const frame = await playerFrame(page);
+    expect(frame.url().startsWith(`${base}?embed=menu#d=`)).toBe(true);
+    await expect.poll(async () => (await received(page))[0]?.data).toMatchObject({ event: 'ready', position: 'linear' });
+    expect(await frame.locator('.embed-method').count()).toBe(2);
+    const box = (await (await page.$('iframe'))!.boundingBox())!;
+    expect([box.width, box.height]).toEqual([480, 270]);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});

@@ -1,0 +1,38 @@
+// The batch sampler's paths as the tests see them, and the tolerance they are held to.
+import { loadCore, type BatchOptions, type BatchSampler, type WasmCore } from '../../web/core/index';
+
+/** The core's tolerance: worst error relative to the scene's scale. */
+export const TOLERANCE = 1e-5;
+
+/** One way to run a batch: a core build and the path on it. */
+export interface BatchPath {
+  name: string;
+  core: WasmCore;
+  simd: boolean;
+}
+
+/** The scalar build's scalar path, and the SIMD build's scalar and SIMD paths. */
+export async function batchPaths(): Promise<BatchPath[]> {
+  const [scalar, simd] = await Promise.all([loadCore({ variant: 'scalar' }), loadCore({ variant: 'simd' })]);
+  return [
+    { name: 'scalar build, scalar path', core: scalar, simd: false },
+    { name: 'SIMD build, scalar path', core: simd, simd: false },
+    { name: 'SIMD build, SIMD path', core: simd, simd: true },
+  ];
+}
+
+/** A batch on `path`. */
+export const batchOn = (path: BatchPath, options: BatchOptions = {}): BatchSampler => path.core.createBatch({ ...options, simd: path.simd });
+
+/**
+ * Worst |actual - expected| of a float matrix at `offset` against a double one, relative to the scene's scale:
+ * the keys' max |position| + 1, or the sampled position's own max |coordinate| + 1 where that is larger — a
+ * float matrix cannot hold a position more exactly than 2^-24 of its size (forward-axis Hermite tangents can
+ * overshoot the keys a thousandfold).
+ */
+export function relativeError(actual: ArrayLike<number>, offset: number, expected: ArrayLike<number>, keyScale: number): number {
+  const scale = Math.max(keyScale, Math.abs(expected[12]) + 1, Math.abs(expected[13]) + 1, Math.abs(expected[14]) + 1);
+  let worst = 0;
+  for (let k = 0; k < 16; k++) worst = Math.max(worst, Math.abs(actual[offset + k] - expected[k]));
+  return worst / scale;
+}

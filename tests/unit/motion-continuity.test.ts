@@ -1,0 +1,90 @@
+// The continuity the lecture talks about, classified at each key from the core's left and right derivatives
+// (what the motion plots mark): linear C0, Hermite C1, B-splines C2, Bézier joints C0 unless collinear.
+import { describe, expect, it } from 'vitest';
+import { ContinuityScratch, orientationContinuityAt, positionContinuityAt } from '../../web/core/continuity';
+import { loadCore, type CoreVariant, type Key, type Quat, type Track, type Vec3 } from '../../web/core/index';
+import { quatFromYawPitchRoll } from '../../web/state/StudioDocument';
+import { mulberry32 } from './random';
+
+const VARIANTS: CoreVariant[] = ['scalar', 'simd'];
+const cores = await Promise.all(VARIANTS.map((variant) => loadCore({ variant })));
+const IDENTITY: Quat = [0, 0, 0, 1];
+
+const TRIALS = 40;
+
+/**
+ * Generic keys (seeded): a zigzag in 3D so no three neighbours are collinear, rotations turning by different
+ * amounts about different axes; `uneven` spaces the times 0.3–2 s apart, else 1 s as in the lecture.
+ */
+function genericKeys(random: () => number, count: number, uneven: boolean): Key[] {
+  const u = (lo: number, hi: number) => lo + (hi - lo) * random();
+  let time = 1;
+  return Array.from({ length: count }, (_, i): Key => {
+    if (i > 0) time += uneven ? u(0.3, 2) : 1;
+    const length = u(0.5, 2.5);
+    const position: Vec3 = [i * length, (i % 2) * 2 * length, ((i >> 1) % 2) * 1.5 * length];
+    return { time, position, rotation: quatFromYawPitchRoll(u(-170, 170), u(-80, 80), u(-170, 170)) };
+  });
+}
+
+const key = (time: number, position: Vec3, rotation: Quat = IDENTITY): Key => ({ time, position, rotation });
+
+describe.each(cores)('the $variant core\'s continuity at the keys', (core) => {
+  const scratch = new ContinuityScratch();
+  const positionsAt = (track: Track) => {
+    const compiled = core.compile(track);
+    const kinds = track.keys.slice(1, -1).map((k) => positionContinuityAt(compiled, k.time, scratch));
+    compiled.dispose();
+    return kinds;
+  };
+  const orientationsAt = (track: Track) => {
+    const compiled = core.compile(track);
+    const kinds = track.keys.slice(1, -1).map((k) => orientationContinuityAt(compiled, k.time, scratch));
+    compiled.dispose();
+    return kinds;
+  };
+
+  it.each([
+    ['linear', 'C0'], ['hermite', 'C1'], ['bspline', 'C2'], ['bspline-interpolating', 'C2'],
+  ] as const)('%s is %s at every inner key of evenly timed keys', (position, expected) => {
+    const random = mulberry32(0xc0de);
+    for (let n = 0; n < TRIALS; n++) {
+      const tangents = n % 2 ? 'forward-axis' : 'catmull-rom'; // forward-axis: still one tangent per key, so Hermite stays C1
+      expect(positionsAt({ keys: genericKeys(random, 6, false), position, orientation: 'slerp', tangents })).toEqual([expected, expected, expected, expected]);
+    }
+  });
+
+  it('keys at uneven times: Hermite stays C1 (its tangents are per second), the B-splines become G1 (each segment runs its s at its own rate)', () => {
+    const random = mulberry32(0xbeef);
+    for (let n = 0; n < TRIALS; n++) {
+      const keys = genericKeys(random, 6, true);
+      expect(positionsAt({ keys, position: 'hermite', orientation: 'slerp' })).toEqual(['C1', 'C1', 'C1', 'C1']);
+      expect(positionsAt({ keys, position: 'bspline', orientation: 'slerp' })).toEqual(['G1', 'G1', 'G1', 'G1']);
+      expect(positionsAt({ keys, position: 'bspline-interpolating', orientation: 'slerp' })).toEqual(['G1', 'G1', 'G1', 'G1']);
+    }
+  });
+
+  it('Bézier is C2 inside a group, and at a joint C0 unless the points around it are collinear (G1), C1 when evenly spaced too', () => {
+    const at = (p2: Vec3, p4: Vec3) => positionsAt({
+      keys: [key(1, [0, 0, 0]), key(2, [1, 2, 0]), key(3, p2), key(4, [4, 2, 0]), key(5, p4), key(6, [7, 0, 1]), key(7, [8, 1, 2])],
+      position: 'bezier', orientation: 'slerp',
+    });
+    expect(at([3, 3, 0], [5, 3, 0])).toEqual(['C2', 'C2', 'C0', 'C2', 'C2']); // a corner at key 4
+    expect(at([3, 1, 0], [6, 4, 0])).toEqual(['C2', 'C2', 'G1', 'C2', 'C2']); // collinear, handles 1:2: the speed jumps
+    expect(at([3, 1, 0], [5, 3, 0])).toEqual(['C2', 'C2', 'C1', 'C2', 'C2']); // collinear and even: smooth
+  });
+
+  it('orientation none steps at every key; Euler and slerp turn at a new rate there (C0), except a steady turn about one axis (C1)', () => {
+    const random = mulberry32(0xf00d);
+    for (let n = 0; n < TRIALS; n++) {
+      const keys = genericKeys(random, 5, n % 2 === 1);
+      expect(orientationsAt({ keys, position: 'linear', orientation: 'none' })).toEqual(['step', 'step', 'step']);
+      expect(orientationsAt({ keys, position: 'linear', orientation: 'slerp' })).toEqual(['C0', 'C0', 'C0']);
+      expect(orientationsAt({ keys, position: 'linear', orientation: 'euler', eulerOrder: 'ZYX' })).toEqual(['C0', 'C0', 'C0']);
+    }
+    const aboutY = (degrees: number): Quat => [0, Math.sin((degrees * Math.PI) / 360), 0, Math.cos((degrees * Math.PI) / 360)];
+    const steady = [0, 40, 80, 120].map((a, i) => key(i + 1, [i, 0, 0], aboutY(a)));
+    expect(orientationsAt({ keys: steady, position: 'linear', orientation: 'slerp' })).toEqual(['C1', 'C1']);
+    expect(orientationsAt({ keys: steady, position: 'linear', orientation: 'euler', eulerOrder: 'YXZ' })).toEqual(['C1', 'C1']);
+  });
+});

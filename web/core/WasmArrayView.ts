@@ -1,0 +1,27 @@
+/** A typed-array constructor the view can make over WASM memory. */
+type ViewConstructor<T> = new (buffer: ArrayBuffer, byteOffset: number, length: number) => T;
+
+/**
+ * A typed view of `length` elements at a byte pointer into WASM memory, re-created only when the memory
+ * has grown (which replaces its buffer and detaches old views) or the pointer or length changed.
+ */
+export class WasmArrayView<T extends Float32Array | Float64Array> {
+  private buffer: ArrayBuffer | null = null;
+  private pointer = -1;
+  private view: T;
+
+  constructor(private readonly memory: WebAssembly.Memory, private readonly make: ViewConstructor<T>) {
+    this.view = new make(new ArrayBuffer(0), 0, 0);
+  }
+
+  /** The view of `length` elements at `pointer`: the same object while nothing changed. */
+  at(pointer: number, length: number): T {
+    const buffer = this.memory.buffer;
+    if (buffer !== this.buffer || pointer !== this.pointer || length !== this.view.length) {
+      this.buffer = buffer;
+      this.pointer = pointer;
+      this.view = new this.make(buffer, pointer, length);
+    }
+    return this.view;
+  }
+}

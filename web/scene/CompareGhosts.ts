@@ -1,0 +1,161 @@
+import { Color, Group, Vector3, type Object3D } from 'three';
+import { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
+import type { CompiledTrack } from '../core/Core';
+import { ORIENTATION_METHODS, POSITION_METHODS, type OrientationMethod, type PositionMethod } from '../core/types';
+import { MODEL_SIZE } from './fitModel';
+import { GhostMaterials } from './GhostMaterials';
+import type { MethodTracks } from './MethodTracks';
+import { ORIENTATION_STYLES, POSITION_STYLES, type MethodStyle } from './methodStyles';
+
+export type CompareKind = 'position' | 'orientation';
+/** Writes a ghost's tag (the UI owns the words). */
+export type MethodNamer = (kind: CompareKind, method: string) => string;
+
+interface Ghost {
+  readonly kind: CompareKind;
+  readonly method: PositionMethod | OrientationMethod;
+  /** Posed by the core's matrix (plus the line-up offset for orientation ghosts). */
+  readonly root: Group;
+  readonly tag: CSS2DObject;
+  readonly materials: GhostMaterials;
+  model: Object3D | null;
+  /** Whether it wears the solid look (the current method's: it is the object itself). */
+  solid: boolean;
+}
+
+/** Space between the orientation ghosts side by side, and how far the line-up rises above position ghosts. */
+const LINEUP_SPACING = MODEL_SIZE * 1.45;
+const LINEUP_LIFT = MODEL_SIZE * 1.1;
+const TAG_HEIGHT = MODEL_SIZE * 0.55;
+
+/** A dimmed copy of a colour for the ghost's glow, so the tint reads without washing out the model's own colours. */
+function glow(color: number): number {
+  return new Color(color).multiplyScalar(0.45).getHex();
+}
+
+/**
+ * A see-through copy of the model per method at the current time, tinted and tagged in the method's colour
+ * and shape: per position method on its own path (so timing differences show while scrubbing), and per
+ * orientation method in a line-up across the view (offset along the camera's right, so they never overlap).
+ * Every pose is the core's.
+ */
+export class CompareGhosts {
+  readonly root = new Group();
+  private readonly ghosts: Ghost[] = [];
+  private readonly positionGhosts = new Map<PositionMethod, Ghost>();
+  private readonly orientationGhosts = new Map<OrientationMethod, Ghost>();
+  private readonly pose = new Float64Array(16);
+  private readonly right = new Vector3(1, 0, 0);
+  private readonly base = new Vector3();
+  private source: Object3D | null = null;
+
+  constructor(private readonly namer: MethodNamer) {
+    this.root.name = 'compare-ghosts';
+    for (const method of POSITION_METHODS) this.positionGhosts.set(method, this.add('position', method, POSITION_STYLES[method]));
+    for (const method of ORIENTATION_METHODS) this.orientationGhosts.set(method, this.add('orientation', method, ORIENTATION_STYLES[method]));
+    this.relabel();
+  }
+
+  /** Uses a copy of `model` for every ghost. */
+  setModel(model: Object3D): void {
+    this.source = model;
+    for (const g of this.ghosts) {
+      g.materials.dispose();
+      this.dress(g, g.solid);
+    }
+  }
+
+  /** Rewrites the tags (after a language change). */
+  relabel(): void {
+    for (const g of this.ghosts) {
+      const name = this.namer(g.kind, g.method);
+      g.tag.element.querySelector('.compare-tag-name')!.textContent = name;
+      g.tag.element.title = name;
+    }
+  }
+
+  /** Sets the camera's right direction (world), along which the orientation ghosts line up. */
+  setRight(x: number, y: number, z: number): void {
+    this.right.set(x, y, z).normalize();
+  }
+
+  /** Poses every shown ghost at `time` from `tracks`; marks the current methods' tags. */
+  update(time: number, tracks: MethodTracks, shownPositions: readonly PositionMethod[], shownOrientations: readonly OrientationMethod[]): void {
+    const current = tracks.current;
+    for (const g of this.ghosts) {
+      const shown = g.kind === 'position' ? shownPositions.includes(g.method as PositionMethod) : shownOrientations.includes(g.method as OrientationMethod);
+      g.root.visible = shown;
+      g.tag.visible = shown;
+      const isCurrent = g.method === (g.kind === 'position' ? current.position : current.orientation);
+      if (isCurrent !== g.solid) {
+        this.dress(g, isCurrent);
+        g.tag.element.classList.toggle('current', isCurrent);
+      }
+    }
+    for (const method of shownPositions) this.place(this.positionGhosts.get(method)!, tracks.position(method), time, 0, 0);
+    if (shownOrientations.length === 0) return;
+    // The line-up stands at the current path point, raised when position ghosts occupy it.
+    tracks.currentCompiled.sample(time, this.pose);
+    this.base.set(this.pose[12], this.pose[13] + (shownPositions.length > 0 ? LINEUP_LIFT : 0), this.pose[14]);
+    const middle = (shownOrientations.length - 1) / 2;
+    for (let i = 0; i < shownOrientations.length; i++) {
+      const method = shownOrientations[i];
+      this.place(this.orientationGhosts.get(method)!, tracks.orientation(method), time, (i - middle) * LINEUP_SPACING, 1);
+    }
+  }
+
+  /** Shows or hides every ghost and tag (the label renderer hides the tags of a hidden group). */
+  setVisible(visible: boolean): void {
+    this.root.visible = visible;
+  }
+
+  /** Every ghost: which method, whether shown, its matrix (for the test hook). */
+  describe(): { kind: CompareKind; method: string; visible: boolean; matrix: number[] }[] {
+    return this.ghosts.map((g) => ({ kind: g.kind, method: g.method, visible: this.root.visible && g.root.visible, matrix: Array.from(g.root.matrix.elements) }));
+  }
+
+  /** Writes the core's pose into the ghost; a line-up ghost moves to base + offset along the camera's right. */
+  private place(g: Ghost, track: CompiledTrack, time: number, offset: number, lineUp: 0 | 1): void {
+    const e = g.root.matrix.elements;
+    track.sample(time, e);
+    if (lineUp) {
+      e[12] = this.base.x + this.right.x * offset;
+      e[13] = this.base.y + this.right.y * offset;
+      e[14] = this.base.z + this.right.z * offset;
+    }
+    g.root.matrixWorldNeedsUpdate = true;
+    g.tag.position.set(e[12], e[13] + TAG_HEIGHT, e[14]);
+  }
+
+  /** Gives the ghost a fresh copy of the model: solid for the current method (it is the object), else see-through and tinted. */
+  private dress(g: Ghost, solid: boolean): void {
+    g.solid = solid;
+    if (g.model) g.root.remove(g.model);
+    g.model = null;
+    if (!this.source) return;
+    g.model = solid ? this.source.clone(true) : g.materials.ghostOf(this.source);
+    g.root.add(g.model);
+  }
+
+  private add(kind: CompareKind, method: PositionMethod | OrientationMethod, style: MethodStyle): Ghost {
+    const root = new Group();
+    root.name = `compare-ghost-${kind}-${method}`;
+    root.matrixAutoUpdate = false;
+    const element = document.createElement('div');
+    element.className = `compare-tag ${kind}`;
+    element.style.setProperty('--method-color', style.css);
+    const shape = document.createElement('span');
+    shape.className = `method-shape shape-${style.shape}`;
+    const name = document.createElement('span');
+    name.className = 'compare-tag-name';
+    element.append(shape, name);
+    // Position ghosts crowd along the paths: their tags are the shape alone (the legend names it).
+    if (kind === 'position') name.hidden = true;
+    const tag = new CSS2DObject(element);
+    tag.center.set(0.5, 1);
+    this.root.add(root, tag);
+    const ghost: Ghost = { kind, method, root, tag, materials: new GhostMaterials({ opacity: 0.55, emissive: glow(style.color) }), model: null, solid: false };
+    this.ghosts.push(ghost);
+    return ghost;
+  }
+}

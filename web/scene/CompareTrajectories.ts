@@ -1,0 +1,69 @@
+import { Group } from 'three';
+import { POSITION_METHODS, type PositionMethod } from '../core/types';
+import { FatPolyline } from './FatPolyline';
+import type { MethodTracks } from './MethodTracks';
+import { POSITION_STYLES } from './methodStyles';
+
+/** Curve samples per second of animation, and the bound on their number (as the main trajectory). */
+const SAMPLES_PER_SECOND = 90;
+const MAX_SAMPLES = 4000;
+
+/** One path per position method over the same keys, each in its colour and dash pattern, sampled by the core. */
+export class CompareTrajectories {
+  readonly root = new Group();
+  private readonly lines = new Map<PositionMethod, FatPolyline>();
+  private samples = new Float32Array(0);
+
+  constructor() {
+    this.root.name = 'compare-trajectories';
+    for (const method of POSITION_METHODS) {
+      const { color, dash } = POSITION_STYLES[method];
+      // The current method's path is drawn a little wider (setCurrent), the others under it.
+      const line = new FatPolyline({ color, width: 3, ...(dash ? { dash } : {}) });
+      line.line.name = `compare-path-${method}`;
+      this.lines.set(method, line);
+      this.root.add(line.line);
+    }
+  }
+
+  /** Redraws every shown method's path from `tracks`; hides the others. */
+  update(tracks: MethodTracks, shown: readonly PositionMethod[]): void {
+    for (const [method, line] of this.lines) {
+      line.line.visible = shown.includes(method);
+      if (line.line.visible) this.draw(line, tracks, method);
+    }
+  }
+
+  /** Draws `method`'s path wider than the rest (the object follows it). */
+  setCurrent(current: PositionMethod): void {
+    for (const [method, line] of this.lines) {
+      line.material.linewidth = method === current ? 5 : 3;
+      line.line.renderOrder = method === current ? 1 : 0;
+    }
+  }
+
+  setVisible(visible: boolean): void {
+    this.root.visible = visible;
+  }
+
+  setResolution(width: number, height: number): void {
+    for (const line of this.lines.values()) line.setResolution(width, height);
+  }
+
+  /** The shown paths and their point counts (for the test hook). */
+  describe(): { method: PositionMethod; visible: boolean; segments: number; color: string }[] {
+    return POSITION_METHODS.map((method) => {
+      const line = this.lines.get(method)!;
+      return { method, visible: this.root.visible && line.line.visible, segments: line.line.geometry.instanceCount, color: POSITION_STYLES[method].css };
+    });
+  }
+
+  private draw(line: FatPolyline, tracks: MethodTracks, method: PositionMethod): void {
+    const compiled = tracks.position(method);
+    const span = compiled.endTime - compiled.startTime;
+    const count = Math.min(MAX_SAMPLES, Math.max(2, Math.ceil(span * SAMPLES_PER_SECOND) + 1));
+    if (this.samples.length < count * 3) this.samples = new Float32Array(count * 3 * 2);
+    compiled.sampleCurve(compiled.startTime, compiled.endTime, count, this.samples);
+    line.setPoints(this.samples, span > 0 ? count : 0);
+  }
+}

@@ -1,0 +1,134 @@
+// Built-in example animations for the lecture: each opens in one click and shows one point of the slides.
+import type { Key, Quat, Track, Vec3 } from '../core/types';
+import { canonicalize } from './canonicalDocument';
+import { DEFAULT_VIEW, freezeDocument, quatFromYawPitchRoll, type StudioDocument } from './StudioDocument';
+import { DEFAULT_TEACH_FIELDS, type TeachFields } from './TeachState';
+
+export type PresetId = 'bspline-loop' | 'bezier-joints' | 'euler-long-way' | 'gimbal-lock' | 'negated-quaternion';
+
+/** An example: its document and the teaching views that show its point (its title and explanation are UI strings). */
+export interface Preset {
+  readonly id: PresetId;
+  readonly document: StudioDocument;
+  readonly teach: TeachFields;
+}
+
+const deg = Math.PI / 180;
+
+/** A key at `position` facing `yaw` (about +Y) after `pitch` (about +X; negative is nose up) and `roll`, in degrees. */
+function key(time: number, position: Vec3, yaw: number, pitch = 0, roll = 0): Key {
+  return { time, position, rotation: quatFromYawPitchRoll(yaw, pitch, roll) };
+}
+
+/** The yaw (degrees) that points the model's front (+Z) along the horizontal direction (dx, dz). */
+function yawAlong(dx: number, dz: number): number {
+  return Math.atan2(dx, dz) / deg;
+}
+
+/** The document in canonical form (6 significant digits), exactly as the app stores, saves and shares it. */
+function documentOf(track: Track): StudioDocument {
+  const { track: canonical, view } = canonicalize({ v: 1, track, view: DEFAULT_VIEW });
+  return freezeDocument({ track: canonical, view });
+}
+
+/** A square flown once round and back to its start: the B-spline rounds every corner and misses the keys. */
+function bsplineLoop(): Preset {
+  const y = 1.6;
+  const h = 3.5;
+  // Headings along the first edge, then halfway between each corner's two edges, then along the last edge.
+  const keys = [
+    key(1, [-h, y, -h], 90), key(2, [h, y, -h], 45), key(3, [h, y, h], -45), key(4, [-h, y, h], -135), key(5, [-h, y, -h], 180),
+  ];
+  return {
+    id: 'bspline-loop',
+    document: documentOf({ keys, position: 'bspline', orientation: 'slerp', tangents: 'catmull-rom', eulerOrder: 'XYZ' }),
+    teach: { ...DEFAULT_TEACH_FIELDS, compare: true, construction: true, hiddenPositions: ['hermite', 'bezier'], hiddenOrientations: ['none', 'euler', 'slerp'] },
+  };
+}
+
+/**
+ * Three Bézier groups (keys 1–4, 4–7, 7–10): at key 4 the points around the joint are collinear and evenly
+ * spaced (smooth: C1), at key 7 they make a corner (the velocity jumps: C0).
+ */
+function bezierJoints(): Preset {
+  const points: Vec3[] = [
+    [-8, 1.5, 2], [-7, 2.5, -2.5], [-4, 3, -3], [-2, 2.5, 0], // key 4 is the midpoint of keys 3 and 5
+    [0, 2, 3], [3, 1.5, 3.5], [4, 2, 0], // key 7: the path turns sharply
+    [7, 2.5, 1], [8, 3, -2.5], [5.5, 2, -4.5],
+  ];
+  const keys = points.map((p, i) => {
+    const a = points[Math.max(i - 1, 0)];
+    const b = points[Math.min(i + 1, points.length - 1)];
+    return key(i + 1, p, yawAlong(b[0] - a[0], b[2] - a[2]));
+  });
+  return {
+    id: 'bezier-joints',
+    document: documentOf({ keys, position: 'bezier', orientation: 'slerp', tangents: 'catmull-rom', eulerOrder: 'XYZ' }),
+    teach: { ...DEFAULT_TEACH_FIELDS, plots: true },
+  };
+}
+
+/** A key on a horizontal circle (centre (0, y, 0), radius r) heading `yaw` degrees along it (yaw grows with time). */
+function circleKey(time: number, yaw: number, r: number, y: number): Key {
+  // d/dyaw of (−r cos yaw, y, r sin yaw) is r (sin yaw, 0, cos yaw): the heading's own direction.
+  return key(time, [-r * Math.cos(yaw * deg), y, r * Math.sin(yaw * deg)], yaw);
+}
+
+/** A turn whose heading crosses 180°: three.js Euler angles jump from 180° to −180°, so Euler goes the long way. */
+function eulerLongWay(): Preset {
+  const keys = [60, 130, 200, 270].map((yaw, i) => circleKey(i + 1, yaw, 4, 2));
+  return {
+    id: 'euler-long-way',
+    document: documentOf({ keys, position: 'hermite', orientation: 'euler', tangents: 'catmull-rom', eulerOrder: 'YXZ' }),
+    teach: { ...DEFAULT_TEACH_FIELDS, compare: true, plots: true, hiddenPositions: ['linear', 'hermite', 'bezier', 'bspline', 'bspline-interpolating'], hiddenOrientations: ['none'] },
+  };
+}
+
+/**
+ * An Immelmann turn: a half loop up through the vertical (pitch 90°: gimbal lock for the YXZ order) to inverted
+ * flight, then a half roll upright. Past the vertical, Euler angles can go on only by flipping yaw and roll by
+ * 180°, so Euler interpolation spins the plane about its nose; slerp keeps pitching.
+ */
+function gimbalLock(): Preset {
+  const r = 3;
+  const loop = [0, 45, 90, 135, 180].map((climb, i) =>
+    key(i + 1, [0, 1.2 + r * (1 - Math.cos(climb * deg)), r * Math.sin(climb * deg)], 0, -climb));
+  const keys = [...loop, key(6, [0, 1.2 + 2 * r, -3], 180, 0, 0)];
+  return {
+    id: 'gimbal-lock',
+    document: documentOf({ keys, position: 'hermite', orientation: 'euler', tangents: 'catmull-rom', eulerOrder: 'YXZ' }),
+    teach: { ...DEFAULT_TEACH_FIELDS, compare: true, plots: true, hiddenPositions: ['linear', 'hermite', 'bezier', 'bspline', 'bspline-interpolating'], hiddenOrientations: ['none'] },
+  };
+}
+
+/** The quaternion's other sign: the same rotation. */
+export function negated(q: Quat): Quat {
+  return [-q[0], -q[1], -q[2], -q[3]];
+}
+
+/** Which key of the negated-quaternion preset stores −q. */
+export const NEGATED_KEY = 2;
+
+/** A banking S-turn whose third key stores −q (w < 0): the same rotation, and slerp takes the shorter arc either way. */
+function negatedQuaternion(): Preset {
+  const keys = [
+    key(1, [-4.5, 1.6, 1.5], 110, 0, -25),
+    key(2, [-1.5, 2.4, -1.5], 150, 0, 30),
+    key(3, [1.5, 2.4, 1.5], 60, -10, -35),
+    key(4, [4.5, 1.6, -1.5], 120, 0, 20),
+  ];
+  keys[NEGATED_KEY] = { ...keys[NEGATED_KEY], rotation: negated(keys[NEGATED_KEY].rotation) };
+  return {
+    id: 'negated-quaternion',
+    document: documentOf({ keys, position: 'hermite', orientation: 'slerp', tangents: 'catmull-rom', eulerOrder: 'XYZ' }),
+    teach: { ...DEFAULT_TEACH_FIELDS, compare: true, plots: true, hiddenPositions: ['linear', 'hermite', 'bezier', 'bspline', 'bspline-interpolating'], hiddenOrientations: ['none'] },
+  };
+}
+
+/** Every example, in menu order. */
+export const PRESETS: readonly Preset[] = [bsplineLoop(), bezierJoints(), eulerLongWay(), gimbalLock(), negatedQuaternion()];
+
+/** The preset `id`. */
+export function presetById(id: PresetId): Preset {
+  return PRESETS.find((p) => p.id === id)!;
+}
