@@ -32,6 +32,9 @@ const TOOLS: readonly ToolSpec[] = [
   { id: 'embed', icon: 'embed', label: 'tool.embed', labelled: true },
 ];
 
+/** The document tools that have keys, as [keys, label] for the help (the keys themselves: DocumentShortcuts). */
+export const DOCUMENT_KEY_ROWS: readonly (readonly [string, StringId])[] = TOOLS.flatMap((tool) => (tool.keys ? [[tool.keys, tool.label] as const] : []));
+
 /** The toolbar group for the document: undo, redo, save and open a file, share a link, embed. */
 export class DocumentTools {
   readonly root = element('div', 'tool-group document-tools');

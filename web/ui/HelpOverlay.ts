@@ -1,4 +1,5 @@
 import { ORIENTATION_METHODS, POSITION_METHODS } from '../core/types';
+import { DOCUMENT_KEY_ROWS } from './DocumentTools';
 import type { ActionId } from './actions';
 import { button, element } from './dom';
 import { KEY_BINDINGS } from './Shortcuts';
@@ -69,7 +70,10 @@ export class HelpOverlay {
     header.append(title, close);
     this.root.setAttribute('aria-label', t('help.title'));
 
-    const keyRows: [string, string][] = KEY_BINDINGS.map((b) => [b.keys.join(' / '), describe(this.localizer, b.action)]);
+    const keyRows: [string, string][] = [
+      ...KEY_BINDINGS.map((b): [string, string] => [b.keys.join(' / '), describe(this.localizer, b.action)]),
+      ...DOCUMENT_KEY_ROWS.map(([keys, label]): [string, string] => [keys, t(label)]),
+    ];
     const half = Math.ceil(keyRows.length / 2);
     const keyboard = element('section', 'help-section help-wide');
     const keyColumns = element('div', 'help-columns');
