@@ -5,7 +5,7 @@ import { readFileSync } from 'node:fs';
 import { loadCore, POSITION_METHODS, ORIENTATION_METHODS, type WasmCore } from '../web/core/index';
 import type { Track } from '../web/core/types';
 import { benchOffsets, benchTracks, KEYS_PER_TRACK, type MethodPair } from './benchTracks';
-import { wasmContender, type Contender } from './contenders';
+import { wasmContender, type Contender, type Prepared } from './contenders';
 import { measureHandover } from './handover';
 import { DEFAULT_MEASURE, measureFrames, QUICK_MEASURE } from './measure';
 import { referenceContender } from './referenceContender';
@@ -37,24 +37,41 @@ interface Run {
 
 /** Rounds per measurement: the machine may be shared, and interference only ever slows a round down. */
 const ROUNDS = 3;
+/** After a collection, time for V8's concurrent sweeping to finish before timing starts. */
+const SETTLE_MS = 300;
+
+/** A full collection of what the previous contender left (node --expose-gc), then a pause for the sweeper. */
+async function settle(): Promise<void> {
+  (globalThis as { gc?: () => void }).gc?.();
+  await new Promise((resolve) => setTimeout(resolve, SETTLE_MS));
+}
 
 /**
- * Times every contender on the same tracks: each prepared once, then ROUNDS rounds taking turns; a contender's
- * time is its best round's median. Null for a contender with no equivalent of the tracks' methods.
+ * Times each contender on the same tracks, one at a time (so no contender's heap, nor its collection, runs
+ * during another's frames): prepared, ROUNDS rounds, disposed. Its time is its best round's median. Null for a
+ * contender with no equivalent of the tracks' methods.
  */
-function runAll(contenders: readonly Contender[], tracks: readonly Track[], offsets: Float64Array, options = DEFAULT_MEASURE): (Run | null)[] {
-  const prepared = contenders.map((c) => (c.supports(tracks[0]) ? c.prepare(tracks, offsets) : null));
-  const best: (Run | null)[] = prepared.map(() => null);
-  for (let round = 0; round < ROUNDS; round++) {
-    prepared.forEach((p, i) => {
-      if (!p) return;
-      const r = measureFrames(p.frame, round === 0 ? options : { ...options, warmupMs: 50 });
-      const frames = (best[i]?.frames ?? 0) + r.frames;
-      best[i] = !best[i] || r.cpuMs < best[i]!.ms ? { ms: r.cpuMs, wallMs: r.wallMs, frames } : { ...best[i]!, frames };
-    });
+async function runAll(contenders: readonly Contender[], tracks: readonly Track[], offsets: Float64Array, options = DEFAULT_MEASURE): Promise<(Run | null)[]> {
+  const runs: (Run | null)[] = [];
+  for (const contender of contenders) {
+    if (!contender.supports(tracks[0])) {
+      runs.push(null);
+      continue;
+    }
+    let prepared: Prepared | null = contender.prepare(tracks, offsets);
+    await settle();
+    let best = null as Run | null;
+    for (let round = 0; round < ROUNDS; round++) {
+      const r = measureFrames(prepared.frame, round === 0 ? options : { ...options, warmupMs: 50 });
+      const frames = (best?.frames ?? 0) + r.frames;
+      best = best === null || r.cpuMs < best.ms ? { ms: r.cpuMs, wallMs: r.wallMs, frames } : { ms: best.ms, wallMs: best.wallMs, frames };
+    }
+    prepared.dispose();
+    prepared = null;
+    await settle();
+    runs.push(best);
   }
-  prepared.forEach((p) => p?.dispose());
-  return best;
+  return runs;
 }
 
 /** Worst |WASM - reference| over the first tracks' matrices at one time (the bench measures equivalent work). */
@@ -89,7 +106,7 @@ async function main(): Promise<void> {
   console.log(`# Keyframe Studio benchmark\n\n${machine()}\n`);
   console.log([
     `${KEYS_PER_TRACK} keys per track, per-track time offsets, time advancing 1/60 s a frame, all looping.`,
-    `Each contender is prepared once, then all take turns for ${ROUNDS} rounds (after a 0.3 s warm-up). A round's time is the median`,
+    `Contenders run one at a time (prepared, a 0.3 s warm-up, ${ROUNDS} rounds, disposed, collected). A round's time is the median`,
     'over ≥20 frames and ≥0.5 s (the survey of every pair: ≥15 frames, ≥0.25 s) of the process\'s CPU time per frame (wall-clock',
     'beside it); the tables show each contender\'s best round. Both because the machine may be shared: CPU time leaves out other',
     'processes\' turns on the core, and interference only ever slows a round down. "frames timed" counts all rounds.',
@@ -104,7 +121,7 @@ async function main(): Promise<void> {
     const tracks = benchTracks(n, MAIN_PAIR);
     const offsets = benchOffsets(n);
     const results: Record<string, Run | null> = {};
-    runAll(contenders, tracks, offsets).forEach((r, i) => {
+    (await runAll(contenders, tracks, offsets)).forEach((r, i) => {
       results[contenders[i].name] = r;
       if (r) rows.push([n.toLocaleString('en'), contenders[i].name, formatMs(r.ms), formatMs(r.wallMs), mposes(n, r.ms), String(r.frames)]);
     });
@@ -129,7 +146,7 @@ async function main(): Promise<void> {
       const tracks = benchTracks(PAIR_SIZE, pair);
       const r = pairName(pair) === pairName(MAIN_PAIR) && SIZES.includes(PAIR_SIZE)
         ? contenders.map((c) => summary.get(PAIR_SIZE)![c.name])
-        : runAll(contenders, tracks, offsets, QUICK_MEASURE);
+        : await runAll(contenders, tracks, offsets, QUICK_MEASURE);
       const [s, sc, ts, three] = r;
       const vsThree = three ? formatRatio(three.ms / s!.ms) : '—';
       pairRows.push([pairName(pair), ...r.map(cell), vsThree, formatRatio(ts!.ms / s!.ms), formatRatio(sc!.ms / s!.ms)]);
@@ -156,8 +173,9 @@ async function main(): Promise<void> {
   const app = appJsSizes(`${root}/dist`);
   const sizeRows = wasm.map((f) => [f.name, formatKiB(f.bytes), formatKiB(f.gzipBytes)]);
   if (app) {
-    const total = app.reduce((sum, f) => ({ bytes: sum.bytes + f.bytes, gzip: sum.gzip + f.gzipBytes }), { bytes: 0, gzip: 0 });
-    sizeRows.push([`app JS (dist/assets/*.js, ${app.length} files)`, formatKiB(total.bytes), formatKiB(total.gzip)]);
+    const total = app.files.reduce((sum, f) => ({ bytes: sum.bytes + f.bytes, gzip: sum.gzip + f.gzipBytes }), { bytes: 0, gzip: 0 });
+    const label = `app JS (dist/assets/*.js, ${app.files.length} file${app.files.length === 1 ? '' : 's'}, built ${app.built.toISOString().slice(0, 16)}Z)`;
+    sizeRows.push([label, formatKiB(total.bytes), formatKiB(total.gzip)]);
   }
   console.log(markdownTable(['file', 'bytes', 'gzip -9'], sizeRows));
   if (!app) console.log('\ndist/ is missing (the app was not built): no app JS size. `npx vite build` makes it.');

@@ -50,7 +50,6 @@ export function measureFrames(frame: Frame, options: MeasureOptions = DEFAULT_ME
   while (performance.now() - warmStart < options.warmupMs || f < 3) frame(FRAME_SECONDS * f++);
   const perFrame = (performance.now() - warmStart) / f;
   const group = Math.max(1, Math.ceil(SAMPLE_MS / perFrame));
-  (globalThis as { gc?: () => void }).gc?.(); // start timing on a clean heap (node --expose-gc)
   const cpu: number[] = [];
   const wall: number[] = [];
   const start = performance.now();

@@ -1,5 +1,5 @@
 // Download sizes: the two .wasm builds and the built app's JavaScript, raw and gzipped (node:zlib).
-import { existsSync, readdirSync, readFileSync } from 'node:fs';
+import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { WASM_FILES } from '../web/core/index';
@@ -21,9 +21,11 @@ export function wasmSizes(wasmDir: string): FileSize[] {
   return Object.values(WASM_FILES).map((file) => sizeOf(join(wasmDir, file), file));
 }
 
-/** The app's JS chunks in `distDir`/assets, or null if the app is not built. */
-export function appJsSizes(distDir: string): FileSize[] | null {
+/** The app's JS chunks in `distDir`/assets and when the newest was built, or null if the app is not built. */
+export function appJsSizes(distDir: string): { files: FileSize[]; built: Date } | null {
   const assets = join(distDir, 'assets');
   if (!existsSync(assets)) return null;
-  return readdirSync(assets).filter((f) => f.endsWith('.js')).sort().map((f) => sizeOf(join(assets, f), `assets/${f}`));
+  const names = readdirSync(assets).filter((f) => f.endsWith('.js')).sort();
+  const built = new Date(Math.max(0, ...names.map((f) => statSync(join(assets, f)).mtimeMs)));
+  return { files: names.map((f) => sizeOf(join(assets, f), `assets/${f}`)), built };
 }

@@ -69,6 +69,26 @@ describe.each(paths)('the batch on the $name', (path) => {
     batch.dispose();
   });
 
+  it('loops tracks of every combination in agreement with the reference at the wrapped time', () => {
+    const batch = batchOn(path, { loop: true });
+    pool.forEach(({ track }) => batch.add(track, 40 * random() - 20));
+    const expected = new Float64Array(16);
+    let worst = 0;
+    for (let frame = 0; frame < 200; frame++) {
+      const time = frame * 0.37;
+      const matrices = batch.sample(time);
+      pool.forEach(({ track, scale }, slot) => {
+        const [start, end] = [track.keys[0].time, track.keys[track.keys.length - 1].time];
+        const t = time + batch.offsets[slot];
+        const wrapped = end > start ? t - Math.floor((t - start) * (1 / (end - start))) * (end - start) : t; // as batch_sweep.h
+        new ReferenceTrack(track).sample(expected, wrapped);
+        worst = Math.max(worst, relativeError(matrices, 16 * slot, expected, scale));
+      });
+    }
+    expect(worst).toBeLessThanOrEqual(TOLERANCE);
+    batch.dispose();
+  });
+
   it('replaces a track (also across kernels), removes slots densely, and keeps offsets with their tracks', () => {
     const batch = batchOn(path);
     const entries = pool.slice(0, 9).map((e) => ({ ...e }));

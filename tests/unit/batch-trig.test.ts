@@ -62,5 +62,6 @@ it('the scalar build refuses the SIMD path with SimdUnavailable (104)', async ()
   expect(core.kf_simd_available()).toBe(0);
   expect(core.kf_sincos(0, 0, 0, 0, 1)).toBe(104);
   expect(core.kf_sincos(0, -1, 0, 0, 0)).toBe(103);
+  expect(core.kf_sincos(0, 4, 0, 0, 0)).toBe(103); // null arrays
   expect((await exportsOf('simd')).kf_simd_available()).toBe(1);
 });

@@ -190,7 +190,7 @@ KF_EXPORT(kf_batch_end_time) double kf_batch_end_time(const kf::Batch* batch, in
 
 // The batch's polynomial sin and cos of `count` floats (for tests of their error bound), on either path.
 KF_EXPORT(kf_sincos) int32_t kf_sincos(const float* x, int32_t count, float* sine, float* cosine, int32_t simd) {
-  if (count < 0) return kf::status(kf::BatchError::BadCount);
+  if (count < 0 || (count > 0 && (!x || !sine || !cosine))) return kf::status(kf::BatchError::BadCount);
   if (simd && !kf::kHasSimdPath) return kf::status(kf::BatchError::SimdUnavailable);
 #if KF_SIMD
   if (simd) {

@@ -9,14 +9,16 @@
 
 namespace kf {
 
-// One track of a bucket: the slot its matrix goes to, which of its records is current, and a copy of the
-// header fields looping needs.
+// One track of a bucket: the slot its matrix goes to, which of its records is current, and copies of the
+// header fields a frame needs (so fetching a new record is one scattered read, not two in a row).
 struct BatchEntry {
   BakedTrack* track;
+  const PoseRecord* records;  // track->records
   int32_t slot;
   int32_t cursor;
   double startTime, duration, inverseDuration;  // as BakedTrack
 };
+static_assert(sizeof(BatchEntry) == 40, "no padding to stream");
 
 // The tracks of one kernel, densely, each with a copy of its current record. The sweep reads both arrays in
 // order and goes to a track's own records only when its time leaves the current span (about once per key

@@ -10,7 +10,7 @@ namespace kf {
 enum class BatchError : int32_t {
   NoBatch = 101,          // a null batch pointer
   NoSuchSlot = 102,       // a slot index outside [0, size)
-  BadCount = 103,         // a negative count or capacity, or one too large to allocate
+  BadCount = 103,         // a negative count or capacity, one too large to allocate, or a null array for it
   SimdUnavailable = 104,  // the SIMD path asked of a build without it
 };
 

@@ -11,12 +11,14 @@
 
 namespace kf {
 
-// The record of `records` holding t: the cached one, the next (time moved forward), or found by bisection
-// (reading the record count from the track only then). t is finite.
+// The record of `records` holding t: the cached one, the next (time moved forward), the first segment (where
+// a loop wraps to), or found by bisection (reading the record count from the track only then). t is finite.
 inline int32_t locateRecord(const PoseRecord* r, const BakedTrack& track, double t, int32_t cursor) {
   if (t >= r[cursor].lower) {
     if (t < r[cursor].upper) return cursor;
     if (t < r[cursor + 1].upper) return cursor + 1;  // r[cursor].upper is finite, so cursor + 1 exists
+  } else if (t >= r[1].lower && t < r[1].upper) {  // every track has records 0 and 1
+    return 1;
   }
   int32_t lo = 0, hi = track.recordCount;  // invariant: r[lo].lower <= t < r[hi].lower (r[count]: +inf)
   while (hi - lo > 1) {
@@ -68,8 +70,8 @@ bool sweepBucket(Bucket& bucket, const SweepClock& clock, float* matrices) {
       }
       if (clock.loop) t = wrapTime(entry, t);
       if (!(t >= record.lower && t < record.upper)) {  // left the current span: fetch the track's record
-        entry.cursor = locateRecord(entry.track->records, *entry.track, t, entry.cursor);
-        record = entry.track->records[entry.cursor];
+        entry.cursor = locateRecord(entry.records, *entry.track, t, entry.cursor);
+        record = entry.records[entry.cursor];
       }
       records[lane] = &record;
       localTimes(record, t, s + lane, u + lane);
