@@ -23,6 +23,8 @@ import { DocumentUi } from './ui/DocumentUi';
 import { createActions } from './ui/EditorActions';
 import { EmbedPlayer } from './ui/EmbedPlayer';
 import { embedOptions } from './ui/embedOptions';
+import { CrowdPage } from './ui/CrowdPage';
+import { crowdSize } from './ui/crowdOptions';
 import { HelpOverlay } from './ui/HelpOverlay';
 import { Menu } from './ui/Menu';
 import { MethodBadge } from './ui/MethodBadge';
@@ -80,6 +82,13 @@ async function start(): Promise<void> {
   }
   const localizer = new Localizer(detectLanguage(navigator.language));
   document.documentElement.lang = localizer.language;
+  // `index.html?crowd=10000`: the batch sampler's showcase, thousands of instances, not the editor.
+  const crowd = crowdSize(location.search);
+  if (crowd !== null && crowd !== 'invalid') {
+    new CrowdPage(core, viewport, overlay, crowd, localizer);
+    hook.resolve();
+    return;
+  }
 
   // State: the document (every edit through the store, checked by compiling it), the editor, the playhead.
   const sampler = new TrackSampler(core);
@@ -97,6 +106,7 @@ async function start(): Promise<void> {
   const keys = new KeyCommands(store, editor);
   const toast = new Toast(overlay, () => localizer.t('toast.close'));
   store.onRefused(({ error }) => toast.show(editRefusalMessage(localizer, error), 'error'));
+  if (crowd === 'invalid') toast.show(localizer.t('crowd.invalid'), 'error'); // and the editor opens as usual
 
   // The 3D scene.
   const scene = new StudioScene(viewport, sampler, (i, t) => localizer.t('key.label', { n: i + 1, t: formatSeconds(t) }), {

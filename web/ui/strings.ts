@@ -252,6 +252,11 @@ const STRINGS = {
     ja: '最新の Chrome・Edge・Firefox・Safari で開き、ハードウェアアクセラレーションを有効にしてください。',
     en: 'Open this page in a current Chrome, Edge, Firefox or Safari with hardware acceleration turned on.',
   },
+  'crowd.readout': {
+    ja: '{count} 体 · サンプリング {sampling} ms/フレーム ({path}) · フレーム {frame} ms',
+    en: '{count} instances · sampling {sampling} ms/frame ({path}) · frame {frame} ms',
+  },
+  'crowd.invalid': { ja: '?crowd= には 1〜100000 の整数を指定してください。', en: '?crowd= takes a whole number from 1 to 100000.' },
   'unsupported.startTitle': { ja: 'キーフレームスタジオを起動できませんでした', en: 'Keyframe Studio could not start' },
   'unsupported.reload': { ja: 'ページを再読み込みしてください。続く場合は .wasm ファイルが配信されているか確認してください。', en: 'Please reload the page. If this persists, check that the .wasm files are being served.' },
   'unsupported.startFailed': { ja: '起動中にエラーが発生しました: {detail}', en: 'An error stopped the start: {detail}' },
