@@ -1,5 +1,5 @@
 import { button, element } from './dom';
-import { documentIcon, type DocumentIconName } from './documentIcons';
+import { icon, type IconName } from './icons';
 import type { Localizer, StringId } from './strings';
 
 /** What the document tools do. */
@@ -16,7 +16,7 @@ export type DocumentToolId = keyof DocumentToolActions;
 
 interface ToolSpec {
   readonly id: DocumentToolId;
-  readonly icon: DocumentIconName;
+  readonly icon: IconName;
   readonly label: StringId;
   readonly keys?: string;
   /** Shown with its label on a wide screen (the others are icons with a tooltip). */
@@ -44,7 +44,7 @@ export class DocumentTools {
     for (const spec of TOOLS) {
       const b = button(`tool tool-${spec.id}${spec.labelled ? '' : ' icon-only'}`, () => actions[spec.id]());
       const label = element('span', 'label');
-      b.append(documentIcon(spec.icon), label);
+      b.append(icon(spec.icon), label);
       this.buttons.set(spec.id, { button: b, label, spec });
       this.root.append(b);
     }
