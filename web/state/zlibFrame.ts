@@ -22,7 +22,10 @@ export function adler32(bytes: Uint8Array): number {
   return ((b << 16) | a) >>> 0;
 }
 
-/** The raw DEFLATE body and the checksum of a zlib frame, or undefined when the header is not zlib's (deflate, no preset dictionary). */
+/**
+ * The bytes between the header and the checksum of a zlib frame (they must be one raw DEFLATE stream
+ * exactly, which inflateBounded checks), or undefined when the header is not zlib's (deflate, no preset dictionary).
+ */
 export function unwrapZlib(frame: Uint8Array): { body: Uint8Array; checksum: number } | undefined {
   if (frame.length < 6) return undefined;
   const cmf = frame[0];
