@@ -22,6 +22,11 @@ const CASES: [string, Track, TrackErrorCode, number, RegExp][] = [
   ['zero rotation', track([key(0), key(1, { rotation: [0, 0, 0, 0] })]), TrackErrorCode.ZeroRotation, 1, /key 1: rotation quaternion has zero length/],
   ['duplicate times', track([key(0), key(1), key(1)]), TrackErrorCode.TimesNotIncreasing, 2, /key 2: time must be greater than key 1's/],
   ['decreasing times', track([key(0), key(-1)]), TrackErrorCode.TimesNotIncreasing, 1, /key 1: time must be greater/],
+  ['keys 1e-310 s apart', track([key(0), key(1e-310), key(1)]), TrackErrorCode.KeysTooClose, 1, /key 1: time must be at least 0.000001 s after key 0's/],
+  ['keys 1e-300 s apart, forward-axis', track([key(0), key(1e-300), key(1)], { tangents: 'forward-axis' }), TrackErrorCode.KeysTooClose, 1, /key 1: time must be at least/],
+  ['keys 0.9e-6 s apart', track([key(0), key(1), key(1.0000009)]), TrackErrorCode.KeysTooClose, 2, /key 2: time must be at least 0.000001 s after key 1's/],
+  ['a time beyond 1e6 s', track([key(0), key(1e6 + 1e-3)]), TrackErrorCode.TimeOutOfRange, 1, /key 1: time is outside -1000000 … 1000000 s/],
+  ['a coordinate beyond 1e6', track([key(0, { position: [0, 0, 1e7] })]), TrackErrorCode.PositionOutOfRange, 0, /key 0: position has a coordinate outside -1000000 … 1000000/],
   ['unknown position method', track([key(0)], { position: 'cubic' }), TrackErrorCode.UnknownPositionMethod, -1, /unknown position method/],
   ['unknown orientation method', track([key(0)], { orientation: 'squad' }), TrackErrorCode.UnknownOrientationMethod, -1, /unknown orientation method/],
   ['unknown tangent mode', track([key(0)], { tangents: 'auto' }), TrackErrorCode.UnknownTangentMode, -1, /unknown Hermite tangent mode/],
@@ -45,6 +50,14 @@ describe.each(samplers)('$name refuses bad input', (sampler) => {
   it.each([NaN, Infinity, -Infinity])('refuses to sample at time %s', (time) => {
     const f = sampler.prepare(track([key(0), key(1)]));
     expect(() => f(time, new Float64Array(16))).toThrow(expect.objectContaining({ code: TrackErrorCode.NonFiniteSampleTime }));
+  });
+
+  it('turns a quaternion of subnormal components like its unit one (no overflow in normalizing it)', () => {
+    for (const [tiny, unit] of [[[5e-324, 0, 0, 0], [1, 0, 0, 0]], [[0, -1e-310, 0, 1e-310], [0, -Math.SQRT1_2, 0, Math.SQRT1_2]]]) {
+      const pose = sampler.prepare(track([key(0, { rotation: tiny }), key(1)]))(0, new Float64Array(16));
+      const expected = sampler.prepare(track([key(0, { rotation: unit }), key(1)]))(0, new Float64Array(16));
+      expect(Array.from(pose)).toEqual(Array.from(expected).map((v) => expect.closeTo(v, 12)));
+    }
   });
 
   it('keeps working after a refusal', () => {

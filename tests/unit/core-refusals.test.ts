@@ -1,5 +1,6 @@
-// Every refusal of the WASM core (codes 1-11) is a TrackError with the right code, key and message,
-// including for documents that are not Tracks at all (wrong types, wrong lengths, strings).
+// Every refusal of the WASM core (codes 1-11, 13-15) is a TrackError with the right code, key and message,
+// including for documents that are not Tracks at all (wrong types, wrong lengths, strings); the batch refuses
+// the same tracks the same way.
 import { describe, expect, it } from 'vitest';
 import { loadCore, TrackError, TrackErrorCode, type CoreVariant, type Track } from '../../web/core/index';
 
@@ -42,6 +43,14 @@ const REFUSED: [string, unknown, TrackErrorCode, number][] = [
   ['negative zero rotation', doc([key(0, { rotation: [-0, 0, -0, 0] })]), TrackErrorCode.ZeroRotation, 0],
   ['equal times', doc([key(0), key(1), key(1)]), TrackErrorCode.TimesNotIncreasing, 2],
   ['decreasing times', doc([key(0), key(-1)]), TrackErrorCode.TimesNotIncreasing, 1],
+  ['keys 1e-310 s apart', doc([key(0), key(1e-310), key(1)]), TrackErrorCode.KeysTooClose, 1],
+  ['keys 1e-300 s apart with forward-axis tangents', doc([key(0), key(1e-300), key(1)], { tangents: 'forward-axis' }), TrackErrorCode.KeysTooClose, 1],
+  ['keys just under the smallest gap apart', doc([key(0), key(1), key(1 + 0.999e-6)]), TrackErrorCode.KeysTooClose, 2],
+  ['keys far apart at huge times, close at small ones', doc([key(-1e6), key(0), key(1e-7)]), TrackErrorCode.KeysTooClose, 2],
+  ['a time beyond the limit', doc([key(0), key(1e6 + 1)]), TrackErrorCode.TimeOutOfRange, 1],
+  ['a huge negative time', doc([key(-1e300)]), TrackErrorCode.TimeOutOfRange, 0],
+  ['a coordinate beyond the limit', doc([key(0, { position: [0, -1.000001e6, 0] })]), TrackErrorCode.PositionOutOfRange, 0],
+  ['a huge coordinate', doc([key(0), key(1, { position: [1e300, 0, 0] })]), TrackErrorCode.PositionOutOfRange, 1],
   ['unknown position method', doc(twoKeys, { position: 'cubic' }), TrackErrorCode.UnknownPositionMethod, -1],
   ['position method missing', { keys: twoKeys, orientation: 'none' }, TrackErrorCode.UnknownPositionMethod, -1],
   ['position method a number', doc(twoKeys, { position: 0 }), TrackErrorCode.UnknownPositionMethod, -1],
@@ -59,6 +68,18 @@ const REFUSED: [string, unknown, TrackErrorCode, number][] = [
   ['position before rotation', doc([key(0, { position: [NaN], rotation: [0, 0, 0, 0] })]), TrackErrorCode.NonFinitePosition, 0],
   ['rotation before order', doc([key(1), key(0, { rotation: [0, 0, 0, 0] })]), TrackErrorCode.ZeroRotation, 1],
   ['an earlier key first', doc([key(0, { rotation: [0, 0, 0, 0] }), key(NaN)]), TrackErrorCode.ZeroRotation, 0],
+  ['the time limit before the position', doc([key(2e6, { position: [NaN] })]), TrackErrorCode.TimeOutOfRange, 0],
+  ['the coordinate limit before the rotation', doc([key(0, { position: [2e6, 0, 0], rotation: [0, 0, 0, 0] })]), TrackErrorCode.PositionOutOfRange, 0],
+  ['the rotation before the gap', doc([key(0), key(1e-9, { rotation: [0, 0, 0, 0] })]), TrackErrorCode.ZeroRotation, 1],
+  ['increasing before the gap', doc([key(0), key(0)]), TrackErrorCode.TimesNotIncreasing, 1],
+];
+
+/** Keys exactly at the limits: the smallest gap as written in decimal, at the largest times and coordinates. */
+const AT_THE_LIMITS: [string, Track][] = [
+  ['1 and 1.000001', doc([key(1), key(1.000001), key(1.000002)])],
+  ['0, 1e-6, 2e-6', doc([key(0), key(1e-6), key(2e-6)])],
+  ['the smallest gap at 1e6 s', doc([key(-1e6), key(999999.999999), key(1e6)], { tangents: 'forward-axis' })],
+  ['the largest coordinates', doc([key(0, { position: [1e6, -1e6, 1e6] }), key(1e-6, { position: [-1e6, 1e6, -1e6] })])],
 ];
 
 describe.each(cores)('the $variant core refuses', (core) => {
@@ -99,6 +120,24 @@ describe.each(cores)('the $variant core refuses', (core) => {
     compiled.dispose(); // twice is harmless
     expect(() => compiled.sample(0, new Float64Array(16))).toThrow(/after dispose/);
     expect(() => compiled.sampleCurve(0, 1, 2, new Float64Array(6))).toThrow(/after dispose/);
+  });
+
+  it.each(AT_THE_LIMITS)('accepts keys at the limits: %s', (_what, atLimits) => {
+    const compiled = core.compile(atLimits);
+    expect(compiled.startTime).toBe(atLimits.keys[0].time);
+    compiled.dispose();
+  });
+
+  it('refuses the same tracks in a batch (add and replace), naming the same key', () => {
+    const batch = core.createBatch();
+    const slot = batch.add(doc(twoKeys));
+    for (const [, bad, code, keyIndex] of REFUSED.filter(([, bad]) => typeof bad === 'object' && bad !== null && Array.isArray((bad as Track).keys))) {
+      expect(() => batch.add(bad as Track)).toThrow(expect.objectContaining({ name: 'TrackError', code, key: keyIndex }));
+      expect(() => batch.replace(slot, bad as Track)).toThrow(expect.objectContaining({ name: 'TrackError', code, key: keyIndex }));
+    }
+    expect(batch.size).toBe(1);
+    for (const [, atLimits] of AT_THE_LIMITS) batch.add(atLimits);
+    batch.dispose();
   });
 
   it('keeps working after refusals', () => {

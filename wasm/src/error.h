@@ -18,6 +18,9 @@ enum class Error : int32_t {
   UnknownEulerOrder = 10,
   NonFiniteSampleTime = 11,
   OutOfMemory = 12,
+  KeysTooClose = 13,        // a key less than kSmallestKeyGap after the previous one
+  TimeOutOfRange = 14,      // |time| above kLargestKeyTime
+  PositionOutOfRange = 15,  // a |coordinate| above kLargestCoordinate
 };
 
 // A refusal says what is wrong and with which key (-1 when no key is to blame).

@@ -19,12 +19,13 @@ inline Quat normalized(Quat a) { return (1.0 / length(a)) * a; }
 
 // Normalizes a key's rotation. In the normal range this is bit for bit the TS reference's (gl-matrix)
 // formula, so both derive identical matrix elements and take the same Euler branches. A squared length
-// that under- or overflows is rescaled by the largest component first, so any finite nonzero q works.
+// that under- or overflows is first divided by the largest component, so any finite nonzero q works (a
+// division, not a product with 1 / big, which is infinite for a subnormal big).
 inline Quat normalizedKeyRotation(Quat a) {
   const double squared = dot(a, a);
   if (squared >= 1e-280 && squared <= 1e280) return normalized(a);
   const double big = std::fmax(std::fmax(std::fabs(a.x), std::fabs(a.y)), std::fmax(std::fabs(a.z), std::fabs(a.w)));
-  return normalized((1.0 / big) * a);
+  return normalized(Quat{a.x / big, a.y / big, a.z / big, a.w / big});
 }
 
 // Column-major 4x4 of rotation q then translation p, exactly as three.js Matrix4.compose with scale 1.

@@ -16,7 +16,8 @@ struct MethodCodes {
 // Checks the codes in that order; on acceptance fills `methods`. Methods are checked before keys.
 Refusal decodeMethods(MethodCodes codes, Methods* methods);
 
-// Checks each key in index order: time, position, rotation, then that its time exceeds the previous key's.
+// Checks each key in index order: time (finite, within the limit), position (likewise), rotation, then that its time
+// exceeds the previous key's by at least the smallest gap (limits.h).
 Refusal validateKeys(const RawKey* keys, int32_t keyCount);
 
 }  // namespace kf

@@ -225,7 +225,8 @@ function normalizeScaled(out: quat, q: ArrayLike<number>): quat {
   const squared = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
   if (squared >= 1e-280 && squared <= 1e280) return quat.normalize(out, q as quat);
   const m = Math.max(Math.abs(q[0]), Math.abs(q[1]), Math.abs(q[2]), Math.abs(q[3]));
-  return quat.normalize(out, vec4.scale(out, q as quat, 1 / m));
+  // Divided, not scaled by 1 / m, which is infinite for a subnormal m.
+  return quat.normalize(out, vec4.set(out, q[0] / m, q[1] / m, q[2] / m, q[3] / m));
 }
 
 /**

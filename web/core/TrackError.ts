@@ -1,3 +1,5 @@
+import { LARGEST_COORDINATE, LARGEST_KEY_TIME, SMALLEST_KEY_GAP } from './trackLimits';
+
 /** Why a track or a query was refused. The numeric values are the C++ core's `kf::Error` codes. */
 export enum TrackErrorCode {
   NoKeys = 1,
@@ -12,6 +14,9 @@ export enum TrackErrorCode {
   UnknownEulerOrder = 10,
   NonFiniteSampleTime = 11,
   OutOfMemory = 12,
+  KeysTooClose = 13,
+  TimeOutOfRange = 14,
+  PositionOutOfRange = 15,
 }
 
 const MESSAGES: Record<TrackErrorCode, (key: number) => string> = {
@@ -27,6 +32,9 @@ const MESSAGES: Record<TrackErrorCode, (key: number) => string> = {
   [TrackErrorCode.UnknownEulerOrder]: () => 'unknown Euler order',
   [TrackErrorCode.NonFiniteSampleTime]: () => 'the sample time is not a finite number',
   [TrackErrorCode.OutOfMemory]: () => 'the core ran out of memory',
+  [TrackErrorCode.KeysTooClose]: (k) => `key ${k}: time must be at least ${SMALLEST_KEY_GAP} s after key ${k - 1}'s`,
+  [TrackErrorCode.TimeOutOfRange]: (k) => `key ${k}: time is outside -${LARGEST_KEY_TIME} … ${LARGEST_KEY_TIME} s`,
+  [TrackErrorCode.PositionOutOfRange]: (k) => `key ${k}: position has a coordinate outside -${LARGEST_COORDINATE} … ${LARGEST_COORDINATE}`,
 };
 
 /** A refused track or query: `code` says why, `key` which key (-1 when no key is to blame). */

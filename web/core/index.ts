@@ -9,6 +9,7 @@ import { EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, TANGENT_MODES, typ
 import { instantiateCore, type CoreExports, type CoreInstance, type MemoryViews } from './wasmLoader';
 
 export * from './types';
+export * from './trackLimits';
 export { TrackError, TrackErrorCode } from './TrackError';
 export type { CompiledTrack, Core, MotionSide } from './Core';
 export { BatchSampler, type BatchOptions } from './BatchSampler';

@@ -1,4 +1,5 @@
 import { TrackError, TrackErrorCode } from './TrackError';
+import { LARGEST_COORDINATE, LARGEST_KEY_TIME, SMALLEST_STORED_GAP } from './trackLimits';
 import { EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, TANGENT_MODES, type Track } from './types';
 
 const isFiniteNumber = (x: unknown): x is number => typeof x === 'number' && Number.isFinite(x);
@@ -8,9 +9,12 @@ function isFiniteTuple(v: unknown, n: number): v is number[] {
   return Array.isArray(v) && v.length === n && v.every(isFiniteNumber);
 }
 
+const withinCoordinateLimit = (v: readonly number[]): boolean => v.every((x) => Math.abs(x) <= LARGEST_COORDINATE);
+
 /**
  * Throws the TrackError the core would give for `track`, or returns it unchanged.
- * Order: methods, then each key in turn (time, position, rotation, then time vs the previous key).
+ * Order: methods, then each key in turn (time and its limit, position and its limit, rotation, then time vs
+ * the previous key: later, and by at least the smallest gap).
  */
 export function validateTrack(track: Track): Track {
   if (!POSITION_METHODS.includes(track?.position)) throw new TrackError(TrackErrorCode.UnknownPositionMethod, -1, String(track.position));
@@ -22,10 +26,13 @@ export function validateTrack(track: Track): Track {
   for (let i = 0; i < keys.length; i++) {
     const k = keys[i];
     if (!isFiniteNumber(k?.time)) throw new TrackError(TrackErrorCode.NonFiniteTime, i);
+    if (Math.abs(k.time) > LARGEST_KEY_TIME) throw new TrackError(TrackErrorCode.TimeOutOfRange, i);
     if (!isFiniteTuple(k.position, 3)) throw new TrackError(TrackErrorCode.NonFinitePosition, i);
+    if (!withinCoordinateLimit(k.position)) throw new TrackError(TrackErrorCode.PositionOutOfRange, i);
     if (!isFiniteTuple(k.rotation, 4)) throw new TrackError(TrackErrorCode.NonFiniteRotation, i);
     if (k.rotation.every((c) => c === 0)) throw new TrackError(TrackErrorCode.ZeroRotation, i);
     if (i > 0 && !(k.time > keys[i - 1].time)) throw new TrackError(TrackErrorCode.TimesNotIncreasing, i);
+    if (i > 0 && !(k.time - keys[i - 1].time >= SMALLEST_STORED_GAP)) throw new TrackError(TrackErrorCode.KeysTooClose, i);
   }
   return track;
 }

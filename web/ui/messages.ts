@@ -1,4 +1,5 @@
 import { TrackError } from '../core/TrackError';
+import { LARGEST_COORDINATE, LARGEST_KEY_TIME, SMALLEST_KEY_GAP } from '../core/trackLimits';
 import { EditRefused } from '../state/EditRefused';
 import { ModelLoadError } from '../scene/ObjModelLoader';
 import { isStringId, type Localizer } from './strings';
@@ -8,7 +9,8 @@ export function refusalMessage(localizer: Localizer, error: unknown): string {
   if (error instanceof EditRefused) return localizer.t(`refusal.${error.reason}`, error.params);
   if (error instanceof TrackError) {
     const id = `trackError.${error.code}`;
-    const message = isStringId(id) ? localizer.t(id, { key: error.key + 1, prev: error.key }) : error.message;
+    const limits = { gap: SMALLEST_KEY_GAP, maxTime: LARGEST_KEY_TIME, maxCoordinate: LARGEST_COORDINATE };
+    const message = isStringId(id) ? localizer.t(id, { key: error.key + 1, prev: error.key, ...limits }) : error.message;
     return localizer.t('refusal.core', { message });
   }
   return localizer.t('refusal.unknown', { message: error instanceof Error ? error.message : String(error) });
