@@ -5,6 +5,9 @@ import { encodeBase64url } from '../../web/state/base64url';
 import { decodeHash, type LinkResult, MAX_DOCUMENT_BYTES, MAX_FILE_LENGTH, MAX_HASH_LENGTH, parseDocumentText } from '../../web/state/DocumentCodec';
 import { ERROR_REASONS, type ErrorReason, type ReasonParams } from '../../web/state/documentReasons';
 import { MAX_KEYS, parseDocument } from '../../web/state/documentSchema';
+import { SMALLEST_KEY_GAP } from '../../web/core/trackLimits';
+import { reasonText } from '../../web/ui/documentMessages';
+import { isStringId, Localizer } from '../../web/ui/strings';
 import { DEFAULT_VIEW, MAX_PLAYBACK_SPEED, MIN_PLAYBACK_SPEED } from '../../web/state/StudioDocument';
 
 type Json = Record<string, unknown>;
@@ -18,6 +21,8 @@ const withKey = (index: number, extra: Json): Json =>
   withTrack({ keys: [key(1), key(2), key(3)].map((k, i) => (i === index ? { ...k, ...extra } : k)) });
 const hashOf = (text: string): string => `#d=${encodeBase64url(zlibSync(new TextEncoder().encode(text), { level: 9 }))}`;
 const orbit = { position: [0, 5, 10], target: [0, 0, 0] };
+/** The link of the bug report: Hermite keys at 0, 1e-310 and 1 s, which once opened and then posed NaN. */
+const TOO_CLOSE_LINK = '#d=eNqNy7EKwzAMhOF3uVkFq930KsFDKIKKNHGQRaAYv3vpkNAMhXLb8X8NG4QJ4eN9gjRM-qqQoSFsVkgirKVaWFkgQyKmlAleYjyuzzh32gnr5cZnx3-5E7kSE_8g-bvEQ322UBCKmy57jvpUX9H7G9ZJRuA';
 
 interface Case {
   name: string;
@@ -61,6 +66,10 @@ const CASES: Case[] = [
   { name: `${MAX_KEYS + 1} keys`, result: parse(withTrack({ keys: Array.from({ length: MAX_KEYS + 1 }, (_, i) => key(i)) })), reason: 'tooManyKeys', path: 'track.keys', params: { count: MAX_KEYS + 1, max: MAX_KEYS } },
   { name: 'duplicate times', result: parse(withKey(2, { time: 2 })), reason: 'timesNotIncreasing', path: 'track.keys[2].time', params: { key: 3, previous: 2 } },
   { name: 'decreasing times', result: parse(withKey(1, { time: 0 })), reason: 'timesNotIncreasing', path: 'track.keys[1].time', params: { key: 2, previous: 1 } },
+  { name: 'the issue\'s link: keys 1e-310 s apart', result: () => decodeHash(TOO_CLOSE_LINK), reason: 'keysTooClose', path: 'track.keys[1].time', params: { key: 2, previous: 1, gap: SMALLEST_KEY_GAP } },
+  { name: 'keys 1e-300 s apart, forward-axis', result: parse(withTrack({ keys: [key(0), key(1e-300), key(1)], tangents: 'forward-axis' })), reason: 'keysTooClose', path: 'track.keys[1].time', params: { key: 2, previous: 1 } },
+  { name: 'keys 0.9e-6 s apart at 1e6 s', result: parse(withTrack({ keys: [key(999999), key(999999.9999991), key(1e6)] })), reason: 'keysTooClose', path: 'track.keys[2].time', params: { key: 3, previous: 2 } },
+  { name: 'a time beyond the limit', result: parse(withKey(2, { time: 1e6 + 1 })), reason: 'outOfRange', path: 'track.keys[2].time', params: { key: 3, min: -1e6, max: 1e6 } },
   { name: 'an unknown position method', result: parse(withTrack({ position: 'cubic' })), reason: 'unknownMethod', path: 'track.position', params: { field: 'position', value: 'cubic' } },
   { name: 'an unknown orientation method', result: parse(withTrack({ orientation: 'squad' })), reason: 'unknownMethod', path: 'track.orientation', params: { field: 'orientation', value: 'squad' } },
   { name: 'an unknown tangent mode', result: parse(withTrack({ tangents: 'auto' })), reason: 'unknownMethod', path: 'track.tangents' },
@@ -91,7 +100,28 @@ describe('parseDocument refuses with a reason code and a path', () => {
   });
 });
 
+describe('the words for a refusal', () => {
+  it('exist in both languages for every reason code', () => {
+    const special = new Set<string>(['badField', 'badLink', 'tooLong']);
+    for (const reason of ERROR_REASONS) if (!special.has(reason)) expect(isStringId(`reason.${reason}`), reason).toBe(true);
+  });
+
+  it('name both keys and the smallest gap for keys too close', () => {
+    const r = decodeHash(TOO_CLOSE_LINK);
+    if (r.ok || r.empty) throw new Error('not refused');
+    expect(reasonText(new Localizer('en'), r.error)).toBe('key 2’s time must be at least 0.000001 s after key 1’s');
+    expect(reasonText(new Localizer('ja'), r.error)).toBe('キー2の時刻はキー1より0.000001秒以上後にしてください。');
+    expect(r.error.message).toBe("track.keys[1].time: key 2's time must be at least 0.000001 s after key 1's");
+  });
+});
+
 describe('parseDocument accepts', () => {
+  it('keys at the smallest gap as written in decimal, at the largest times and coordinates', () => {
+    const keys = [key(-1e6, { position: [1e6, -1e6, 1e6] }), key(0), key(1e-6), key(1), key(1.000001), key(999999.999999), key(1e6, { position: [-1e6, 1e6, -1e6] })];
+    const r = parseDocument(withTrack({ keys, tangents: 'forward-axis' }));
+    expect(r.ok && r.document.track.keys.map((k) => k.time)).toEqual(keys.map((k) => k.time));
+  });
+
   it('a non-unit quaternion, normalized with a note', () => {
     const r = parseDocument(withKey(1, { rotation: [0, 0, 3, 4] }));
     expect(r.ok && r.document.track.keys[1].rotation).toEqual([0, 0, 0.6, 0.8]);

@@ -14,6 +14,7 @@ export const ERROR_REASONS = [
   'noKeys', // the track has no keys
   'tooManyKeys', // params.count keys, more than params.max
   'timesNotIncreasing', // params.key's time is not after params.previous's
+  'keysTooClose', // params.key's time is after params.previous's by less than params.gap seconds
   'unknownMethod', // params.field ('position', 'orientation', 'tangents', 'eulerOrder') is params.value
   'zeroRotation', // a key's quaternion is all zeros
   'cameraAtTarget', // the camera sits on the point it looks at
@@ -58,6 +59,7 @@ const MESSAGES: Record<ErrorReason | NoteReason, (p: ReasonParams) => string> = 
   noKeys: () => 'the track has no keys',
   tooManyKeys: (p) => `${p.count} keys, more than the ${p.max} allowed`,
   timesNotIncreasing: (p) => `key ${p.key}'s time must be greater than key ${p.previous}'s`,
+  keysTooClose: (p) => `key ${p.key}'s time must be at least ${p.gap} s after key ${p.previous}'s`,
   unknownMethod: (p) => `unknown ${p.field} method "${p.value}"`,
   zeroRotation: () => 'the rotation quaternion has zero length',
   cameraAtTarget: () => 'the camera is at the point it looks at',

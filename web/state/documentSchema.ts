@@ -1,4 +1,5 @@
 import * as v from 'valibot';
+import { LARGEST_COORDINATE, LARGEST_KEY_TIME, SMALLEST_KEY_GAP, SMALLEST_STORED_GAP } from '../core/trackLimits';
 import { EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, TANGENT_MODES, type Track, type Vec3 } from '../core/types';
 import { isUnitQuat, normalizeQuat } from './canonicalDocument';
 import {
@@ -17,8 +18,11 @@ import { DEFAULT_VIEW, MAX_PLAYBACK_SPEED, MIN_PLAYBACK_SPEED, type ViewOptions 
 
 export const CURRENT_VERSION = 1;
 export const MAX_KEYS = 1000;
-/** The largest |coordinate| (and |time|, |quaternion component|): far beyond any scene, well inside float precision. */
-export const MAX_MAGNITUDE = 1e6;
+/**
+ * The largest |coordinate| (and |time|, |quaternion component|, camera coordinate): the core's limits
+ * (web/core/trackLimits.ts), far beyond any scene, within which every method gives finite poses.
+ */
+export const MAX_MAGNITUDE = Math.min(LARGEST_COORDINATE, LARGEST_KEY_TIME);
 /** A built-in model's name: the app's registry decides whether it exists; this only bounds its form. */
 const MODEL_NAME = /^[A-Za-z0-9_-]{1,64}$/;
 
@@ -101,14 +105,15 @@ const key = record({ time: coordinate, position: vec3, rotation: quat });
 
 type ParsedKey = v.InferOutput<typeof key>;
 
-/** Reports the first key whose time is not after the previous key's. */
-function checkTimesIncrease({ dataset, addIssue }: v.RawCheckContext<ParsedKey[]>): void {
+/** Reports the first key whose time is not after the previous key's by the smallest gap, as the core checks. */
+function checkKeyGaps({ dataset, addIssue }: v.RawCheckContext<ParsedKey[]>): void {
   if (!dataset.typed) return;
   const keys = dataset.value;
-  const at = keys.findIndex((k, i) => i > 0 && !(k.time > keys[i - 1].time));
+  const at = keys.findIndex((k, i) => i > 0 && !(k.time - keys[i - 1].time >= SMALLEST_STORED_GAP));
   if (at < 0) return;
+  const increasing = keys[at].time > keys[at - 1].time;
   addIssue({
-    message: because('timesNotIncreasing', { previous: at }),
+    message: increasing ? because('keysTooClose', { previous: at, gap: SMALLEST_KEY_GAP }) : because('timesNotIncreasing', { previous: at }),
     path: [
       { type: 'array', origin: 'value', input: keys, key: at, value: keys[at] },
       { type: 'object', origin: 'value', input: keys[at], key: 'time', value: keys[at].time },
@@ -122,7 +127,7 @@ const keys = v.pipe(
   // Counted before any element is visited, so an oversized array costs nothing.
   v.maxLength(MAX_KEYS, (issue) => because('tooManyKeys', { count: issue.input.length, max: MAX_KEYS })),
   v.array(key),
-  v.rawCheck(checkTimesIncrease),
+  v.rawCheck(checkKeyGaps),
 );
 
 const track = record({

@@ -87,6 +87,9 @@ const STRINGS = {
   'trackError.13': { ja: 'キー{key}の時刻はキー{prev}より{gap}秒以上後にしてください。', en: 'Key {key} must come at least {gap} s after key {prev}.' },
   'trackError.14': { ja: 'キー{key}の時刻が範囲 (±{maxTime}秒) の外です。', en: 'Key {key}: the time is outside ±{maxTime} s.' },
   'trackError.15': { ja: 'キー{key}の位置の座標が範囲 (±{maxCoordinate}) の外です。', en: 'Key {key}: a coordinate of the position is outside ±{maxCoordinate}.' },
+  'trackError.13': { ja: 'キー{key}の時刻はキー{prev}より{gap}秒以上後にしてください。', en: 'Key {key} must come at least {gap} s after key {prev}.' },
+  'trackError.14': { ja: 'キー{key}の時刻が範囲 (±{maxTime}秒) の外です。', en: 'Key {key}: the time is outside ±{maxTime} s.' },
+  'trackError.15': { ja: 'キー{key}の位置の座標が範囲 (±{maxCoordinate}) の外です。', en: 'Key {key}: a coordinate of the position is outside ±{maxCoordinate}.' },
 
   'model.loaded': { ja: 'モデル「{name}」を読み込みました。', en: 'Loaded the model “{name}”.' },
   'model.noObj': { ja: 'OBJファイル (.obj) がありません。モデルは変更していません。', en: 'No .obj file was given. The model was not changed.' },
@@ -332,6 +335,7 @@ const STRINGS = {
   'reason.noKeys': { ja: 'キーが1つもありません。', en: 'the track has no keys' },
   'reason.tooManyKeys': { ja: 'キーが {count} 個あり、上限の {max} 個を超えています。', en: '{count} keys, more than the {max} allowed' },
   'reason.timesNotIncreasing': { ja: 'キー{key}の時刻はキー{previous}より後にしてください。', en: 'key {key}’s time must be after key {previous}’s' },
+  'reason.keysTooClose': { ja: 'キー{key}の時刻はキー{previous}より{gap}秒以上後にしてください。', en: 'key {key}’s time must be at least {gap} s after key {previous}’s' },
   'reason.unknownMethod': { ja: '未知の{field}の方法「{value}」です。', en: 'unknown {field} method “{value}”' },
   'reason.zeroRotation': { ja: '向きの四元数の長さが0です。', en: 'the rotation quaternion has zero length' },
   'reason.cameraAtTarget': { ja: 'カメラが注視点と同じ位置にあります。', en: 'the camera is at the point it looks at' },
