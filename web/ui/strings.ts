@@ -87,9 +87,6 @@ const STRINGS = {
   'trackError.13': { ja: 'キー{key}の時刻はキー{prev}より{gap}秒以上後にしてください。', en: 'Key {key} must come at least {gap} s after key {prev}.' },
   'trackError.14': { ja: 'キー{key}の時刻が範囲 (±{maxTime}秒) の外です。', en: 'Key {key}: the time is outside ±{maxTime} s.' },
   'trackError.15': { ja: 'キー{key}の位置の座標が範囲 (±{maxCoordinate}) の外です。', en: 'Key {key}: a coordinate of the position is outside ±{maxCoordinate}.' },
-  'trackError.13': { ja: 'キー{key}の時刻はキー{prev}より{gap}秒以上後にしてください。', en: 'Key {key} must come at least {gap} s after key {prev}.' },
-  'trackError.14': { ja: 'キー{key}の時刻が範囲 (±{maxTime}秒) の外です。', en: 'Key {key}: the time is outside ±{maxTime} s.' },
-  'trackError.15': { ja: 'キー{key}の位置の座標が範囲 (±{maxCoordinate}) の外です。', en: 'Key {key}: a coordinate of the position is outside ±{maxCoordinate}.' },
 
   'model.loaded': { ja: 'モデル「{name}」を読み込みました。', en: 'Loaded the model “{name}”.' },
   'model.noObj': { ja: 'OBJファイル (.obj) がありません。モデルは変更していません。', en: 'No .obj file was given. The model was not changed.' },
