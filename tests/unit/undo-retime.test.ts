@@ -1,13 +1,19 @@
 // Retiming keys of documents the format allows but the editor never makes: keys closer than MIN_KEY_GAP,
-// and times before 0. Dragging must never reorder keys (a refusal on every move), nor jump a key away.
+// and times before 0. Dragging must never reorder keys (a refusal on every move), nor jump a key away, nor bring
+// keys closer than the smallest gap the core takes.
 import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
 import type { Key } from '../../web/core/types';
 import { validateTrack } from '../../web/core/validateTrack';
 import { timeRange } from '../../web/state/applyEdit';
-import { MAX_MAGNITUDE } from '../../web/state/documentSchema';
 import { DocumentStore } from '../../web/state/DocumentStore';
 import { checkSavable } from '../../web/state/savableDocument';
 import { defaultDocument, MIN_KEY_GAP } from '../../web/state/StudioDocument';
+import { SMALLEST_KEY_GAP } from '../../web/core/trackLimits';
+import { toSavedDocument } from '../../web/state/documentIo';
+import { MAX_MAGNITUDE, parseDocument } from '../../web/state/documentSchema';
+import { refusalMessage } from '../../web/ui/messages';
+import { Localizer } from '../../web/ui/strings';
 
 const at = (...times: number[]): Key[] => times.map((time) => ({ time, position: [time, 0, 0], rotation: [0, 0, 0, 1] }));
 
@@ -72,6 +78,37 @@ describe('dragging a key of an opened document', () => {
     expect(store.apply({ type: 'retimeKey', index: 0, time: -1.5, clamp: false })).toBe(true);
     expect(store.apply({ type: 'retimeKey', index: 0, time: -3, clamp: false })).toBe(false);
     expect(refusals[0]).toMatchObject({ reason: 'timeCollision', params: { key: 1, min: -1.5 } });
+  });
+
+  it('types a time between keys at the smallest gap: refused, naming the key and its true bounds, not its neighbours\' times', () => {
+    const { store, refusals } = storeWith(at(1, 1.000001, 1.000002, 2));
+    expect(store.apply({ type: 'retimeKey', index: 1, time: 1.0000005, clamp: false })).toBe(false);
+    expect(store.apply({ type: 'retimeKey', index: 2, time: 1.0000015, clamp: false })).toBe(false);
+    expect(refusals[0]).toMatchObject({ reason: 'timeCollision', params: { key: 2, min: 1.000001, max: 1.000001 } });
+    expect(refusals[1]).toMatchObject({ reason: 'timeCollision', params: { key: 3, min: 1.000002, max: 1.95 } });
+    expect(refusalMessage(new Localizer('en'), refusals[0])).toBe('Key 2 must stay between its neighbours (1.000001–1.000001 s). Its time was not changed.');
+    expect(times(store)).toEqual([1, 1.000001, 1.000002, 2]);
+  });
+
+  it('never brings keys closer than the smallest gap, dragged or typed, at any time up to the format\'s limit', () => {
+    const start = fc.constantFrom(-MAX_MAGNITUDE, -1, 0, 1, MAX_MAGNITUDE - 1);
+    const gaps = fc.array(fc.constantFrom(SMALLEST_KEY_GAP, 2e-6, 0.01, 0.05, 0.3), { minLength: 2, maxLength: 5 });
+    const moves = fc.array(fc.record({ index: fc.nat(5), time: fc.double({ min: -2, max: 2, noNaN: true }), clamp: fc.boolean() }), { maxLength: 8 });
+    fc.assert(fc.property(start, gaps, moves, (t0, steps, edits) => {
+      const keys = steps.reduce((ks, gap) => [...ks, ks[ks.length - 1] + gap], [t0]).filter((t) => t <= MAX_MAGNITUDE);
+      fc.pre(parseDocument(toSavedDocument({ ...defaultDocument(), track: { ...defaultDocument().track, keys: at(...keys) } })).ok);
+      const { store, refusals } = storeWith(at(...keys));
+      for (const { index, time, clamp } of edits) {
+        const i = index % keys.length;
+        const edit = { type: 'retimeKey', index: i, time: store.document.track.keys[i].time + time * (1e-6 + Math.abs(time)), clamp } as const;
+        const refused = refusals.length;
+        if (clamp) store.preview(edit);
+        else store.apply(edit);
+        store.commit();
+        if (clamp) expect(refusals.length, 'a drag is clamped, never refused').toBe(refused);
+        expect(parseDocument(toSavedDocument(store.document)).ok).toBe(true);
+      }
+    }), { numRuns: 300 });
   });
 
   it('types a time: refused outside the range with its bounds, within the format\'s limit at the end', () => {

@@ -67,7 +67,7 @@ function retime(keys: readonly Key[], index: number, time: number, clamp: boolea
   // A drag of the first key is bounded by the timeline instead, which starts at 0 or at an opened document's earlier first key.
   if (clamp) return Math.min(max, Math.max(index === 0 ? -MAX_MAGNITUDE : min, time));
   if (time < min || time > max) {
-    throw new EditRefused('timeCollision', { key: index + 1, min: round(min), max: round(max) });
+    throw new EditRefused('timeCollision', { key: index + 1, min: shown(min), max: shown(max) });
   }
   return time;
 }
@@ -103,6 +103,11 @@ function checkNumbers(values: readonly number[]): void {
   if (!values.every(Number.isFinite)) throw new EditRefused('notANumber');
 }
 
-function round(t: number): number {
-  return Math.round(t * 100) / 100;
+/**
+ * A bound for the message: to 2 decimals (the timeline's resolution), or whole where that would move it
+ * (an opened document's keys closer than 0.01 s), so that a bound is never shown as a neighbour's time.
+ */
+function shown(t: number): number {
+  const rounded = Math.round(t * 100) / 100;
+  return Math.abs(rounded - t) <= 1e-9 ? rounded : t;
 }
