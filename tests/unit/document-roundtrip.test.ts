@@ -5,6 +5,7 @@ import { describe, expect, it } from 'vitest';
 import {
   EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, TANGENT_MODES, type Key, type Quat, type Track, type Vec3,
 } from '../../web/core/types';
+import { SMALLEST_KEY_GAP } from '../../web/core/trackLimits';
 import { encodeBase64url } from '../../web/state/base64url';
 import { canonicalize } from '../../web/state/canonicalDocument';
 import { decodeHash, encodeToHash, parseDocumentText, serializeDocument } from '../../web/state/DocumentCodec';
@@ -23,7 +24,7 @@ const numberArb = fc.oneof(
 const vec3Arb: fc.Arbitrary<Vec3> = fc.tuple(numberArb, numberArb, numberArb);
 const quatArb: fc.Arbitrary<Quat> = fc.tuple(numberArb, numberArb, numberArb, numberArb).filter((q) => q.some((c) => c !== 0));
 
-/** Keys at any strictly increasing times in the allowed range. */
+/** Keys at any increasing times in the allowed range, at least the smallest gap apart (a closer key is pushed on to it). */
 function wideKeysArb(minKeys: number, maxKeys: number): fc.Arbitrary<Key[]> {
   return fc.integer({ min: minKeys, max: maxKeys }).chain((n) =>
     fc.tuple(
@@ -31,7 +32,9 @@ function wideKeysArb(minKeys: number, maxKeys: number): fc.Arbitrary<Key[]> {
       fc.array(fc.tuple(vec3Arb, quatArb), { minLength: n, maxLength: n }),
     ).map(([times, poses]) => {
       const sorted = [...times].sort((a, b) => a - b);
-      return poses.map(([position, rotation], i) => ({ time: sorted[i], position, rotation }));
+      sorted.forEach((t, i) => (sorted[i] = i > 0 ? Math.max(t, sorted[i - 1] + SMALLEST_KEY_GAP) : t));
+      const within = sorted.filter((t) => t <= MAX_MAGNITUDE);
+      return within.map((time, i) => ({ time, position: poses[i][0], rotation: poses[i][1] }));
     }));
 }
 
