@@ -4,9 +4,10 @@ import { describe, expect, it, vi } from 'vitest';
 import { Autosave } from '../../web/state/Autosave';
 import { encodeToHash } from '../../web/state/DocumentCodec';
 import type { SavedDocument } from '../../web/state/documentSchema';
-import { chooseStartDocument as chooseWithTab, readStartDocument, type StartInput } from '../../web/state/startDocument';
-import { SlotStorage, slotKey, type SlotRead } from '../../web/state/SlotStorage';
+import { chooseStartDocument as chooseWithTab, readStartDocument, recordStart, type StartDocument, type StartInput } from '../../web/state/startDocument';
+import { SlotStorage, slotKey, type Slot, type SlotRead } from '../../web/state/SlotStorage';
 import { defaultDocument } from '../../web/state/StudioDocument';
+import { TabMemory } from '../../web/state/TabMemory';
 import { toSavedDocument } from '../../web/state/documentIo';
 import { withDocumentHash } from '../../web/state/AddressBar';
 
@@ -180,6 +181,99 @@ describe('chooseStartDocument', () => {
     expect(readStartDocument('', slots)).toMatchObject({ document: mine, slot: 'mine' });
     expect(readStartDocument(withDocumentHash('#embed=1&x', encodeToHash(shared)), slots)).toMatchObject({ document: shared, slot: 'link', openedLink: true });
     expect(readStartDocument('#d=AAAA', slots)).toMatchObject({ document: mine, problems: [{ kind: 'linkRefused' }] });
+  });
+});
+
+/** One browser: its localStorage, one tab's sessionStorage and the address in that tab. */
+class Visits {
+  readonly local = new MemoryStorage();
+  private readonly session = new MemoryStorage();
+  readonly slots = new SlotStorage(() => this.local, new TabMemory(() => this.session));
+  private address = '';
+
+  /** A new load of `hash` in this tab, or a reload of its address; writes what the session writes at its start. */
+  open(hash: string | 'reload'): StartDocument {
+    const start = readStartDocument(hash === 'reload' ? this.address : hash, this.slots, hash === 'reload');
+    const shown = start.document ?? toSavedDocument(defaultDocument());
+    this.address = encodeToHash(shown);
+    recordStart(this.slots, start);
+    if (start.openedLink) new Autosave(this.slots, () => ({ slot: start.slot, document: shown }), () => {}).saveNow();
+    return start;
+  }
+
+  /** "Back to my work". */
+  back(): void {
+    const read = this.slots.read('mine');
+    if (read.kind !== 'ok') throw new Error('no work of one\'s own');
+    new Autosave(this.slots, () => ({ slot: 'mine', document: read.document }), () => {}).saveNow();
+    this.address = encodeToHash(read.document);
+  }
+}
+
+describe('starts in a row: what opens next is what was shown', () => {
+  const good = encodeToHash(shared);
+  const bad = good.slice(0, 3 + 4 * Math.floor((good.length - 3) / 8));
+  const own = encodeToHash(mine);
+  const steps = { good, bad, own, plain: '' } as const;
+  /** An action, then the document shown and its slot. */
+  type Step = readonly [keyof typeof steps | 'back', SavedDocument, Slot];
+
+  /** Takes `sequence` in one browser tab; after each step (and a reload of it) the shown document is the expected one. */
+  function expectVisits(visits: Visits, sequence: readonly Step[]): void {
+    const taken: string[] = [];
+    for (const [action, document, slot] of sequence) {
+      taken.push(action);
+      if (action === 'back') {
+        visits.back();
+        continue;
+      }
+      for (const open of [steps[action], 'reload']) {
+        expect(visits.open(open), `${taken.join(' → ')}${open === 'reload' ? ' → reload' : ''}`).toMatchObject({ document, slot });
+      }
+    }
+  }
+
+  const withOwnWork = (): Visits => {
+    const visits = new Visits();
+    visits.slots.write('mine', mine);
+    return visits;
+  };
+
+  it('good link → bad link → plain visit: the own work, shown after the bad link', () => {
+    expectVisits(withOwnWork(), [['good', shared, 'link'], ['bad', mine, 'mine'], ['plain', mine, 'mine']]);
+  });
+
+  it('a link to the own work after a shared one, then a plain visit: the own work', () => {
+    expectVisits(withOwnWork(), [['good', shared, 'link'], ['own', mine, 'mine'], ['plain', mine, 'mine']]);
+  });
+
+  it('the other orders, with a reload after each step', () => {
+    expectVisits(withOwnWork(), [['bad', mine, 'mine'], ['plain', mine, 'mine']]);
+    expectVisits(withOwnWork(), [['good', shared, 'link'], ['plain', shared, 'link'], ['bad', mine, 'mine'], ['plain', mine, 'mine']]);
+    expectVisits(withOwnWork(), [['bad', mine, 'mine'], ['good', shared, 'link'], ['plain', shared, 'link']]);
+    expectVisits(withOwnWork(), [['good', shared, 'link'], ['bad', mine, 'mine'], ['good', shared, 'link'], ['plain', shared, 'link']]);
+    expectVisits(withOwnWork(), [['good', shared, 'link'], ['back', mine, 'mine'], ['plain', mine, 'mine'], ['bad', mine, 'mine'], ['plain', mine, 'mine']]);
+  });
+
+  it('without work of one\'s own: a first link becomes it, and a bad link then shows it', () => {
+    expectVisits(new Visits(), [['good', shared, 'mine'], ['bad', shared, 'mine'], ['plain', shared, 'mine']]);
+  });
+
+  it('a bad link with nothing saved shows the default scene, and a reload of it is no shared document', () => {
+    const visits = new Visits();
+    expect(visits.open(bad)).toMatchObject({ document: null, slot: 'mine', openedLink: false });
+    expect(visits.open('reload')).toMatchObject({ slot: 'mine', openedLink: false });
+  });
+
+  it('a reload after a bad link works on in the slot the bad link showed, not in the one this tab used before', () => {
+    // This tab worked on a shared copy; then both slots came to hold what this version cannot read (a newer format).
+    const visits = new Visits();
+    visits.slots.tab.write({ slot: 'link', saved: true });
+    for (const slot of ['mine', 'link'] as const) visits.local.setItem(slotKey(slot), JSON.stringify({ ...mine, v: 9 }));
+    expect(visits.open(bad)).toMatchObject({ document: null, slot: 'mine' });
+    const reload = visits.open('reload');
+    expect(reload.slot).toBe('mine');
+    expect(reload.document).toEqual(toSavedDocument(defaultDocument()));
   });
 });
 

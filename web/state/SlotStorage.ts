@@ -76,7 +76,7 @@ export class SlotStorage {
     return text !== null && text !== undefined;
   }
 
-  /** The slot the user worked in last ('mine' when unknown). */
+  /** The slot shown or worked in last ('mine' when unknown). */
   get active(): Slot {
     return this.get(ACTIVE_KEY) === 'link' ? 'link' : 'mine';
   }

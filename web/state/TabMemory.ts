@@ -7,7 +7,7 @@ import type { Slot } from './SlotStorage';
  */
 export interface TabRecord {
   readonly slot: Slot;
-  /** Whether the last autosave of that slot was written (then the stored copy is the newest). */
+  /** Whether the last autosave of that slot was written (then the stored copy is the newest); false before the first, when the address is. */
   readonly saved: boolean;
 }
 

@@ -41,8 +41,8 @@ function documentOf(read: SlotRead): SavedDocument | null {
  * Decides the start: a link opens in the slot that already holds its work, else in 'link' (or in
  * 'mine' when the user has no work of their own yet), so it never overwrites the user's work. After
  * a reload the address is the tab's own, maybe a moment older than its autosaved copy: that copy is
- * taken when it was written. Without a usable link the app resumes the slot used last; after a
- * refused link it prefers the user's own work, so they never face an empty scene because of a bad link.
+ * taken when it was written. Without a usable link the app resumes the slot shown last (recordStart);
+ * after a refused link it prefers the user's own work, so they never face an empty scene because of a bad link.
  */
 export function chooseStartDocument(input: StartInput): StartDocument {
   const problems: StartProblem[] = slotProblems(input);
@@ -74,10 +74,20 @@ function slotProblems(input: StartInput): StartProblem[] {
   return problems;
 }
 
-/** The start, read from the page's address `hash`, the autosave slots and this tab's memory. */
-export function readStartDocument(hash: string, storage: SlotStorage): StartDocument {
+/** The start, read from the page's address `hash`, the autosave slots and (after a reload) this tab's memory. */
+export function readStartDocument(hash: string, storage: SlotStorage, returning = isReturningLoad()): StartDocument {
   return chooseStartDocument({
     link: decodeHash(hash), mine: storage.read('mine'), linked: storage.read('link'), active: storage.active,
-    tab: isReturningLoad() ? storage.tab.read() : null,
+    tab: returning ? storage.tab.read() : null,
   });
+}
+
+/**
+ * Notes the start in storage, before any edit: the next visit without a link resumes the slot shown
+ * (after a refused link, the user's own work, not the shared copy shown before it), and a reload of
+ * this tab takes its address, just written with the shown document.
+ */
+export function recordStart(storage: SlotStorage, start: StartDocument): void {
+  storage.setActive(start.slot);
+  storage.tab.write({ slot: start.slot, saved: false });
 }

@@ -9,7 +9,7 @@ import type { DocumentStore } from '../state/DocumentStore';
 import { Emitter } from '../state/Emitter';
 import type { Playback } from '../state/Playback';
 import { slotKey, type Slot, type SlotStorage, type StorageProblem } from '../state/SlotStorage';
-import type { StartDocument } from '../state/startDocument';
+import { recordStart, type StartDocument } from '../state/startDocument';
 import type { UndoHistory } from '../state/UndoHistory';
 import { documentErrorText, notesText } from './documentMessages';
 import { DOCUMENT_FILE_NAME, downloadDocument, readDocumentFile, sortFiles } from './DocumentFileIo';
@@ -60,6 +60,7 @@ export class DocumentSession {
     document.addEventListener('visibilitychange', () => document.visibilityState === 'hidden' && this.flush());
     window.addEventListener('hashchange', () => this.followAddress());
     this.address.writeNow();
+    recordStart(d.storage, start);
     if (start.openedLink) this.autosave.saveNow();
   }
 
