@@ -104,7 +104,8 @@ async function start(): Promise<void> {
   const editor = new EditorState();
   const playback = new Playback(store.document.track.keys[0].time);
   const keys = new KeyCommands(store, editor);
-  const toast = new Toast(overlay, () => localizer.t('toast.close'));
+  // Messages have a row of the layout to themselves, between the overlay's panels and the timeline.
+  const toast = new Toast(app, localizer);
   store.onRefused(({ error }) => toast.show(editRefusalMessage(localizer, error), 'error'));
   if (crowd === 'invalid') toast.show(localizer.t('crowd.invalid'), 'error'); // and the editor opens as usual
 
@@ -240,6 +241,7 @@ async function start(): Promise<void> {
     teaching.frame(playback.time);
     if (scene.render() && firstFrame) {
       firstFrame = false;
+      toast.firstFrameDrawn(); // info messages shown while loading start their time now
       hook.resolve();
     }
   });

@@ -35,7 +35,7 @@ describe('storage that refuses', () => {
     expect(await app.page.locator('.toast').count()).toBe(0);
     await app.press('3');
     expect(await toastText(app, 'error', 'storage is full')).toBe(FULL);
-    await app.clickGround(2, 4);
+    await app.clickGround(2, 2); // clear of the error, which stays above the timeline until it is closed
     await app.waitFor((h) => h.document().track.keys.length === 6);
     await app.press('Control+z');
     await app.waitFor((h) => h.document().track.keys.length === 5);
@@ -67,7 +67,7 @@ describe('storage that refuses', () => {
     expect(await toastText(app, 'error', 'autosave')).toBe(BLOCKED);
     await app.press('2');
     await app.press('4');
-    await app.clickGround(2, 4);
+    await app.clickGround(2, 2); // clear of the error, which stays above the timeline until it is closed
     await app.waitFor((h) => h.document().track.keys.length === 6);
     await app.page.waitForTimeout(600);
     expect(await app.page.locator('.toast.error').count(), 'told once').toBe(1);

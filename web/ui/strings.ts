@@ -100,6 +100,7 @@ const STRINGS = {
   'model.dropHint': { ja: 'OBJファイル (とMTL) をドロップするとモデルを置き換えます', en: 'Drop an OBJ file (and its MTL) to replace the model' },
 
   'toast.close': { ja: '閉じる', en: 'Close' },
+  'toast.more': { ja: 'ほかに {n} 件のメッセージ (閉じると次を表示)', en: '{n} more (close a message to see the next)' },
 
   'help.title': { ja: '操作方法', en: 'How to use' },
   'help.intro': {
