@@ -1,14 +1,11 @@
 import { chromium, type Browser, type Page } from 'playwright-core';
 import { inject } from 'vitest';
+import { CHROMIUM_ARGS, CHROMIUM_PATH } from './chromium';
 
-/** Debian's Chromium, headless, with WebGL2 through SwiftShader and no calls to the outside. */
-export const CHROMIUM_ARGS = [
-  '--headless', '--no-sandbox', '--disable-background-networking', '--disable-component-update',
-  '--disable-sync', '--no-first-run', '--disable-quic', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-];
+export { CHROMIUM_ARGS };
 
 export function launchBrowser(): Promise<Browser> {
-  return chromium.launch({ executablePath: '/usr/bin/chromium', args: CHROMIUM_ARGS });
+  return chromium.launch({ executablePath: CHROMIUM_PATH, args: CHROMIUM_ARGS });
 }
 
 export interface AppPage {
@@ -29,6 +26,8 @@ export interface OpenOptions {
   initScript?: string;
   /** Wait for `__keyframeStudio.ready` (default true; false for a page that cannot start). */
   waitForReady?: boolean;
+  /** Called with the new page before it loads the app (e.g. to start a DevTools session). */
+  beforeLoad?: (page: Page) => Promise<void>;
 }
 
 /** Opens the built app at `suffix` (query and hash) in a new page (in its own context) and waits until it is ready. */
@@ -43,6 +42,7 @@ export async function openApp(browser: Browser, suffix = '', options: OpenOption
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.on('pageerror', (e) => errors.push(String(e)));
   if (options.initScript) await page.addInitScript(options.initScript);
+  await options.beforeLoad?.(page);
   await page.goto(`${options.base ?? inject('appUrl')}${suffix}`);
   if (options.waitForReady ?? true) {
     await page.waitForFunction(() => (window as unknown as { __keyframeStudio?: { ready?: unknown } }).__keyframeStudio?.ready === true, null, { timeout: 30_000 });

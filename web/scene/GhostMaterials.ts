@@ -22,7 +22,7 @@ export class GhostMaterials {
     copy.traverse((o) => {
       if (!(o instanceof Mesh)) return;
       o.castShadow = false;
-      o.material = Array.isArray(o.material) ? o.material.map((m) => this.ghost(m)) : this.ghost(o.material);
+      o.material = Array.isArray(o.material) ? o.material.map((m) => this.of(m)) : this.of(o.material);
     });
     return copy;
   }
@@ -32,7 +32,8 @@ export class GhostMaterials {
     this.cache.clear();
   }
 
-  private ghost(original: Material): Material {
+  /** The ghost version of `original` (the same object for the same material). */
+  of(original: Material): Material {
     let m = this.cache.get(original);
     if (!m) {
       m = original.clone();

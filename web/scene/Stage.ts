@@ -19,6 +19,8 @@ export class Stage {
   readonly ground: Mesh;
   /** Listeners for a new canvas size (CSS pixels). */
   private readonly resizeListeners: ((width: number, height: number) => void)[] = [];
+  /** Listeners called before each drawn frame. */
+  private readonly drawListeners: (() => void)[] = [];
   private readonly projected = new Vector3();
   /** Whether something visible changed since the last frame (drawing only then saves a laptop's battery). */
   private dirty = true;
@@ -70,6 +72,11 @@ export class Stage {
     return this.container.clientHeight || 1;
   }
 
+  /** Calls `listener` before each frame is drawn, with the camera where it will be drawn from. */
+  onBeforeDraw(listener: () => void): void {
+    this.drawListeners.push(listener);
+  }
+
   /** Asks for a new frame. */
   invalidate(): void {
     this.dirty = true;
@@ -80,6 +87,7 @@ export class Stage {
     this.orbit.update(); // moves on with damping; asks for a frame through 'change'
     if (!this.dirty) return false;
     this.dirty = false;
+    for (const listener of this.drawListeners) listener();
     this.renderer.render(this.scene, this.camera);
     this.labels.render(this.scene, this.camera);
     return true;

@@ -32,6 +32,7 @@ export class StudioScene {
     this.markers = new KeyMarkers(labeler);
     this.stage.scene.add(this.animated.root, this.markers.root, this.trajectory.root);
     this.stage.onResize((w, h) => this.trajectory.setResolution(w, h));
+    this.stage.onBeforeDraw(() => this.markers.sortFrom(this.stage.camera.position));
     // The gizmo listens to the canvas before the picker, so the picker can tell a gizmo press.
     this.gizmo = new KeyGizmo(this.stage, handlers);
     this.picker = new KeyPicker(this.stage, this.markers, () => this.gizmo.busy, handlers);

@@ -153,8 +153,9 @@ export class Timeline {
     return this.viewEnd - this.viewStart;
   }
 
-  private timeToX(time: number): number {
-    return PADDING + ((Math.min(Math.max(time, this.viewStart), this.viewEnd) - this.viewStart) / this.viewSpan) * this.trackWidth;
+  /** `width`: the track's, when the caller has read it already (each read of it may force a layout). */
+  private timeToX(time: number, width = this.trackWidth): number {
+    return PADDING + ((Math.min(Math.max(time, this.viewStart), this.viewEnd) - this.viewStart) / this.viewSpan) * width;
   }
 
   private xToTime(clientX: number): number {
@@ -162,27 +163,29 @@ export class Timeline {
     return Math.min(Math.max(this.viewStart + (x / this.trackWidth) * this.viewSpan, this.viewStart), this.viewEnd);
   }
 
+  /** Places the ruler, the markers and the span; the track's width is read once, before any write. */
   private layout(): void {
-    this.drawRuler();
+    const width = this.trackWidth;
+    this.drawRuler(width);
     this.markers.forEach((m, i) => {
       const key = this.keys[i];
       if (!key) return;
-      m.style.left = `${this.timeToX(key.time)}px`;
+      m.style.left = `${this.timeToX(key.time, width)}px`;
       m.classList.toggle('selected', i === this.selected);
     });
-    const first = this.keys[0]?.time ?? 0;
-    const last = this.keys[this.keys.length - 1]?.time ?? 0;
-    this.span.style.left = `${this.timeToX(first)}px`;
-    this.span.style.width = `${this.timeToX(last) - this.timeToX(first)}px`;
+    const first = this.timeToX(this.keys[0]?.time ?? 0, width);
+    const last = this.timeToX(this.keys[this.keys.length - 1]?.time ?? 0, width);
+    this.span.style.left = `${first}px`;
+    this.span.style.width = `${last - first}px`;
     this.shownTime = NaN;
     this.setTime(this.time, this.playing);
   }
 
-  private drawRuler(): void {
-    const scale = `${this.viewStart}|${this.viewEnd}|${this.trackWidth}`;
+  private drawRuler(width: number): void {
+    const scale = `${this.viewStart}|${this.viewEnd}|${width}`;
     if (scale === this.rulerScale) return;
     this.rulerScale = scale;
-    const pxPerSecond = this.trackWidth / this.viewSpan;
+    const pxPerSecond = width / this.viewSpan;
     const major = niceStep(MIN_LABEL_SPACING / pxPerSecond);
     const minor = major * MINOR_FRACTIONS.find((f) => f * major * pxPerSecond >= MIN_TICK_SPACING)!;
     const ticks: HTMLElement[] = [];
@@ -190,7 +193,7 @@ export class Timeline {
       const t = i * minor;
       const isMajor = Math.abs(t / major - Math.round(t / major)) < 1e-6;
       const tick = element('div', isMajor ? 'tl-tick major' : 'tl-tick');
-      tick.style.left = `${this.timeToX(t)}px`;
+      tick.style.left = `${this.timeToX(t, width)}px`;
       if (isMajor) tick.append(element('span', 'tl-tick-label', String(Math.round(t))));
       ticks.push(tick);
     }
