@@ -1,30 +1,15 @@
 #!/usr/bin/env node
-// `npm run bench`: bundles bench/main.ts (TypeScript) with vite's build API in SSR mode into .cache/bench/
-// (Node 20 cannot strip types), builds the app into dist/ if it is missing (for its JS size), then runs the
-// bundle in a fresh Node with --expose-gc. Env: BENCH_SIZES=1000,10000 picks the track counts.
+// `npm run bench`: bundles bench/main.ts (TypeScript) into .cache/bench/main/ (bench/bundle.mjs), builds the app
+// into dist/ if it is missing (for its JS size), then runs the bundle in a fresh Node with --expose-gc.
+// Env: BENCH_SIZES=1000,10000 picks the track counts. (`npm run bench` then runs bench/load.mjs, the load times.)
 import { spawnSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { build } from 'vite';
+import { bundleBench } from './bundle.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
-const outDir = join(root, '.cache', 'bench');
-
-await build({
-  configFile: false,
-  root,
-  logLevel: 'warn',
-  build: {
-    ssr: join(root, 'bench', 'main.ts'),
-    outDir,
-    emptyOutDir: true,
-    target: 'node20',
-    minify: false,
-    rollupOptions: { output: { entryFileNames: 'main.mjs' } },
-  },
-  ssr: { noExternal: true }, // one self-contained file: three and gl-matrix bundled in
-});
+const bundle = await bundleBench(root, 'main.ts', 'main');
 
 if (!existsSync(join(root, 'dist', 'assets'))) {
   console.log('[bench] dist/ is missing: building the app (npx vite build) for its JS size');
@@ -32,7 +17,7 @@ if (!existsSync(join(root, 'dist', 'assets'))) {
   if (built.status !== 0) console.log('[bench] the app build failed; the size table will say so');
 }
 
-const result = spawnSync(process.execPath, ['--expose-gc', join(outDir, 'main.mjs')], {
+const result = spawnSync(process.execPath, ['--expose-gc', bundle], {
   cwd: root,
   stdio: 'inherit',
   env: { ...process.env, BENCH_ROOT: root },

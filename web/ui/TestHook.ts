@@ -55,6 +55,9 @@ export interface KeyframeStudioHook {
   teaching(): TeachingSnapshot | null;
 }
 
+/** The name of the performance mark set when the first frame is drawn (time since navigation start). */
+export const FIRST_FRAME_MARK = 'keyframe-studio:first-frame';
+
 /** The readers behind the hook, given by the app once it runs. */
 export type HookReaders = Omit<KeyframeStudioHook, 'ready' | 'whenReady' | 'isReady' | 'teaching'> & { teaching?: () => TeachingSnapshot };
 
@@ -110,6 +113,8 @@ export function installTestHook(): { connect(readers: HookReaders): void; resolv
   return {
     connect: (r) => (readers = r),
     resolve: () => {
+      // In the page's performance timeline too, so a benchmark (or DevTools) sees when the first frame came.
+      if (!ready) performance.mark(FIRST_FRAME_MARK);
       ready = true;
       settle.resolve();
     },

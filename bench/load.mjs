@@ -1,0 +1,21 @@
+#!/usr/bin/env node
+// `npm run bench:load` (and the end of `npm run bench`): the time from navigation start to the first drawn
+// frame in headless Chromium, for the default editor and a 1,000-key link. Builds the app into
+// .cache/bench/app/ (so the figures are the current code's), bundles bench/loadMain.ts and runs it.
+// Env: BENCH_DIST=folder times that build as it is instead (e.g. an older one, for a before/after);
+// BENCH_LOADS=n timed loads per case (default 5).
+import { spawnSync } from 'node:child_process';
+import { dirname, join, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { build } from 'vite';
+import { bundleBench } from './bundle.mjs';
+
+const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+let dist = process.env.BENCH_DIST ? resolve(process.env.BENCH_DIST) : undefined;
+if (!dist) {
+  dist = join(root, '.cache', 'bench', 'app');
+  await build({ root, logLevel: 'warn', build: { outDir: dist, emptyOutDir: true } });
+}
+const bundle = await bundleBench(root, 'loadMain.ts', 'load');
+const result = spawnSync(process.execPath, [bundle], { cwd: root, stdio: 'inherit', env: { ...process.env, BENCH_DIST: dist } });
+process.exit(result.status ?? 1);
