@@ -7,9 +7,9 @@ import { chromium, type Browser } from 'playwright-core';
 import { CHROMIUM_ARGS, CHROMIUM_PATH } from '../tests/e2e/chromium';
 import { startStaticServer } from '../tests/e2e/staticServer';
 import { manyKeysDocument } from '../tests/support/manyKeysDocument';
-import { encodeToHash } from '../web/state/DocumentCodec';
-import { MAX_KEYS } from '../web/state/documentSchema';
-import { FIRST_FRAME_MARK } from '../web/ui/TestHook';
+import { encodeToHash } from '../web/state/persistence/DocumentCodec';
+import { MAX_KEYS } from '../web/state/persistence/documentSchema';
+import { FIRST_FRAME_MARK } from '../web/app/TestHook';
 import { formatMs, markdownTable } from './report';
 
 const dist = process.env.BENCH_DIST!;

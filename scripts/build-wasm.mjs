@@ -4,7 +4,7 @@
 import { createHash } from 'node:crypto';
 import { execFileSync } from 'node:child_process';
 import { existsSync, mkdirSync, readdirSync, readFileSync, renameSync, rmSync, writeFileSync } from 'node:fs';
-import { dirname, join } from 'node:path';
+import { dirname, join, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
@@ -29,8 +29,9 @@ function emccEnv() {
   return { ...process.env, NODE_PATH: path };
 }
 
+/** Every .cpp and .h below wasm/src, as '/'-separated paths from it (the hash names them, so a move rebuilds). */
 function sources() {
-  return readdirSync(srcDir).filter((f) => /\.(cpp|h)$/.test(f)).sort();
+  return readdirSync(srcDir, { recursive: true }).map((f) => f.split(sep).join('/')).filter((f) => /\.(cpp|h)$/.test(f)).sort();
 }
 
 function hashOf(variant) {
@@ -54,7 +55,7 @@ export function buildWasm({ force = false, log = console.log } = {}) {
     // Build beside the target, then rename: a test run reading the .wasm meanwhile never sees half a file.
     const partial = join(outDir, `.${v.name}.${process.pid}.wasm`);
     try {
-      execFileSync('emcc', [...COMMON, ...v.flags, ...units, '-o', partial], { stdio: 'inherit', env: emccEnv() });
+      execFileSync('emcc', [...COMMON, ...v.flags, `-I${srcDir}`, ...units, '-o', partial], { stdio: 'inherit', env: emccEnv() });
       renameSync(partial, out);
     } finally {
       rmSync(partial, { force: true });

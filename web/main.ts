@@ -3,43 +3,44 @@ import './styles.css';
 import { loadCore, type Core } from './core/index';
 import { ObjModelLoader } from './scene/ObjModelLoader';
 import { StudioScene } from './scene/StudioScene';
-import { TrackSampler } from './scene/TrackSampler';
-import { fromSavedDocument } from './state/documentIo';
-import { DocumentStore } from './state/DocumentStore';
+import { TrackSampler } from './app/TrackSampler';
+import { fromSavedDocument } from './state/persistence/documentIo';
+import { DocumentStore } from './state/document/DocumentStore';
 import { EditorState } from './state/EditorState';
-import { KeyCommands } from './state/KeyCommands';
+import { KeyCommands } from './state/document/KeyCommands';
 import { Playback } from './state/Playback';
-import { checkSavable } from './state/savableDocument';
-import { SlotStorage } from './state/SlotStorage';
-import { readStartDocument } from './state/startDocument';
-import { copyDocument, defaultDocument } from './state/StudioDocument';
-import { UndoHistory } from './state/UndoHistory';
-import { createBuiltinModel } from './ui/builtinModels';
-import { checkCapabilities } from './ui/capabilities';
+import { checkSavable } from './state/persistence/savableDocument';
+import { SlotStorage } from './state/persistence/SlotStorage';
+import { TabMemory } from './state/persistence/TabMemory';
+import { readStartDocument } from './state/persistence/startDocument';
+import { copyDocument, defaultDocument } from './state/document/StudioDocument';
+import { UndoHistory } from './state/document/UndoHistory';
+import { createBuiltinModel } from './scene/builtinModels';
+import { checkCapabilities } from './app/capabilities';
 import { formatSeconds } from './ui/dom';
 import { editRefusalMessage } from './ui/documentMessages';
-import { DEFAULT_MODEL } from './ui/DocumentSession';
-import { DocumentUi } from './ui/DocumentUi';
-import { createActions } from './ui/EditorActions';
-import { EmbedPlayer } from './ui/EmbedPlayer';
-import { embedOptions } from './ui/embedOptions';
-import { CrowdPage } from './ui/CrowdPage';
-import { crowdSize } from './ui/crowdOptions';
-import { HelpOverlay } from './ui/HelpOverlay';
-import { Menu } from './ui/Menu';
-import { MethodBadge } from './ui/MethodBadge';
+import { DEFAULT_MODEL } from './ui/document/DocumentSession';
+import { DocumentUi } from './ui/document/DocumentUi';
+import { createActions } from './ui/editor/EditorActions';
+import { EmbedPlayer } from './ui/embed/EmbedPlayer';
+import { embedOptions } from './ui/embed/embedOptions';
+import { CrowdPage } from './ui/crowd/CrowdPage';
+import { crowdSize } from './ui/crowd/crowdOptions';
+import { HelpOverlay } from './ui/editor/HelpOverlay';
+import { Menu } from './ui/editor/Menu';
+import { MethodBadge } from './ui/editor/MethodBadge';
 import { modelErrorMessage } from './ui/messages';
-import { ModelFileInput } from './ui/ModelFileInput';
-import { Shortcuts } from './ui/Shortcuts';
+import { ModelFileInput } from './ui/editor/ModelFileInput';
+import { Shortcuts } from './ui/editor/Shortcuts';
 import { detectLanguage, Localizer, type StringId } from './ui/strings';
-import { TeachingMenu } from './ui/TeachingMenu';
-import { TeachingViews } from './ui/TeachingViews';
-import { installTestHook } from './ui/TestHook';
+import { TeachingMenu } from './ui/teaching/TeachingMenu';
+import { TeachingViews } from './ui/teaching/TeachingViews';
+import { installTestHook } from './app/TestHook';
 import { Timeline } from './ui/Timeline';
 import { Toast } from './ui/Toast';
-import { Toolbar } from './ui/Toolbar';
+import { Toolbar } from './ui/editor/Toolbar';
 import { showUnsupportedPage } from './ui/UnsupportedPage';
-import { readCamera } from './ui/stageCamera';
+import { readCamera } from './scene/stageCamera';
 
 const hook = installTestHook();
 const app = document.getElementById('app')!;
@@ -92,10 +93,11 @@ async function start(): Promise<void> {
 
   // State: the document (every edit through the store, checked by compiling it), the editor, the playhead.
   const sampler = new TrackSampler(core);
-  // The start document: a shared link, else the autosaved work (web/state/startDocument.ts). Every document
+  // The start document: a shared link, else the autosaved work (web/state/persistence/startDocument.ts). Every document
   // the store holds passes the format's validator too, so it can always be autosaved and opened again.
   const storage = new SlotStorage();
-  const start = readStartDocument(location.hash, storage);
+  const tab = new TabMemory();
+  const start = readStartDocument(location.hash, storage, tab);
   const store = new DocumentStore(start.document ? fromSavedDocument(start.document) : defaultDocument(), (doc) => {
     checkSavable(doc);
     sampler.use(doc.track);
@@ -134,7 +136,7 @@ async function start(): Promise<void> {
       toast.show(modelErrorMessage(localizer, error), 'error');
     }
   };
-  // Dropped files: a .json document opens, model files load (web/ui/DocumentFileIo.ts sorts them).
+  // Dropped files: a .json document opens, model files load (web/ui/document/DocumentFileIo.ts sorts them).
   const fileInput = new ModelFileInput(app, localizer, (files) => void documents.session.openFiles(files, (models) => void importModel(models)));
 
   // The UI.
@@ -193,7 +195,7 @@ async function start(): Promise<void> {
   });
   // Undo/redo, save/open, share, embed, autosave and the way back to the user's own work.
   const documents = new DocumentUi({
-    app, overlay, toolbar: toolbar.root, store, history, playback, stage: scene.stage, toast, localizer, storage, start,
+    app, overlay, toolbar: toolbar.root, store, history, playback, stage: scene.stage, toast, localizer, storage, tab, start,
     showModel: (model) => scene.setModel(model), startTime: () => sampler.startTime, modal: () => help.isOpen,
   });
 

@@ -1,12 +1,12 @@
 // Drives the app as a person would (page.mouse, page.keyboard, the menu's own <select>s) and reads
-// its state through the read-only hook `window.__keyframeStudio` (web/ui/TestHook.ts).
+// its state through the read-only hook `window.__keyframeStudio` (web/app/TestHook.ts).
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Browser, Locator, Page } from 'playwright-core';
 import { expect } from 'vitest';
 import type { Key } from '../../web/core/types';
-import type { StudioDocument } from '../../web/state/StudioDocument';
-import type { KeyframeStudioHook, ScreenPoint } from '../../web/ui/TestHook';
+import type { StudioDocument } from '../../web/state/document/StudioDocument';
+import type { KeyframeStudioHook, ScreenPoint } from '../../web/app/TestHook';
 import { openApp, type OpenOptions } from './browser';
 import { decodePng, type Image } from './pixels';
 

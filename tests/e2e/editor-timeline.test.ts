@@ -1,7 +1,7 @@
 // The timeline in a real browser: scrubbing the playhead, playing, and retiming keys (drag, typed time).
 import type { Browser } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { MIN_KEY_GAP } from '../../web/state/StudioDocument';
+import { MIN_KEY_GAP } from '../../web/state/document/StudioDocument';
 import { App } from './appDriver';
 import { launchBrowser } from './browser';
 

@@ -4,7 +4,7 @@ import type { Server } from 'node:http';
 import { tmpdir } from 'node:os';
 import type { Frame, Page } from 'playwright-core';
 import { expect } from 'vitest';
-import type { PlayerEvent } from '../../web/ui/EmbedApi';
+import type { PlayerEvent } from '../../web/ui/embed/EmbedApi';
 import { startStaticServer } from './staticServer';
 
 /** The host page: `?src=` the player's address (in an iframe of `w` × `h`), or `?html=` a snippet to paste. */

@@ -4,7 +4,7 @@
 import type { Server } from 'node:http';
 import type { Browser, Frame, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import type { PlayerEvent } from '../../web/ui/EmbedApi';
+import type { PlayerEvent } from '../../web/ui/embed/EmbedApi';
 import { launchBrowser } from './browser';
 import { ask, playerFrame, received, startHost } from './embed-helpers';
 import { linkTo, sharedDocument } from './share-helpers';

@@ -4,8 +4,8 @@
 import { zlibSync } from 'fflate';
 import type { Browser } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { encodeBase64url } from '../../web/state/base64url';
-import { encodeToHash } from '../../web/state/DocumentCodec';
+import { encodeBase64url } from '../../web/state/persistence/base64url';
+import { encodeToHash } from '../../web/state/persistence/DocumentCodec';
 import { App } from './appDriver';
 import { launchBrowser } from './browser';
 import { closeToasts, linkTo, reopen, sharedDocument, storedDocument, toastText } from './share-helpers';

@@ -4,7 +4,7 @@
 import { readFileSync } from 'node:fs';
 import type { Browser } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { serializeDocument } from '../../web/state/DocumentCodec';
+import { serializeDocument } from '../../web/state/persistence/DocumentCodec';
 import { App } from './appDriver';
 import { launchBrowser } from './browser';
 import { closeToasts, sharedDocument, toastText } from './share-helpers';

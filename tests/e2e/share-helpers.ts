@@ -2,10 +2,10 @@
 // documents by link, reading the address bar, the messages, and edits made with real input.
 import { expect } from 'vitest';
 import type { Key } from '../../web/core/types';
-import { decodeHash, encodeToHash } from '../../web/state/DocumentCodec';
-import type { SavedDocument } from '../../web/state/documentSchema';
-import { toSavedDocument } from '../../web/state/documentIo';
-import { defaultDocument } from '../../web/state/StudioDocument';
+import { decodeHash, encodeToHash } from '../../web/state/persistence/DocumentCodec';
+import type { SavedDocument } from '../../web/state/persistence/savedDocument';
+import { toSavedDocument } from '../../web/state/persistence/documentIo';
+import { defaultDocument } from '../../web/state/document/StudioDocument';
 import type { App } from './appDriver';
 import { distance } from './appDriver';
 

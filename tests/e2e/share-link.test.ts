@@ -3,7 +3,7 @@
 // same poses, view and camera; the Share button copies the link; a link never overwrites the user's work.
 import type { Browser } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import type { SavedDocument } from '../../web/state/documentSchema';
+import type { SavedDocument } from '../../web/state/persistence/savedDocument';
 import { App } from './appDriver';
 import { launchBrowser } from './browser';
 import {

@@ -4,7 +4,7 @@
 // layouts (not one per key). Its load time is the load benchmark's (npm run bench:load), not a test's.
 import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { MAX_KEYS } from '../../web/state/documentSchema';
+import { MAX_KEYS } from '../../web/state/persistence/documentSchema';
 import { manyKeysDocument } from '../support/manyKeysDocument';
 import { App } from './appDriver';
 import { launchBrowser } from './browser';

@@ -5,7 +5,7 @@
 import type { Browser } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Key } from '../../web/core/types';
-import { quatFromYawPitchRoll } from '../../web/state/StudioDocument';
+import { quatFromYawPitchRoll } from '../../web/state/document/StudioDocument';
 import { App } from './appDriver';
 import { launchBrowser } from './browser';
 import { around, distinctColours } from './pixels';

@@ -3,7 +3,7 @@
 // Ctrl+Y go forward again, and a whole gizmo drag or timeline drag is one step.
 import type { Browser } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import type { StudioDocument } from '../../web/state/StudioDocument';
+import type { StudioDocument } from '../../web/state/document/StudioDocument';
 import { App } from './appDriver';
 import { launchBrowser } from './browser';
 import { dragGizmo, dragMarker } from './share-helpers';

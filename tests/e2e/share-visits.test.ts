@@ -4,7 +4,7 @@
 // "Back to my work" is checked, with a reload after each step.
 import type { Browser } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { encodeToHash } from '../../web/state/DocumentCodec';
+import { encodeToHash } from '../../web/state/persistence/DocumentCodec';
 import { App } from './appDriver';
 import { launchBrowser } from './browser';
 import { closeToasts, reopen, sharedDocument, storedDocument, toastText } from './share-helpers';

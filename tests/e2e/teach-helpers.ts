@@ -1,8 +1,8 @@
 // Helpers of the teaching-view browser tests: open the app still, wait for drawn frames, read the hook, and
 // compare screenshots (decoded in the page itself, by its canvas, so no PNG decoder is needed here).
 import type { Browser, Page } from 'playwright-core';
-import type { KeyframeStudioHook } from '../../web/ui/TestHook';
-import type { TeachingSnapshot } from '../../web/ui/TeachingViews';
+import type { KeyframeStudioHook } from '../../web/app/TestHook';
+import type { TeachingSnapshot } from '../../web/ui/teaching/TeachingViews';
 import { openApp, type AppPage } from './browser';
 
 type Hook = KeyframeStudioHook;

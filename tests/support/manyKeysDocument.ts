@@ -1,7 +1,7 @@
 import type { Key, Vec3 } from '../../web/core/types';
-import type { SavedDocument } from '../../web/state/documentSchema';
-import { toSavedDocument } from '../../web/state/documentIo';
-import { defaultDocument, quatFromYawPitchRoll } from '../../web/state/StudioDocument';
+import type { SavedDocument } from '../../web/state/persistence/savedDocument';
+import { toSavedDocument } from '../../web/state/persistence/documentIo';
+import { defaultDocument, quatFromYawPitchRoll } from '../../web/state/document/StudioDocument';
 
 /**
  * The default document with `count` keys one second apart (t = 1, 2, …): a wandering loop over the

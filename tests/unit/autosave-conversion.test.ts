@@ -3,15 +3,16 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { validateTrack } from '../../web/core/validateTrack';
-import { canonicalize } from '../../web/state/canonicalDocument';
-import { canonicalStudioDocument } from '../../web/state/canonicalStudioDocument';
-import { decodeHash, encodeToHash, parseDocumentText, serializeDocument } from '../../web/state/DocumentCodec';
-import { fromSavedDocument, sceneOf, toSavedDocument, workKey } from '../../web/state/documentIo';
-import { MAX_KEYS, type SavedDocument } from '../../web/state/documentSchema';
-import { DocumentStore } from '../../web/state/DocumentStore';
-import type { Edit } from '../../web/state/Edit';
-import { checkSavable, UnsavableDocument } from '../../web/state/savableDocument';
-import { defaultDocument, freezeDocument, type StudioDocument } from '../../web/state/StudioDocument';
+import { canonicalize } from '../../web/state/persistence/canonicalDocument';
+import { canonicalStudioDocument } from '../../web/state/persistence/canonicalStudioDocument';
+import { decodeHash, encodeToHash, parseDocumentText, serializeDocument } from '../../web/state/persistence/DocumentCodec';
+import { fromSavedDocument, sceneOf, toSavedDocument, workKey } from '../../web/state/persistence/documentIo';
+import { MAX_KEYS } from '../../web/state/persistence/documentSchema';
+import { type SavedDocument } from '../../web/state/persistence/savedDocument';
+import { DocumentStore } from '../../web/state/document/DocumentStore';
+import type { Edit } from '../../web/state/document/Edit';
+import { checkSavable, UnsavableDocument } from '../../web/state/persistence/savableDocument';
+import { defaultDocument, freezeDocument, type StudioDocument } from '../../web/state/document/StudioDocument';
 import { quatArb, trackArb, vec3Arb } from '../support/arbitraries';
 
 function newStore(doc: StudioDocument = defaultDocument()): DocumentStore {

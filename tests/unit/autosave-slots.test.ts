@@ -1,15 +1,15 @@
 // The autosave slots and the start decision: a link never overwrites the user's own work, a broken
 // link or storage never leaves the user with an empty scene, and storage that refuses is reported, not thrown.
 import { describe, expect, it, vi } from 'vitest';
-import { Autosave } from '../../web/state/Autosave';
-import { encodeToHash } from '../../web/state/DocumentCodec';
-import type { SavedDocument } from '../../web/state/documentSchema';
-import { chooseStartDocument as chooseWithTab, readStartDocument, recordStart, type StartDocument, type StartInput } from '../../web/state/startDocument';
-import { SlotStorage, slotKey, type Slot, type SlotRead } from '../../web/state/SlotStorage';
-import { defaultDocument } from '../../web/state/StudioDocument';
-import { TabMemory } from '../../web/state/TabMemory';
-import { toSavedDocument } from '../../web/state/documentIo';
-import { withDocumentHash } from '../../web/state/AddressBar';
+import { Autosave } from '../../web/state/persistence/Autosave';
+import { encodeToHash } from '../../web/state/persistence/DocumentCodec';
+import type { SavedDocument } from '../../web/state/persistence/savedDocument';
+import { chooseStartDocument as chooseWithTab, readStartDocument, recordStart, type StartDocument, type StartInput } from '../../web/state/persistence/startDocument';
+import { SlotStorage, slotKey, type Slot, type SlotRead } from '../../web/state/persistence/SlotStorage';
+import { defaultDocument } from '../../web/state/document/StudioDocument';
+import { TabMemory } from '../../web/state/persistence/TabMemory';
+import { toSavedDocument } from '../../web/state/persistence/documentIo';
+import { withDocumentHash } from '../../web/state/persistence/AddressBar';
 
 /** A Storage in memory; `quota` bytes at most (then setItem throws as browsers do). */
 class MemoryStorage implements Storage {
@@ -37,6 +37,8 @@ const ok = (document: SavedDocument): SlotRead => ({ kind: 'ok', document, notes
 const empty: SlotRead = { kind: 'empty' };
 const mine = work(1.5);
 const shared = work(2.5);
+/** A tab without session storage. */
+const noTab = new TabMemory(() => null);
 
 describe('SlotStorage', () => {
   it('reads back what it wrote, through the validator', () => {
@@ -85,7 +87,7 @@ describe('Autosave', () => {
       const writes = vi.spyOn(memory, 'setItem');
       let current = mine;
       const problems: string[] = [];
-      const autosave = new Autosave(new SlotStorage(() => memory), () => ({ slot: 'mine', document: current }), (p) => problems.push(p));
+      const autosave = new Autosave(new SlotStorage(() => memory), noTab, () => ({ slot: 'mine', document: current }), (p) => problems.push(p));
       for (let i = 0; i < 10; i++) autosave.schedule();
       expect(writes).not.toHaveBeenCalled();
       vi.advanceTimersByTime(1000);
@@ -110,7 +112,7 @@ describe('Autosave', () => {
 
   it('flush() writes a pending change at once (the page is going away)', () => {
     const memory = new MemoryStorage();
-    const autosave = new Autosave(new SlotStorage(() => memory), () => ({ slot: 'link', document: shared }), () => {});
+    const autosave = new Autosave(new SlotStorage(() => memory), noTab, () => ({ slot: 'link', document: shared }), () => {});
     autosave.flush();
     expect(memory.getItem(slotKey('link'))).toBeNull(); // nothing pending, nothing written
     autosave.schedule();
@@ -178,9 +180,9 @@ describe('chooseStartDocument', () => {
     const memory = new MemoryStorage();
     const slots = new SlotStorage(() => memory);
     slots.write('mine', mine);
-    expect(readStartDocument('', slots)).toMatchObject({ document: mine, slot: 'mine' });
-    expect(readStartDocument(withDocumentHash('#embed=1&x', encodeToHash(shared)), slots)).toMatchObject({ document: shared, slot: 'link', openedLink: true });
-    expect(readStartDocument('#d=AAAA', slots)).toMatchObject({ document: mine, problems: [{ kind: 'linkRefused' }] });
+    expect(readStartDocument('', slots, noTab)).toMatchObject({ document: mine, slot: 'mine' });
+    expect(readStartDocument(withDocumentHash('#embed=1&x', encodeToHash(shared)), slots, noTab)).toMatchObject({ document: shared, slot: 'link', openedLink: true });
+    expect(readStartDocument('#d=AAAA', slots, noTab)).toMatchObject({ document: mine, problems: [{ kind: 'linkRefused' }] });
   });
 });
 
@@ -188,16 +190,17 @@ describe('chooseStartDocument', () => {
 class Visits {
   readonly local = new MemoryStorage();
   private readonly session = new MemoryStorage();
-  readonly slots = new SlotStorage(() => this.local, new TabMemory(() => this.session));
+  readonly slots = new SlotStorage(() => this.local);
+  readonly tab = new TabMemory(() => this.session);
   private address = '';
 
   /** A new load of `hash` in this tab, or a reload of its address; writes what the session writes at its start. */
   open(hash: string | 'reload'): StartDocument {
-    const start = readStartDocument(hash === 'reload' ? this.address : hash, this.slots, hash === 'reload');
+    const start = readStartDocument(hash === 'reload' ? this.address : hash, this.slots, this.tab, hash === 'reload');
     const shown = start.document ?? toSavedDocument(defaultDocument());
     this.address = encodeToHash(shown);
-    recordStart(this.slots, start);
-    if (start.openedLink) new Autosave(this.slots, () => ({ slot: start.slot, document: shown }), () => {}).saveNow();
+    recordStart(this.slots, this.tab, start);
+    if (start.openedLink) new Autosave(this.slots, this.tab, () => ({ slot: start.slot, document: shown }), () => {}).saveNow();
     return start;
   }
 
@@ -205,7 +208,7 @@ class Visits {
   back(): void {
     const read = this.slots.read('mine');
     if (read.kind !== 'ok') throw new Error('no work of one\'s own');
-    new Autosave(this.slots, () => ({ slot: 'mine', document: read.document }), () => {}).saveNow();
+    new Autosave(this.slots, this.tab, () => ({ slot: 'mine', document: read.document }), () => {}).saveNow();
     this.address = encodeToHash(read.document);
   }
 }
@@ -268,7 +271,7 @@ describe('starts in a row: what opens next is what was shown', () => {
   it('a reload after a bad link works on in the slot the bad link showed, not in the one this tab used before', () => {
     // This tab worked on a shared copy; then both slots came to hold what this version cannot read (a newer format).
     const visits = new Visits();
-    visits.slots.tab.write({ slot: 'link', saved: true });
+    visits.tab.write({ slot: 'link', saved: true });
     for (const slot of ['mine', 'link'] as const) visits.local.setItem(slotKey(slot), JSON.stringify({ ...mine, v: 9 }));
     expect(visits.open(bad)).toMatchObject({ document: null, slot: 'mine' });
     const reload = visits.open('reload');

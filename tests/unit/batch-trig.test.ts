@@ -1,4 +1,4 @@
-// The batch's polynomial sin/cos (wasm/src/poly_trig.h) against Math.sin/cos over the whole range the batch
+// The batch's polynomial sin/cos (wasm/src/batch/poly_trig.h) against Math.sin/cos over the whole range the batch
 // uses them on (|x| <= pi/2 plus the margin), on both paths: the error bound its comment states.
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';

@@ -2,11 +2,12 @@
 import fc from 'fast-check';
 import { zlibSync } from 'fflate';
 import { describe, expect, it } from 'vitest';
-import { decodeBase64url, encodeBase64url } from '../../web/state/base64url';
-import { decodeHash, encodeToHash, type LinkResult, parseDocumentText } from '../../web/state/DocumentCodec';
-import { ERROR_REASONS } from '../../web/state/documentReasons';
-import { parseDocument, type SavedDocument } from '../../web/state/documentSchema';
-import { defaultDocument } from '../../web/state/StudioDocument';
+import { decodeBase64url, encodeBase64url } from '../../web/state/persistence/base64url';
+import { decodeHash, encodeToHash, type LinkResult, parseDocumentText } from '../../web/state/persistence/DocumentCodec';
+import { ERROR_REASONS } from '../../web/state/persistence/documentReasons';
+import { parseDocument } from '../../web/state/persistence/documentSchema';
+import { type SavedDocument } from '../../web/state/persistence/savedDocument';
+import { defaultDocument } from '../../web/state/document/StudioDocument';
 
 const BASE64URL = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_';
 const sample: SavedDocument = {

@@ -6,11 +6,12 @@ import {
   EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, TANGENT_MODES, type Key, type Quat, type Track, type Vec3,
 } from '../../web/core/types';
 import { SMALLEST_KEY_GAP } from '../../web/core/trackLimits';
-import { encodeBase64url } from '../../web/state/base64url';
-import { canonicalize } from '../../web/state/canonicalDocument';
-import { decodeHash, encodeToHash, parseDocumentText, serializeDocument } from '../../web/state/DocumentCodec';
-import { MAX_MAGNITUDE, parseDocument, type SavedDocument } from '../../web/state/documentSchema';
-import { DEFAULT_VIEW, MAX_PLAYBACK_SPEED, MIN_PLAYBACK_SPEED } from '../../web/state/StudioDocument';
+import { encodeBase64url } from '../../web/state/persistence/base64url';
+import { canonicalize } from '../../web/state/persistence/canonicalDocument';
+import { decodeHash, encodeToHash, parseDocumentText, serializeDocument } from '../../web/state/persistence/DocumentCodec';
+import { MAX_MAGNITUDE, parseDocument } from '../../web/state/persistence/documentSchema';
+import { type SavedDocument } from '../../web/state/persistence/savedDocument';
+import { DEFAULT_VIEW, MAX_PLAYBACK_SPEED, MIN_PLAYBACK_SPEED } from '../../web/state/document/StudioDocument';
 import { keysArb } from '../support/arbitraries';
 
 const magnitudeArb = fc.double({ min: -MAX_MAGNITUDE, max: MAX_MAGNITUDE, noNaN: true });

@@ -1,14 +1,14 @@
 // The one validator: every reason code, where it points, and what an accepted document looks like.
 import { zlibSync } from 'fflate';
 import { describe, expect, it } from 'vitest';
-import { encodeBase64url } from '../../web/state/base64url';
-import { decodeHash, type LinkResult, MAX_DOCUMENT_BYTES, MAX_FILE_LENGTH, MAX_HASH_LENGTH, parseDocumentText } from '../../web/state/DocumentCodec';
-import { ERROR_REASONS, type ErrorReason, type ReasonParams } from '../../web/state/documentReasons';
-import { MAX_KEYS, parseDocument } from '../../web/state/documentSchema';
+import { encodeBase64url } from '../../web/state/persistence/base64url';
+import { decodeHash, type LinkResult, MAX_DOCUMENT_BYTES, MAX_FILE_LENGTH, MAX_HASH_LENGTH, parseDocumentText } from '../../web/state/persistence/DocumentCodec';
+import { ERROR_REASONS, type ErrorReason, type ReasonParams } from '../../web/state/persistence/documentReasons';
+import { MAX_KEYS, parseDocument } from '../../web/state/persistence/documentSchema';
 import { SMALLEST_KEY_GAP } from '../../web/core/trackLimits';
 import { reasonText } from '../../web/ui/documentMessages';
 import { isStringId, Localizer } from '../../web/ui/strings';
-import { DEFAULT_VIEW, MAX_PLAYBACK_SPEED, MIN_PLAYBACK_SPEED } from '../../web/state/StudioDocument';
+import { DEFAULT_VIEW, MAX_PLAYBACK_SPEED, MIN_PLAYBACK_SPEED } from '../../web/state/document/StudioDocument';
 
 type Json = Record<string, unknown>;
 

@@ -8,7 +8,7 @@ import { mat4, vec3 } from 'gl-matrix';
 import { ReferenceTrack } from '../../web/core/ReferenceTrack';
 import { LARGEST_COORDINATE, LARGEST_KEY_TIME, SMALLEST_KEY_GAP } from '../../web/core/trackLimits';
 import type { Key, Quat, Track, Vec3 } from '../../web/core/types';
-import { parseDocument } from '../../web/state/documentSchema';
+import { parseDocument } from '../../web/state/persistence/documentSchema';
 import { COMBINATIONS, trackOf, type Combination } from '../support/adversarialTracks';
 import { batchOn, batchPaths } from '../support/batchPaths';
 

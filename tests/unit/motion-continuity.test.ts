@@ -3,7 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import { ContinuityScratch, orientationContinuityAt, positionContinuityAt } from '../../web/core/continuity';
 import { loadCore, type CoreVariant, type Key, type Quat, type Track, type Vec3 } from '../../web/core/index';
-import { quatFromYawPitchRoll } from '../../web/state/StudioDocument';
+import { quatFromYawPitchRoll } from '../../web/state/document/StudioDocument';
 import { mulberry32 } from './random';
 
 const VARIANTS: CoreVariant[] = ['scalar', 'simd'];

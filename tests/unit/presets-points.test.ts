@@ -3,7 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import { loadCore, type CompiledTrack, type Track } from '../../web/core/index';
 import { ContinuityScratch, positionContinuityAt } from '../../web/core/continuity';
-import { parseDocument } from '../../web/state/documentSchema';
+import { parseDocument } from '../../web/state/persistence/documentSchema';
 import { NEGATED_KEY, negated, PRESETS, presetById } from '../../web/state/presets';
 import { quatToEuler } from '../../web/core/eulerAngles';
 

@@ -2,11 +2,11 @@
 // one step, and what changes nothing (a cancelled drag, a refused or idle edit) is no step.
 import { describe, expect, it } from 'vitest';
 import { validateTrack } from '../../web/core/validateTrack';
-import type { Edit } from '../../web/state/Edit';
-import { DocumentStore } from '../../web/state/DocumentStore';
-import { checkSavable } from '../../web/state/savableDocument';
-import { copyDocument, defaultDocument, quatFromYawPitchRoll, type StudioDocument } from '../../web/state/StudioDocument';
-import { UndoHistory } from '../../web/state/UndoHistory';
+import type { Edit } from '../../web/state/document/Edit';
+import { DocumentStore } from '../../web/state/document/DocumentStore';
+import { checkSavable } from '../../web/state/persistence/savableDocument';
+import { copyDocument, defaultDocument, quatFromYawPitchRoll, type StudioDocument } from '../../web/state/document/StudioDocument';
+import { UndoHistory } from '../../web/state/document/UndoHistory';
 
 /** A store checked as the app checks it (the format's validator, then the core's rules). */
 function newStore(doc: StudioDocument = defaultDocument()): DocumentStore {

@@ -3,12 +3,12 @@ import { constants, deflateRawSync, deflateSync } from 'node:zlib';
 import fc from 'fast-check';
 import { deflateSync as fflateDeflate, zlibSync } from 'fflate';
 import { describe, expect, it } from 'vitest';
-import { encodeBase64url } from '../../web/state/base64url';
-import { inflateBounded } from '../../web/state/boundedInflate';
-import { decodeHash, encodeToHash } from '../../web/state/DocumentCodec';
-import type { SavedDocument } from '../../web/state/documentSchema';
-import { defaultDocument } from '../../web/state/StudioDocument';
-import { adler32 } from '../../web/state/zlibFrame';
+import { encodeBase64url } from '../../web/state/persistence/base64url';
+import { inflateBounded } from '../../web/state/persistence/boundedInflate';
+import { decodeHash, encodeToHash } from '../../web/state/persistence/DocumentCodec';
+import type { SavedDocument } from '../../web/state/persistence/savedDocument';
+import { defaultDocument } from '../../web/state/document/StudioDocument';
+import { adler32 } from '../../web/state/persistence/zlibFrame';
 
 const sample: SavedDocument = { v: 1, ...structuredClone(defaultDocument()), model: { kind: 'builtin', name: 'airplane' } };
 const json = new TextEncoder().encode(JSON.stringify(sample));

@@ -4,11 +4,12 @@
 #include <cstdint>
 #include <cstdlib>
 
-#include "batch.h"
-#include "batch_paths.h"
-#include "derivatives.h"
-#include "sample.h"
-#include "track.h"
+#include "batch/batch.h"
+#include "batch/batch_paths.h"
+#include "runtime/derivatives.h"
+#include "runtime/sample.h"
+#include "offline/track_builder.h"
+#include "runtime/track.h"
 
 #define KF_EXPORT(name) extern "C" __attribute__((export_name(#name)))
 

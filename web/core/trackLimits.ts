@@ -1,6 +1,6 @@
 /**
  * The range of keys every method samples to finite poses and derivatives, in the reference, the core and the
- * batch's float records; the C++ core's wasm/src/limits.h has the same values (why these: wasm/README.md, "Limits").
+ * batch's float records; the C++ core's wasm/src/common/limits.h has the same values (why these: wasm/README.md, "Limits").
  */
 
 /** Neighbouring keys at least this far apart in time (seconds). */

@@ -1,14 +1,14 @@
 import { Box3, Mesh, Vector3, type Material, type Object3D, type Texture } from 'three';
 import type { Key, Track } from '../core/types';
 import type { EditorFields } from '../state/EditorState';
-import type { StudioDocument } from '../state/StudioDocument';
+import type { StudioDocument } from '../state/document/StudioDocument';
 import { AnimatedObject } from './AnimatedObject';
 import { MODEL_SIZE, restingHeight } from './fitModel';
 import { KeyGizmo, type GizmoHandlers } from './KeyGizmo';
 import { KeyMarkers, type KeyLabeler } from './KeyMarkers';
 import { KeyPicker, type PickHandlers } from './KeyPicker';
 import { Stage } from './Stage';
-import type { TrackSampler } from './TrackSampler';
+import type { TrackSampler } from '../app/TrackSampler';
 import { Trajectory } from './Trajectory';
 
 export type StudioSceneHandlers = GizmoHandlers & PickHandlers;

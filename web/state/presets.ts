@@ -1,7 +1,7 @@
 // Built-in example animations for the lecture: each opens in one click and shows one point of the slides.
 import type { Key, Quat, Track, Vec3 } from '../core/types';
-import { canonicalize } from './canonicalDocument';
-import { DEFAULT_VIEW, freezeDocument, quatFromYawPitchRoll, type StudioDocument } from './StudioDocument';
+import { canonicalize } from './persistence/canonicalDocument';
+import { DEFAULT_VIEW, freezeDocument, quatFromYawPitchRoll, type StudioDocument } from './document/StudioDocument';
 import { DEFAULT_TEACH_FIELDS, type TeachFields } from './TeachState';
 
 export type PresetId = 'bspline-loop' | 'bezier-joints' | 'euler-long-way' | 'gimbal-lock' | 'negated-quaternion';

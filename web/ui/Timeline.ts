@@ -1,5 +1,5 @@
 import type { Key } from '../core/types';
-import { MIN_KEY_GAP } from '../state/StudioDocument';
+import { MIN_KEY_GAP } from '../state/document/StudioDocument';
 import { button, element, followPointer, formatSeconds } from './dom';
 import { icon } from './icons';
 import type { Localizer } from './strings';

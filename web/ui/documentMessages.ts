@@ -1,10 +1,10 @@
-import type { DocumentError, Note } from '../state/documentReasons';
-import { UnsavableDocument } from '../state/savableDocument';
+import type { DocumentError, Note } from '../state/persistence/documentReasons';
+import { UnsavableDocument } from '../state/persistence/savableDocument';
 import { refusalMessage } from './messages';
 import { isStringId, type Localizer, type StringId } from './strings';
 
 /**
- * The words for the validator's reason codes (web/state/documentReasons.ts): every document that
+ * The words for the validator's reason codes (web/state/persistence/documentReasons.ts): every document that
  * is refused or changed on the way in is explained in the user's language, never in the codec's English.
  */
 

@@ -1,6 +1,6 @@
 import { TrackError } from '../core/TrackError';
 import { LARGEST_COORDINATE, LARGEST_KEY_TIME, SMALLEST_KEY_GAP } from '../core/trackLimits';
-import { EditRefused } from '../state/EditRefused';
+import { EditRefused } from '../state/document/EditRefused';
 import { ModelLoadError } from '../scene/ObjModelLoader';
 import { isStringId, type Localizer } from './strings';
 

@@ -1,0 +1,52 @@
+// A compiled kf::Track baked for the batch sampler: one 128-byte record per time span, in float except the
+// times. The math stays in the compile step (track.cpp); baking only re-expresses each segment's data in the
+// form the lane kernels read, so every lane of a kernel runs the same instructions.
+#pragma once
+#include <cstdint>
+
+#include "offline/key.h"
+#include "offline/track_builder.h"
+#include "runtime/track.h"
+
+namespace kf {
+
+// Which lane kernel turns a record's rotation rows into a quaternion. A one-key track is a still pose: Step.
+enum class Kernel : int32_t { Step, Euler, Slerp, Count };
+constexpr int32_t kKernelCount = int32_t(Kernel::Count);
+
+// Rows of PoseRecord::rows.
+enum Row : int32_t { kPositionX, kPositionY, kPositionZ, kRotation0, kRotation1, kRotation2, kRowCount };
+
+// One span [lower, upper) of a track's time line: record 0 is before the first key, record k (1 <= k < n)
+// segment k-1, record n at and after the last key. The two holds have s = 0 and constant data, so sampling
+// outside the keys runs the same code as inside.
+struct alignas(128) PoseRecord {
+  double lower, upper;              // -inf / +inf at the ends
+  double origin, inverseDuration;   // s = (t - origin) * inverseDuration: 0 for the holds, whose (0, 0) keep it finite
+  // Position rows (x, y, z): the segment's cubic in s as Bezier control points b0..b3 (see setPosition).
+  // Rotation rows by kernel:
+  //   Step   q.xyzw | unused | unused
+  //   Euler  e0.xyz 0 | (e1 - e0).xyz 0 | the order's signs sx sy sz sw (see eulerQuat in batch_lanes.h)
+  //   Slerp  a.xyzw | c.xyzw | theta 0 0 0     q(s) = cos(s theta) a + sin(s theta) c, c the unit of b - (a.b) a
+  float rows[kRowCount][4];
+};
+static_assert(sizeof(PoseRecord) == 128, "two cache lines per record, aligned as one pair (adjacent-line prefetch)");
+
+// One allocation: this header, then the records (128-byte aligned).
+struct BakedTrack {
+  int32_t recordCount;  // keyCount + 1
+  Kernel kernel;
+  double startTime, duration, inverseDuration;  // for looping; duration 0 (one key) never wraps
+  const PoseRecord* records;
+};
+
+// Bakes a compiled track; `keys` are the keys it was compiled from (for the Step hold after the last key,
+// whose rotation no segment carries). nullptr when out of memory.
+BakedTrack* bakeTrack(const Track& track, const RawKey* keys);
+
+void destroyBakedTrack(BakedTrack* baked);
+
+// Compiles (validating: `why` says why it refused) and bakes keys; nullptr on refusal or out of memory.
+BakedTrack* compileBakedTrack(const RawKey* keys, int32_t keyCount, MethodCodes codes, Refusal* why);
+
+}  // namespace kf

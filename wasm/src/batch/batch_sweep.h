@@ -1,0 +1,121 @@
+// The batch's hot loops, one template for both lane types: per lane (scalar code, in double) the track's
+// time, its record (the bucket's current copy, else the track's next one or a binary search) and local s;
+// then the lane kernel on all lanes at once. A tail shorter than a lane group repeats its last track (the
+// same slot gets the same matrix twice).
+#pragma once
+#include <cmath>
+#include <cstdint>
+
+#include "batch/batch.h"
+#include "batch/lane_kernels.h"
+
+namespace kf {
+
+// The record of `records` holding t: the cached one, the next (time moved forward), the first segment (where
+// a loop wraps to), or found by bisection (reading the record count from the track only then). t is finite.
+inline int32_t locateRecord(const PoseRecord* r, const BakedTrack& track, double t, int32_t cursor) {
+  if (t >= r[cursor].lower) {
+    if (t < r[cursor].upper) return cursor;
+    if (t < r[cursor + 1].upper) return cursor + 1;  // r[cursor].upper is finite, so cursor + 1 exists
+  } else if (t >= r[1].lower && t < r[1].upper) {  // every track has records 0 and 1
+    return 1;
+  }
+  int32_t lo = 0, hi = track.recordCount;  // invariant: r[lo].lower <= t < r[hi].lower (r[count]: +inf)
+  while (hi - lo > 1) {
+    const int32_t mid = lo + (hi - lo) / 2;
+    if (r[mid].lower <= t) lo = mid;
+    else hi = mid;
+  }
+  return lo;
+}
+
+// t moved by whole track durations into [first key, last key) (up to rounding, which the holds absorb).
+inline double wrapTime(const BatchEntry& entry, double t) {
+  return t - std::floor((t - entry.startTime) * entry.inverseDuration) * entry.duration;
+}
+
+// The record's local s at t and u = 1 - s, both from s in double: each float then carries its own ~2^-24
+// relative error, so the Bernstein weights stay accurate at both ends of the segment.
+inline void localTimes(const PoseRecord& record, double t, float* s, float* u) {
+  const double local = (t - record.origin) * record.inverseDuration;
+  *s = float(local);
+  *u = float(1 - local);
+}
+
+// How a sweep gets each slot's time.
+struct SweepClock {
+  double time;
+  const double* offsets;  // per slot, added to time
+  bool loop;
+};
+
+// Samples one bucket into `matrices`; false if some slot's time was not finite (it gets its first key's pose).
+template <class L, Kernel K>
+bool sweepBucket(Bucket& bucket, const SweepClock& clock, float* matrices) {
+  constexpr int32_t W = L::kWidth;
+  const int32_t count = bucket.count;
+  bool finite = true;
+  for (int32_t i = 0; i < count; i += W) {
+    const PoseRecord* records[W];
+    alignas(16) float s[W], u[W];
+    float* out[W];
+    for (int32_t lane = 0; lane < W; ++lane) {
+      const int32_t index = i + lane < count ? i + lane : count - 1;
+      BatchEntry& entry = bucket.entries[index];
+      PoseRecord& record = bucket.current[index];
+      double t = clock.time + clock.offsets[entry.slot];
+      if (!(t - t == 0)) {
+        finite = false;
+        t = entry.startTime;
+      }
+      if (clock.loop) t = wrapTime(entry, t);
+      if (!(t >= record.lower && t < record.upper)) {  // left the current span: fetch the track's record
+        entry.cursor = locateRecord(entry.records, *entry.track, t, entry.cursor);
+        record = entry.records[entry.cursor];
+      }
+      records[lane] = &record;
+      localTimes(record, t, s + lane, u + lane);
+      out[lane] = matrices + 16 * entry.slot;
+    }
+    typename L::F m[16];
+    evaluatePose<L, K>(records, L::lanes(s), L::lanes(u), m);
+    L::storePose(m, out);
+  }
+  return finite;
+}
+
+// Samples every bucket; kf::Error::NonFiniteSampleTime if any slot's time was not finite.
+template <class L>
+int32_t sweepBatch(Batch& batch, double time) {
+  const SweepClock clock{time, batch.offsets, batch.loop};
+  Bucket* b = batch.buckets;
+  bool finite = sweepBucket<L, Kernel::Step>(b[int32_t(Kernel::Step)], clock, batch.matrices);
+  finite &= sweepBucket<L, Kernel::Euler>(b[int32_t(Kernel::Euler)], clock, batch.matrices);
+  finite &= sweepBucket<L, Kernel::Slerp>(b[int32_t(Kernel::Slerp)], clock, batch.matrices);
+  return status(finite ? Error::None : Error::NonFiniteSampleTime);
+}
+
+// `count` positions (x, y, z floats) of one track at even times from t0 to t1, both exactly included (the
+// times of sample.cpp's sampleCurve): lanes are points, each located from the previous point's record.
+template <class L>
+void sweepCurve(const BakedTrack& track, double t0, double t1, int32_t count, float* out3) {
+  constexpr int32_t W = L::kWidth;
+  int32_t cursor = 0;
+  for (int32_t i = 0; i < count; i += W) {
+    const PoseRecord* records[W];
+    alignas(16) float s[W], u[W];
+    float* out[W];
+    for (int32_t lane = 0; lane < W; ++lane) {
+      const int32_t k = i + lane < count ? i + lane : count - 1;
+      const double t = k == 0 ? t0 : k == count - 1 ? t1 : t0 + (t1 - t0) * (double(k) / double(count - 1));
+      cursor = locateRecord(track.records, track, t, cursor);
+      records[lane] = &track.records[cursor];
+      localTimes(*records[lane], t, s + lane, u + lane);
+      out[lane] = out3 + 3 * k;
+    }
+    const Lane4<typename L::F> p = positionAt<L>(records, L::lanes(s), L::lanes(u));
+    L::storePosition(p.x, p.y, p.z, out);
+  }
+}
+
+}  // namespace kf

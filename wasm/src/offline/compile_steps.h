@@ -1,0 +1,35 @@
+// The compile step's stages after validation, one file each. All take validated keys (keyCount >= 2
+// where segments are built) and the keys' normalized rotations, and write into caller-owned arrays.
+#pragma once
+#include <cstdint>
+
+#include "offline/key.h"
+#include "common/methods.h"
+#include "common/quat.h"
+#include "runtime/track.h"
+#include "common/vec3.h"
+
+namespace kf {
+
+// Hermite tangent (per unit time) of every key, by the tangent mode. tangents: keyCount entries.
+void hermiteTangents(const RawKey* keys, const Quat* rotations, int32_t keyCount, TangentMode mode, Vec3* tangents);
+
+// B-spline control points with the phantom ends: out[0] = P_{-1}, out[1 + i] = P_i, out[keyCount + 1] = P_n.
+// With `interpolating`, P_i are solved so the curve passes through the keys. out: keyCount + 2 entries,
+// scratch: keyCount entries.
+void bsplineControlPoints(const RawKey* keys, int32_t keyCount, bool interpolating, Vec3* out, double* scratch);
+
+// Scratch the position stage needs: one Vec3 per key plus two, one double per key.
+struct PositionScratch {
+  Vec3* points;
+  double* values;
+};
+
+// Every segment's position cubic in its local s.
+void buildPositionCubics(const RawKey* keys, const Quat* rotations, int32_t keyCount, Methods methods,
+                         PositionScratch scratch, Segment* segments);
+
+// Every segment's orientation data (step rotation, Euler angles or hemisphere-fixed slerp ends).
+void buildRotationSpans(const Quat* rotations, int32_t keyCount, Methods methods, Segment* segments);
+
+}  // namespace kf

@@ -1,0 +1,113 @@
+#include "runtime/derivatives.h"
+
+#include <cmath>
+
+namespace kf {
+namespace {
+
+// The segment whose motion is under t for a derivative, and the local s there; null where the pose is held.
+// At a key's own time `side` picks the segment after it (Right) or before it (Left), as the reference does.
+struct Place {
+  const Segment* segment;
+  double s;
+};
+
+Place locateForDerivative(const Track& track, double t, Side side) {
+  const int32_t last = track.keyCount - 1;
+  const double* times = track.times;
+  if (last == 0 || t < times[0] || t > times[last]) return {nullptr, 0};
+  if (side == Side::Right && t == times[last]) return {nullptr, 0};
+  if (side == Side::Left && t == times[0]) return {nullptr, 0};
+  if (t == times[last]) return {&track.segments[last - 1], 1};
+  int32_t lo = 0, hi = last;  // invariant: times[lo] <= t < times[hi]
+  while (hi - lo > 1) {
+    const int32_t mid = lo + (hi - lo) / 2;
+    if (times[mid] <= t) lo = mid;
+    else hi = mid;
+  }
+  if (side == Side::Left && t == times[lo]) return {&track.segments[lo - 1], 1};
+  const Segment& segment = track.segments[lo];
+  return {&segment, (t - times[lo]) / segment.duration};
+}
+
+// d/ds and d²/ds² of c0 + c1 s + c2 s² + c3 s³.
+Vec3 firstDerivative(const Cubic& p, double s) { return p.c[1] + s * (2 * p.c[2] + s * (3 * p.c[3])); }
+Vec3 secondDerivative(const Cubic& p, double s) { return 2 * p.c[2] + s * (6 * p.c[3]); }
+
+// Hamilton product a b (x, y, z, w as three.js).
+Quat multiply(Quat a, Quat b) {
+  return {a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y, a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+          a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w, a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z};
+}
+
+// slerp(a, b, s) = (b a⁻¹)^s a turns at a constant rate about the axis of b a⁻¹: ω = axis · 2θ / d.
+// |vector part of b a⁻¹| = sin θ, so axis · 2θ = vector · 2 / sinc θ, which stays exact as θ → 0.
+Vec3 slerpAngularVelocity(const SlerpSpan& span, double duration) {
+  const Quat relative = multiply(span.b, Quat{-span.a.x, -span.a.y, -span.a.z, span.a.w});
+  const double k = 2 * span.invSincTheta / duration;
+  return {k * relative.x, k * relative.y, k * relative.z};
+}
+
+double component(Vec3 v, int axis) { return axis == 0 ? v.x : axis == 1 ? v.y : v.z; }
+
+Vec3 unitAxis(int axis) { return {axis == 0 ? 1.0 : 0.0, axis == 1 ? 1.0 : 0.0, axis == 2 ? 1.0 : 0.0}; }
+
+// v turned by `angle` about the coordinate axis `axis` (0 X, 1 Y, 2 Z), right-handed.
+Vec3 rotateAbout(int axis, double angle, Vec3 v) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  switch (axis) {
+    case 0: return {v.x, c * v.y - s * v.z, s * v.y + c * v.z};
+    case 1: return {c * v.x + s * v.z, v.y, -s * v.x + c * v.z};
+    default: return {c * v.x - s * v.y, s * v.x + c * v.y, v.z};
+  }
+}
+
+// Each three.js order's axes A, B, C with R = R_A R_B R_C (XYZ: Rx Ry Rz), in EulerOrder's order.
+constexpr int kOrderAxes[int32_t(EulerOrder::Count)][3] = {{0, 1, 2}, {1, 0, 2}, {2, 0, 1}, {2, 1, 0}, {1, 2, 0}, {0, 2, 1}};
+
+// R = R_A(e_A) R_B(e_B) R_C(e_C) with e linear in time: ω = ė_A A + ė_B R_A B + ė_C R_A R_B C.
+Vec3 eulerAngularVelocity(const EulerSpan& span, EulerOrder order, double s, double duration) {
+  const int* axes = kOrderAxes[int32_t(order)];
+  const Vec3 e = (1 - s) * span.a + s * span.b;
+  const Vec3 rate = (1 / duration) * (span.b - span.a);
+  const int a = axes[0], b = axes[1], c = axes[2];
+  const Vec3 axisB = rotateAbout(a, component(e, a), unitAxis(b));
+  const Vec3 axisC = rotateAbout(a, component(e, a), rotateAbout(b, component(e, b), unitAxis(c)));
+  return component(rate, a) * unitAxis(a) + component(rate, b) * axisB + component(rate, c) * axisC;
+}
+
+Vec3 angularVelocity(const Segment& segment, Methods methods, double s) {
+  switch (methods.orientation) {
+    case OrientationMethod::Slerp: return slerpAngularVelocity(segment.rotation.slerp, segment.duration);
+    case OrientationMethod::Euler:
+      return eulerAngularVelocity(segment.rotation.euler, methods.eulerOrder, s, segment.duration);
+    case OrientationMethod::None:
+    case OrientationMethod::Count: break;  // a step: no turning inside a segment
+  }
+  return {0, 0, 0};
+}
+
+void write(Vec3 v, double* out) {
+  out[0] = v.x;
+  out[1] = v.y;
+  out[2] = v.z;
+}
+
+}  // namespace
+
+Error sampleMotion(const Track& track, double t, Side side, double* out) {
+  if (!std::isfinite(t)) return Error::NonFiniteSampleTime;
+  const Place place = locateForDerivative(track, t, side);
+  if (place.segment == nullptr) {
+    for (int32_t k = 0; k < kMotionDoubles; ++k) out[k] = 0;
+    return Error::None;
+  }
+  const Segment& segment = *place.segment;
+  const double d = segment.duration;  // the cubic is in s = (t - t_i) / d: ds/dt = 1 / d
+  write((1 / d) * firstDerivative(segment.position, place.s), out);
+  write((1 / (d * d)) * secondDerivative(segment.position, place.s), out + 3);
+  write(angularVelocity(segment, track.methods, place.s), out + 6);
+  return Error::None;
+}
+
+}  // namespace kf

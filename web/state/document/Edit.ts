@@ -1,0 +1,23 @@
+import type { EulerOrder, OrientationMethod, PositionMethod, Quat, TangentMode, Vec3 } from '../../core/types';
+import type { StudioDocument, ViewOptions } from './StudioDocument';
+
+/**
+ * Every change to the document, as a small plain object (serialisable, so that undo/redo,
+ * URL sharing and autosave can record and replay them). Applied only by DocumentStore.
+ */
+export type Edit =
+  /** A new key one time step after key `after` (or after the last key); later keys shift when needed. */
+  | { readonly type: 'addKey'; readonly position: Vec3; readonly rotation: Quat; readonly after?: number }
+  | { readonly type: 'deleteKey'; readonly index: number }
+  | { readonly type: 'moveKey'; readonly index: number; readonly position: Vec3 }
+  | { readonly type: 'rotateKey'; readonly index: number; readonly rotation: Quat }
+  /** `clamp`: keep the key between its neighbours (dragging); otherwise a colliding time is refused (typing). */
+  | { readonly type: 'retimeKey'; readonly index: number; readonly time: number; readonly clamp: boolean }
+  | { readonly type: 'setPositionMethod'; readonly method: PositionMethod }
+  | { readonly type: 'setOrientationMethod'; readonly method: OrientationMethod }
+  | { readonly type: 'setTangentMode'; readonly mode: TangentMode }
+  | { readonly type: 'setEulerOrder'; readonly order: EulerOrder }
+  | { readonly type: 'setView'; readonly options: Partial<ViewOptions> }
+  | { readonly type: 'replaceDocument'; readonly document: StudioDocument };
+
+export type EditType = Edit['type'];

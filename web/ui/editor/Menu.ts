@@ -1,0 +1,120 @@
+import GUI, { type Controller } from 'lil-gui';
+import { EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, TANGENT_MODES } from '../../core/types';
+import type { Edit } from '../../state/document/Edit';
+import { MAX_PLAYBACK_SPEED, MIN_PLAYBACK_SPEED, type StudioDocument } from '../../state/document/StudioDocument';
+import { LANGUAGE_NAMES, LANGUAGES, type Language, type Localizer, type StringId } from '../strings';
+
+export interface MenuHandlers {
+  edit(edit: Edit): void;
+  /** One moment of a continuous edit (the speed slider while it moves); `commit` ends it, as one undo step. */
+  preview(edit: Edit): void;
+  commit(): void;
+  setLanguage(language: Language): void;
+  loadModel(): void;
+  defaultModel(): void;
+  /** Adds more folders (the teaching views'), on every rebuild, before the language choice. */
+  extend?(gui: GUI): void;
+}
+
+/** Options as lil-gui wants them: { shown label: value }. */
+function choices<T extends string>(values: readonly T[], label: (v: T) => string): Record<string, T> {
+  return Object.fromEntries(values.map((v) => [label(v), v]));
+}
+
+/** The settings panel (lil-gui): methods, view, playback, model and language. Rebuilt on a language change. */
+export class Menu {
+  private gui: GUI | null = null;
+  private readonly params = {
+    position: 'hermite' as StudioDocument['track']['position'],
+    tangents: 'catmull-rom' as NonNullable<StudioDocument['track']['tangents']>,
+    orientation: 'slerp' as StudioDocument['track']['orientation'],
+    eulerOrder: 'XYZ' as NonNullable<StudioDocument['track']['eulerOrder']>,
+    showTrajectory: true,
+    showKeys: true,
+    showLabels: true,
+    playbackSpeed: 1,
+    loop: true,
+    language: 'en' as Language,
+    loadModel: () => this.handlers.loadModel(),
+    defaultModel: () => this.handlers.defaultModel(),
+  };
+  private tangentsControl: Controller | null = null;
+  private eulerControl: Controller | null = null;
+  private closedFolders = new Set<number>();
+  /** Whether the whole panel is folded (kept across rebuilds); on a small screen it starts folded, leaving the scene visible. */
+  private panelClosed = window.matchMedia('(max-width: 900px)').matches;
+
+  constructor(private readonly container: HTMLElement, private readonly localizer: Localizer, private readonly handlers: MenuHandlers) {
+    localizer.bind(() => this.build());
+  }
+
+  /** Shows the document's settings (without sending them back as edits). */
+  setDocument(doc: StudioDocument): void {
+    const p = this.params;
+    p.position = doc.track.position;
+    p.tangents = doc.track.tangents ?? 'catmull-rom';
+    p.orientation = doc.track.orientation;
+    p.eulerOrder = doc.track.eulerOrder ?? 'XYZ';
+    Object.assign(p, {
+      showTrajectory: doc.view.showTrajectory, showKeys: doc.view.showKeys, showLabels: doc.view.showLabels,
+      playbackSpeed: doc.view.playbackSpeed, loop: doc.view.loop,
+    });
+    this.refresh();
+  }
+
+  private refresh(): void {
+    if (!this.gui) return;
+    for (const c of this.gui.controllersRecursive()) c.updateDisplay();
+    this.tangentsControl?.enable(this.params.position === 'hermite');
+    this.eulerControl?.enable(this.params.orientation === 'euler');
+  }
+
+  private build(): void {
+    const t = (id: StringId): string => this.localizer.t(id);
+    const p = this.params;
+    p.language = this.localizer.language;
+    this.gui?.folders.forEach((f, i) => (f._closed ? this.closedFolders.add(i) : this.closedFolders.delete(i)));
+    this.gui?.destroy();
+    const gui = new GUI({ container: this.container, title: t('menu.title'), width: 280 });
+    gui.domElement.classList.add('menu');
+    this.gui = gui;
+    const blurAfter = (c: Controller): Controller => c.onFinishChange(() => (document.activeElement as HTMLElement | null)?.blur?.());
+
+    const methods = gui.addFolder(t('menu.interpolation'));
+    blurAfter(methods.add(p, 'position', choices(POSITION_METHODS, (m) => t(`position.${m}`))).name(t('menu.positionMethod'))
+      .onChange((method: typeof p.position) => this.handlers.edit({ type: 'setPositionMethod', method })));
+    this.tangentsControl = blurAfter(methods.add(p, 'tangents', choices(TANGENT_MODES, (m) => t(`tangents.${m}`))).name(t('menu.tangents'))
+      .onChange((mode: typeof p.tangents) => this.handlers.edit({ type: 'setTangentMode', mode })));
+    blurAfter(methods.add(p, 'orientation', choices(ORIENTATION_METHODS, (m) => t(`orientation.${m}`))).name(t('menu.orientationMethod'))
+      .onChange((method: typeof p.orientation) => this.handlers.edit({ type: 'setOrientationMethod', method })));
+    this.eulerControl = blurAfter(methods.add(p, 'eulerOrder', EULER_ORDERS).name(t('menu.eulerOrder'))
+      .onChange((order: typeof p.eulerOrder) => this.handlers.edit({ type: 'setEulerOrder', order })));
+
+    const view = gui.addFolder(t('menu.view'));
+    for (const [prop, label] of [['showTrajectory', 'menu.showTrajectory'], ['showKeys', 'menu.showKeys'], ['showLabels', 'menu.showLabels']] as const) {
+      blurAfter(view.add(p, prop).name(t(label)).onChange((v: boolean) => this.handlers.edit({ type: 'setView', options: { [prop]: v } })));
+    }
+
+    const playback = gui.addFolder(t('menu.playback'));
+    playback.add(p, 'playbackSpeed', MIN_PLAYBACK_SPEED, MAX_PLAYBACK_SPEED, 0.05).name(t('menu.speed'))
+      .onChange((playbackSpeed: number) => this.handlers.preview({ type: 'setView', options: { playbackSpeed } }))
+      .onFinishChange(() => this.handlers.commit());
+    blurAfter(playback.add(p, 'loop').name(t('menu.loop')).onChange((loop: boolean) => this.handlers.edit({ type: 'setView', options: { loop } })));
+
+    const model = gui.addFolder(t('menu.model'));
+    model.add(p, 'loadModel').name(t('menu.loadModel'));
+    model.add(p, 'defaultModel').name(t('menu.defaultModel'));
+
+    this.handlers.extend?.(gui);
+
+    blurAfter(gui.add(p, 'language', choices(LANGUAGES, (l) => LANGUAGE_NAMES[l])).name(t('menu.language'))
+      .onChange((language: Language) => queueMicrotask(() => this.handlers.setLanguage(language))));
+
+    gui.folders.forEach((f, i) => this.closedFolders.has(i) && f.close());
+    if (this.panelClosed) gui.close();
+    gui.onOpenClose((g) => {
+      if (g === gui) this.panelClosed = g._closed;
+    });
+    this.refresh();
+  }
+}

@@ -1,0 +1,57 @@
+import { element } from '../dom';
+import type { Localizer } from '../strings';
+
+/** Model files from the file picker or dropped anywhere on the page. */
+export class ModelFileInput {
+  private readonly input = element('input', 'model-file-input');
+  private readonly dropHint = element('div', 'drop-hint');
+  private dragDepth = 0;
+
+  constructor(parent: HTMLElement, localizer: Localizer, onFiles: (files: File[]) => void) {
+    this.input.type = 'file';
+    this.input.multiple = true;
+    this.input.accept = '.obj,.mtl,.png,.jpg,.jpeg,.bmp,.gif,.webp';
+    this.input.hidden = true;
+    this.input.addEventListener('change', () => {
+      const files = [...(this.input.files ?? [])];
+      this.input.value = ''; // the same file again still fires 'change'
+      if (files.length) onFiles(files);
+    });
+    this.dropHint.hidden = true;
+    parent.append(this.input, this.dropHint);
+    localizer.bind(() => (this.dropHint.textContent = localizer.t('model.dropHint')));
+
+    window.addEventListener('dragenter', (e) => {
+      if (!hasFiles(e)) return;
+      e.preventDefault();
+      this.dragDepth++;
+      this.dropHint.hidden = false;
+    });
+    window.addEventListener('dragover', (e) => {
+      if (!hasFiles(e)) return;
+      e.preventDefault();
+      if (e.dataTransfer) e.dataTransfer.dropEffect = 'copy';
+    });
+    window.addEventListener('dragleave', () => {
+      this.dragDepth = Math.max(0, this.dragDepth - 1);
+      if (this.dragDepth === 0) this.dropHint.hidden = true;
+    });
+    window.addEventListener('drop', (e) => {
+      if (!hasFiles(e)) return;
+      e.preventDefault();
+      this.dragDepth = 0;
+      this.dropHint.hidden = true;
+      const files = [...(e.dataTransfer?.files ?? [])];
+      if (files.length) onFiles(files);
+    });
+  }
+
+  /** Opens the file picker. */
+  open(): void {
+    this.input.click();
+  }
+}
+
+function hasFiles(e: DragEvent): boolean {
+  return e.dataTransfer?.types.includes('Files') ?? false;
+}

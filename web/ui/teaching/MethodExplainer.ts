@@ -1,0 +1,81 @@
+import katex from 'katex';
+import 'katex/dist/katex.min.css';
+import type { EulerOrder, OrientationMethod, PositionMethod, TangentMode } from '../../core/types';
+import { element } from '../dom';
+import type { Localizer } from '../strings';
+
+/**
+ * Each method's formula in TeX: our constants, never user data (the Euler order is one of the six names).
+ * The signs are derived from the definitions: (1−u)³, not the slides' (t−1)³.
+ */
+const POSITION_TEX: Readonly<Record<PositionMethod, string>> = {
+  linear: String.raw`\mathbf p(s) = (1-s)\,\mathbf p_i + s\,\mathbf p_{i+1},\quad s = \frac{t-t_i}{t_{i+1}-t_i}`,
+  hermite: String.raw`\begin{aligned}\mathbf p(s) &= H_0\,\mathbf p_i + H_1\,\mathbf p_{i+1} + h_0\,d\,\mathbf v_i + h_1\,d\,\mathbf v_{i+1}\\ H_0 &= 2s^3-3s^2+1,\quad H_1 = -2s^3+3s^2\\ h_0 &= s^3-2s^2+s,\quad h_1 = s^3-s^2,\quad d = t_{i+1}-t_i\end{aligned}`,
+  bezier: String.raw`\begin{aligned}\mathbf p(u) &= (1-u)^3\,\mathbf p_0 + 3u(1-u)^2\,\mathbf p_1\\ &\quad + 3u^2(1-u)\,\mathbf p_2 + u^3\,\mathbf p_3\\ \mathbf p^{(r)}_k &= (1-u)\,\mathbf p^{(r-1)}_k + u\,\mathbf p^{(r-1)}_{k+1}\end{aligned}`,
+  bspline: String.raw`\begin{aligned}\mathbf p(s) = \tfrac16\big[&(1-s)^3\,\mathbf P_{i-1} + (3s^3-6s^2+4)\,\mathbf P_i\\ &+ (-3s^3+3s^2+3s+1)\,\mathbf P_{i+1} + s^3\,\mathbf P_{i+2}\big]\end{aligned}`,
+  'bspline-interpolating': String.raw`\begin{aligned}\mathbf p(s) = \tfrac16\big[&(1-s)^3\,\mathbf C_{i-1} + (3s^3-6s^2+4)\,\mathbf C_i\\ &+ (-3s^3+3s^2+3s+1)\,\mathbf C_{i+1} + s^3\,\mathbf C_{i+2}\big]\\ \mathbf C_{i-1} + 4\,&\mathbf C_i + \mathbf C_{i+1} = 6\,\mathbf P_i\end{aligned}`,
+};
+
+const TANGENT_TEX: Readonly<Record<TangentMode, string>> = {
+  'catmull-rom': String.raw`\mathbf v_i = \frac{\mathbf p_{i+1}-\mathbf p_{i-1}}{t_{i+1}-t_{i-1}}`,
+  'forward-axis': String.raw`\mathbf v_i = R_i\begin{pmatrix}0\\0\\1\end{pmatrix}\frac{\lvert\mathbf p_{i+1}-\mathbf p_i\rvert}{t_{i+1}-t_i}`,
+};
+
+function orientationTex(method: OrientationMethod, order: EulerOrder): string {
+  switch (method) {
+    case 'none': return String.raw`q(t) = q_i\qquad (t_i \le t < t_{i+1})`;
+    case 'euler': {
+      const [a, b, c] = order.split('');
+      return String.raw`\begin{aligned}\mathbf e(s) &= (1-s)\,\mathbf e_i + s\,\mathbf e_{i+1}\\ R &= R_${a}(e_${a.toLowerCase()})\,R_${b}(e_${b.toLowerCase()})\,R_${c}(e_${c.toLowerCase()})\end{aligned}`;
+    }
+    case 'slerp': return String.raw`\begin{aligned}q(s) &= \frac{\sin((1-s)\theta)}{\sin\theta}\,q_i + \frac{\sin(s\theta)}{\sin\theta}\,q_{i+1}\\ \cos\theta &= \lvert q_i\cdot q_{i+1}\rvert\end{aligned}`;
+  }
+}
+
+/** The methods an explanation is about. */
+export interface ExplainedMethods {
+  readonly position: PositionMethod;
+  readonly orientation: OrientationMethod;
+  readonly tangents: TangentMode;
+  readonly eulerOrder: EulerOrder;
+}
+
+/** A short explanation (Japanese or English) of the current position and orientation method, with formulas typeset by KaTeX. */
+export class MethodExplainer {
+  readonly root = element('section', 'method-explainer');
+  private readonly positionName = element('h3', 'explainer-name');
+  private readonly positionText = element('p', 'explainer-text');
+  private readonly positionFormula = element('div', 'explainer-formula');
+  private readonly tangentFormula = element('div', 'explainer-formula small');
+  private readonly orientationName = element('h3', 'explainer-name orientation');
+  private readonly orientationText = element('p', 'explainer-text');
+  private readonly orientationFormula = element('div', 'explainer-formula');
+  private shown = '';
+
+  constructor(parent: HTMLElement, private readonly localizer: Localizer) {
+    // KaTeX's fonts block text until they arrive: ask for the two every formula uses before the panel is first opened.
+    for (const font of ['1em KaTeX_Main', 'italic 1em KaTeX_Math', 'bold 1em KaTeX_Main']) void document.fonts?.load(font).catch(() => {});
+    this.root.append(this.positionName, this.positionText, this.positionFormula, this.tangentFormula, this.orientationName, this.orientationText, this.orientationFormula);
+    parent.append(this.root);
+  }
+
+  /** Shows `methods` (re-typesets only when they or the language change). */
+  update(methods: ExplainedMethods): void {
+    const key = `${methods.position}|${methods.orientation}|${methods.tangents}|${methods.eulerOrder}|${this.localizer.language}`;
+    if (key === this.shown) return;
+    this.shown = key;
+    const t = this.localizer.t.bind(this.localizer);
+    this.positionName.textContent = t(`position.${methods.position}`);
+    this.positionText.textContent = t(`explain.${methods.position}`);
+    render(this.positionFormula, POSITION_TEX[methods.position]);
+    this.tangentFormula.hidden = methods.position !== 'hermite';
+    if (!this.tangentFormula.hidden) render(this.tangentFormula, TANGENT_TEX[methods.tangents]);
+    this.orientationName.textContent = t(`orientation.${methods.orientation}`);
+    this.orientationText.textContent = t(`explain.${methods.orientation}`);
+    render(this.orientationFormula, orientationTex(methods.orientation, methods.eulerOrder));
+  }
+}
+
+function render(target: HTMLElement, tex: string): void {
+  katex.render(tex, target, { displayMode: true, throwOnError: false, output: 'htmlAndMathml' });
+}

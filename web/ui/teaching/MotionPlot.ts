@@ -1,0 +1,206 @@
+import uPlot from 'uplot';
+import 'uplot/dist/uPlot.min.css';
+import { element } from '../dom';
+
+/** One plotted line: its name (for the hook), colour, dash pattern (CSS px) and values. */
+export interface PlotSeries {
+  readonly label: string;
+  readonly css: string;
+  readonly dash: readonly number[];
+  readonly width: number;
+  readonly values: Float64Array;
+}
+
+/** A badge at a key saying how the motion jumps there ('C0', 'G1', 'C1', 'step'); `kind` picks its colour. */
+export interface PlotMark {
+  readonly time: number;
+  readonly kind: 'C0' | 'G1' | 'C1' | 'step';
+  readonly text: string;
+}
+
+/** The axes' look on the dark panels (shared with the basis plot). */
+export const PLOT_AXIS = { stroke: '#a5b0c2', grid: { stroke: 'rgba(255,255,255,0.07)', width: 1 }, ticks: { stroke: 'rgba(255,255,255,0.18)', width: 1, size: 4 }, font: '11px system-ui, sans-serif' };
+const MARK_COLORS: Readonly<Record<PlotMark['kind'], string>> = { C0: '#ff6b6b', G1: '#ffb547', C1: '#f0e442', step: '#ff6b6b' };
+const HEIGHT = 88;
+
+/**
+ * A small uPlot of one quantity against time: several series, the keys as thin vertical lines (numbered when
+ * `numbered`), continuity badges at the keys, and the playhead as a line on top (moved without redrawing).
+ * Pressing or dragging on it seeks the playhead.
+ */
+export class MotionPlot {
+  readonly root = element('section', 'motion-plot');
+  private readonly title = element('span', 'plot-title');
+  private readonly readout = element('span', 'plot-value');
+  private readonly canvas = element('div', 'plot-canvas');
+  private readonly playhead = element('div', 'plot-playhead');
+  private plot: uPlot | null = null;
+  private signature = '';
+  private series: readonly PlotSeries[] = [];
+  private keyTimes: readonly number[] = [];
+  private marks: readonly PlotMark[] = [];
+  private width = 320;
+  private time = NaN;
+
+  constructor(parent: HTMLElement, private readonly options: { zeroBased: boolean; numbered: boolean; seek: (time: number) => void }) {
+    const header = element('header', 'plot-header');
+    header.append(this.title, this.readout);
+    this.root.append(header, this.canvas);
+    parent.append(this.root);
+  }
+
+  setTitle(title: string): void {
+    this.title.textContent = title;
+  }
+
+  /** The current value next to the title. */
+  setReadout(text: string): void {
+    if (this.readout.textContent !== text) this.readout.textContent = text;
+  }
+
+  /** Plots `series` over the first `count` times of `x`; key lines at `keyTimes`, badges `marks`. */
+  setData(x: Float64Array, count: number, series: readonly PlotSeries[], keyTimes: readonly number[], marks: readonly PlotMark[]): void {
+    this.series = series;
+    this.keyTimes = keyTimes;
+    this.marks = marks;
+    const data: uPlot.AlignedData = [x.subarray(0, count), ...series.map((s) => s.values.subarray(0, count))];
+    const signature = series.map((s) => `${s.label}|${s.css}|${s.dash.join(',')}|${s.width}`).join(';');
+    if (this.plot && signature === this.signature) {
+      this.plot.setData(data);
+    } else {
+      this.plot?.destroy();
+      this.signature = signature;
+      this.plot = this.create(data);
+    }
+    // uPlot rescales in a microtask: place the playhead on the new scale once it is there.
+    queueMicrotask(() => this.placePlayhead());
+  }
+
+  /** Moves the playhead line (no canvas redraw). */
+  setTime(time: number): void {
+    this.time = time;
+    this.placePlayhead();
+  }
+
+  setWidth(width: number): void {
+    this.width = width;
+    this.plot?.setSize({ width, height: HEIGHT });
+    this.placePlayhead();
+  }
+
+  /** What is drawn: series names with their value ranges, and the badges (for the test hook). */
+  describe(): { series: { label: string; count: number; min: number; max: number; sum: number }[]; marks: PlotMark[] } {
+    const count = this.plot ? this.plot.data[0].length : 0;
+    return {
+      series: this.series.map((s) => {
+        const v = s.values.subarray(0, count);
+        let min = Infinity, max = -Infinity, sum = 0;
+        for (const y of v) {
+          min = Math.min(min, y);
+          max = Math.max(max, y);
+          sum += y;
+        }
+        return { label: s.label, count, min, max, sum };
+      }),
+      marks: [...this.marks],
+    };
+  }
+
+  private create(data: uPlot.AlignedData): uPlot {
+    const zero = this.options.zeroBased;
+    const plot = new uPlot({
+      width: this.width,
+      height: HEIGHT,
+      legend: { show: false },
+      cursor: { x: true, y: false, points: { show: false }, drag: { x: false, y: false } },
+      scales: {
+        x: { time: false },
+        y: zero ? { range: (_u, _min, max) => [0, max > 1e-9 ? max * 1.12 : 1] } : {},
+      },
+      axes: [
+        { ...PLOT_AXIS, size: 22, space: 40 },
+        { ...PLOT_AXIS, size: 46, space: 22 },
+      ],
+      series: [{}, ...this.series.map((s) => ({ label: s.label, stroke: s.css, width: s.width, dash: [...s.dash], points: { show: false } }))],
+      hooks: { draw: [(u: uPlot) => this.drawKeys(u)] },
+    }, data, this.canvas);
+    plot.over.append(this.playhead);
+    plot.over.addEventListener('pointerdown', (e) => this.scrub(plot, e));
+    return plot;
+  }
+
+  /** Seeks to the pointer's time, and keeps seeking while it is dragged. */
+  private scrub(plot: uPlot, down: PointerEvent): void {
+    const seek = (e: PointerEvent) => this.options.seek(plot.posToVal(e.clientX - plot.over.getBoundingClientRect().left, 'x'));
+    seek(down);
+    plot.over.setPointerCapture(down.pointerId);
+    const move = (e: PointerEvent) => seek(e);
+    const up = () => {
+      plot.over.removeEventListener('pointermove', move);
+      plot.over.removeEventListener('pointerup', up);
+      plot.over.removeEventListener('pointercancel', up);
+    };
+    plot.over.addEventListener('pointermove', move);
+    plot.over.addEventListener('pointerup', up);
+    plot.over.addEventListener('pointercancel', up);
+  }
+
+  private placePlayhead(): void {
+    const plot = this.plot;
+    if (!plot || !Number.isFinite(this.time)) return;
+    const x = plot.valToPos(this.time, 'x');
+    this.playhead.style.transform = `translateX(${x.toFixed(1)}px)`;
+  }
+
+  /** Thin lines at the keys (numbered in the top plot) and a badge where the motion jumps. */
+  private drawKeys(u: uPlot): void {
+    const { ctx, bbox } = u;
+    const ratio = devicePixelRatio;
+    ctx.save();
+    ctx.lineWidth = ratio;
+    ctx.font = `${11 * ratio}px system-ui, sans-serif`;
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'top';
+    this.keyTimes.forEach((time, i) => {
+      const x = Math.round(u.valToPos(time, 'x', true)) + 0.5;
+      ctx.strokeStyle = 'rgba(220,230,245,0.28)';
+      ctx.setLineDash([3 * ratio, 3 * ratio]);
+      ctx.beginPath();
+      ctx.moveTo(x, bbox.top);
+      ctx.lineTo(x, bbox.top + bbox.height);
+      ctx.stroke();
+      if (this.options.numbered) {
+        ctx.fillStyle = 'rgba(220,230,245,0.75)';
+        ctx.fillText(String(i + 1), x, bbox.top + 2 * ratio);
+      }
+    });
+    ctx.setLineDash([]);
+    for (const mark of this.marks) this.drawBadge(u, mark);
+    ctx.restore();
+  }
+
+  private drawBadge(u: uPlot, mark: PlotMark): void {
+    const { ctx, bbox } = u;
+    const ratio = devicePixelRatio;
+    const x = u.valToPos(mark.time, 'x', true);
+    const color = MARK_COLORS[mark.kind];
+    ctx.strokeStyle = color;
+    ctx.lineWidth = 2 * ratio;
+    ctx.beginPath();
+    ctx.moveTo(x, bbox.top);
+    ctx.lineTo(x, bbox.top + bbox.height);
+    ctx.stroke();
+    ctx.font = `700 ${11 * ratio}px system-ui, sans-serif`;
+    const w = ctx.measureText(mark.text).width + 8 * ratio;
+    const h = 15 * ratio;
+    const left = Math.min(Math.max(x - w / 2, bbox.left), bbox.left + bbox.width - w);
+    const top = bbox.top + (this.options.numbered ? 15 : 2) * ratio;
+    ctx.fillStyle = color;
+    ctx.beginPath();
+    ctx.roundRect(left, top, w, h, 4 * ratio);
+    ctx.fill();
+    ctx.fillStyle = '#10141b';
+    ctx.textBaseline = 'middle';
+    ctx.fillText(mark.text, left + w / 2, top + h / 2 + 0.5 * ratio);
+  }
+}

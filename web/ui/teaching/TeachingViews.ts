@@ -1,0 +1,309 @@
+import { Vector3, type Object3D } from 'three';
+import type { Core } from '../../core/Core';
+import { ReferenceTrack } from '../../core/ReferenceTrack';
+import { ORIENTATION_METHODS, POSITION_METHODS, type OrientationMethod, type PositionMethod, type Track } from '../../core/types';
+import { CompareGhosts } from '../../scene/CompareGhosts';
+import { CompareTrajectories } from '../../scene/CompareTrajectories';
+import { ConstructionOverlay } from '../../scene/ConstructionOverlay';
+import { MethodTracks, shownMethods } from '../../scene/MethodTracks';
+import type { StudioScene } from '../../scene/StudioScene';
+import type { DocumentStore } from '../../state/document/DocumentStore';
+import { presetById, PRESETS, type Preset, type PresetId } from '../../state/presets';
+import { TeachState, type TeachFields } from '../../state/TeachState';
+import { BasisPlot } from './BasisPlot';
+import { ComparePanel } from './ComparePanel';
+import { button, element } from '../dom';
+import { MethodExplainer } from './MethodExplainer';
+import { MotionPlots } from './MotionPlots';
+import type { Localizer } from '../strings';
+import './teaching.css';
+
+export interface TeachingDeps {
+  readonly core: Core;
+  readonly store: DocumentStore;
+  readonly scene: StudioScene;
+  /** Where the panels go (the UI overlay over the 3D view). */
+  readonly overlay: HTMLElement;
+  readonly localizer: Localizer;
+  /** Puts the playhead at `time` (a click or drag on a plot). */
+  seek(time: number): void;
+  /** A preset's document is in the store: frame it, play it, say what it shows. */
+  presetOpened(preset: Preset): void;
+}
+
+/** What the teaching views show, for the test hook (plain data). */
+export interface TeachingSnapshot {
+  readonly fields: TeachFields;
+  readonly mainTrajectoryVisible: boolean;
+  readonly animatedObjectVisible: boolean;
+  readonly trajectories: ReturnType<CompareTrajectories['describe']>;
+  readonly ghosts: ReturnType<CompareGhosts['describe']>;
+  readonly plots: { readonly visible: boolean } & ReturnType<MotionPlots['describe']>;
+  readonly construction: {
+    readonly visible: boolean;
+    readonly segment: number; readonly s: number; readonly u: number; readonly weights: number[];
+  } & ReturnType<ConstructionOverlay['describe']> & { readonly basis: ReturnType<BasisPlot['describe']> };
+  readonly presets: readonly PresetId[];
+  /** The example whose caption is shown, or null. */
+  readonly caption: PresetId | null;
+}
+
+/**
+ * The teaching views over the editor, each switched on by the lecturer: compare mode (every method's path and
+ * ghost, with a legend), the motion plots, and how the current curve is built (the construction in 3D, the
+ * formula and the basis plot). Everything follows the document and the playhead, and is redrawn at most once a
+ * frame (so a drag stays cheap); all poses and derivatives come from the WASM core.
+ */
+export class TeachingViews {
+  readonly state = new TeachState();
+  private readonly tracks: MethodTracks;
+  private readonly paths = new CompareTrajectories();
+  private readonly ghosts: CompareGhosts;
+  private readonly construction = new ConstructionOverlay();
+  private readonly legend: ComparePanel;
+  private readonly plots: MotionPlots;
+  /** The left column (motion plots above the construction panel) and the bottom centre (the compare legend). */
+  private readonly left = element('div', 'teach-left');
+  private readonly bottom = element('div', 'teach-bottom');
+  private readonly top = element('div', 'teach-top');
+  private readonly explainPanel = element('aside', 'teach-panel explain-panel');
+  private readonly explainHeading = element('h2', 'teach-panel-title');
+  private readonly explainLegend = element('p', 'plot-legend');
+  /** The open example's title and point, kept on screen (a toast would vanish before the lecturer has read it out). */
+  private readonly caption = element('aside', 'preset-caption');
+  private readonly captionTitle = element('strong', 'preset-caption-title');
+  private readonly captionText = element('span', 'preset-caption-text');
+  private captioned: PresetId | null = null;
+  private readonly explainer: MethodExplainer;
+  private readonly basis: BasisPlot;
+  private reference: ReferenceTrack | null = null;
+  private shownTrack: Track | null = null;
+  private shownFields: TeachFields | null = null;
+  private shownTime = NaN;
+  /** The compared methods, worked out on each switch (not every frame). */
+  private shownPositions: readonly PositionMethod[] = [];
+  private shownOrientations: readonly OrientationMethod[] = [];
+  private model: Object3D | null = null;
+  private readonly pose = new Float64Array(16);
+  private readonly right = new Vector3();
+
+  constructor(private readonly deps: TeachingDeps) {
+    const { scene, overlay, localizer } = deps;
+    this.tracks = new MethodTracks(deps.core);
+    this.ghosts = new CompareGhosts((kind, method) => localizer.t(kind === 'position' ? `position.${method as Track['position']}` : `orientation.${method as Track['orientation']}`));
+    scene.stage.scene.add(this.paths.root, this.ghosts.root, this.construction.root);
+    scene.stage.onResize((w, h) => {
+      this.paths.setResolution(w, h);
+      this.construction.setResolution(w, h);
+    });
+    // The orientation line-up spreads along the camera's right; follow the camera before each frame is drawn.
+    scene.stage.orbit.addEventListener('change', () => this.followCamera());
+    this.followCamera();
+
+    this.legend = new ComparePanel(overlay, localizer, {
+      togglePosition: (m) => this.state.toggleHidden('position', m),
+      toggleOrientation: (m) => this.state.toggleHidden('orientation', m),
+      close: () => this.state.set({ compare: false }),
+    });
+    overlay.append(this.left, this.bottom);
+    this.bottom.append(this.legend.root);
+    this.plots = new MotionPlots(this.left, localizer, { seek: deps.seek, close: () => this.state.set({ plots: false }) });
+    const close = button('teach-panel-close', () => this.state.set({ construction: false }));
+    close.textContent = '×';
+    const header = element('header', 'teach-panel-header');
+    header.append(this.explainHeading, close);
+    const columns = element('div', 'explain-columns');
+    const words = element('div', 'explain-words');
+    const figure = element('div', 'explain-figure');
+    columns.append(words, figure);
+    this.explainPanel.append(header, columns);
+    this.explainer = new MethodExplainer(words, localizer);
+    this.basis = new BasisPlot(figure, localizer);
+    figure.append(this.explainLegend);
+    this.explainPanel.hidden = true;
+    this.left.append(this.explainPanel);
+    const closeCaption = button('teach-panel-close', () => this.showCaption(null));
+    closeCaption.textContent = '×';
+    this.caption.append(this.captionTitle, this.captionText, closeCaption);
+    this.caption.hidden = true;
+    // The example's point stands under the method badge.
+    this.top.append(this.caption);
+    overlay.append(this.top);
+    localizer.bind(() => {
+      this.explainHeading.textContent = localizer.t('explain.title');
+      close.title = localizer.t('explain.close');
+      this.explainLegend.textContent = localizer.t('construction.legend');
+      this.ghosts.relabel();
+      closeCaption.title = localizer.t('toast.close');
+      this.showCaption(this.captioned);
+      this.shownFields = null; // redraw the labels that are painted (plot badges, basis chips)
+    });
+    this.state.subscribe(() => scene.stage.invalidate());
+  }
+
+  toggleCompare(): void {
+    this.state.toggle('compare');
+  }
+
+  togglePlots(): void {
+    this.state.toggle('plots');
+  }
+
+  toggleConstruction(): void {
+    this.state.toggle('construction');
+  }
+
+  /** Opens example `id` as one edit (one undoable step), with the teaching views that show its point. */
+  openPreset(id: PresetId): void {
+    const preset = presetById(id);
+    if (!this.deps.store.apply({ type: 'replaceDocument', document: preset.document })) return;
+    this.state.set(preset.teach);
+    this.showCaption(id);
+    this.deps.presetOpened(preset);
+    this.centreBetweenPanels();
+  }
+
+  /**
+   * Pans the camera sideways so the middle of the view is the middle of the space the panels leave free (the
+   * left column, the settings): a framed example is then not half hidden behind the plots.
+   */
+  private centreBetweenPanels(): void {
+    const { stage } = this.deps.scene;
+    const canvas = stage.renderer.domElement.getBoundingClientRect();
+    const fields = this.state.value;
+    const left = fields.plots || fields.construction ? this.left.getBoundingClientRect().right : canvas.left;
+    const menu = this.deps.overlay.querySelector('.lil-gui.menu');
+    const right = menu && !menu.classList.contains('lil-closed') ? menu.getBoundingClientRect().left : canvas.right;
+    const shift = (left + right) / 2 - (canvas.left + canvas.right) / 2; // CSS pixels, + = the free middle is right of centre
+    const camera = stage.camera;
+    // Framing fits the keys to the view's height; step back a little when the free space is much narrower.
+    const back = Math.min(1.4, Math.max(1, (0.7 * canvas.width) / Math.max(1, right - left)));
+    camera.position.sub(stage.orbit.target).multiplyScalar(back).add(stage.orbit.target);
+    const distance = camera.position.distanceTo(stage.orbit.target);
+    const worldPerPixel = (2 * distance * Math.tan((camera.fov * Math.PI) / 360)) / canvas.height;
+    this.right.set(1, 0, 0).applyQuaternion(camera.quaternion).multiplyScalar(-shift * worldPerPixel);
+    camera.position.add(this.right);
+    stage.orbit.target.add(this.right);
+    stage.orbit.update();
+    stage.invalidate();
+  }
+
+  /** Shows example `id`'s title and point under the 3D view (null hides it). */
+  private showCaption(id: PresetId | null): void {
+    this.captioned = id;
+    this.caption.hidden = id === null;
+    if (id === null) return;
+    const t = this.deps.localizer.t.bind(this.deps.localizer);
+    this.captionTitle.textContent = t(`preset.${id}.title`);
+    this.captionText.textContent = t(`preset.${id}.point`);
+  }
+
+  /** Brings every view up to the document and the playhead at `time`; call once per frame, before drawing. */
+  frame(time: number): void {
+    const { scene } = this.deps;
+    const doc = this.deps.store.document;
+    const fields = this.state.value;
+    this.followModel();
+    const changed = doc.track !== this.shownTrack || fields !== this.shownFields;
+    if (changed) this.rebuild(doc.track, fields);
+    // In compare mode the current method's path stands in for the trajectory and its ghost for the object.
+    const { position, orientation } = doc.track;
+    const pathStandsIn = fields.compare && this.shownPositions.includes(position);
+    const ghostStandsIn = fields.compare && (pathStandsIn || this.shownOrientations.includes(orientation));
+    this.setVisible(scene.trajectory.root, doc.view.showTrajectory && !pathStandsIn);
+    this.setVisible(scene.animated.root, !ghostStandsIn);
+    if (!changed && time === this.shownTime) return;
+    this.shownTime = time;
+    this.pose3d(time, fields);
+    if (this.plots.visible) this.plots.setTime(time);
+    scene.stage.invalidate();
+  }
+
+  /** What the views show now (for the test hook). */
+  snapshot(): TeachingSnapshot {
+    const state = this.construction.current;
+    return {
+      fields: this.state.value,
+      mainTrajectoryVisible: this.deps.scene.trajectory.root.visible,
+      animatedObjectVisible: this.deps.scene.animated.root.visible,
+      trajectories: this.paths.describe(),
+      ghosts: this.ghosts.describe(),
+      plots: { visible: this.plots.visible, ...this.plots.describe() },
+      construction: {
+        visible: this.construction.root.visible,
+        segment: state.segment, s: state.s, u: state.u, weights: Array.from(state.weights.subarray(0, state.count)),
+        ...this.construction.describe(),
+        basis: this.basis.describe(),
+      },
+      presets: PRESETS.map((p) => p.id),
+      caption: this.captioned,
+    };
+  }
+
+  /** After an edit or a switch: recompile per method and redraw what depends on the keys. */
+  private rebuild(track: Track, fields: TeachFields): void {
+    this.shownTrack = track;
+    this.shownFields = fields;
+    this.shownPositions = shownMethods(POSITION_METHODS, fields.hiddenPositions);
+    this.shownOrientations = shownMethods(ORIENTATION_METHODS, fields.hiddenOrientations);
+    this.tracks.use(track);
+    this.paths.setVisible(fields.compare);
+    this.ghosts.setVisible(fields.compare);
+    if (fields.compare) {
+      this.paths.update(this.tracks, this.shownPositions);
+      this.paths.setCurrent(track.position);
+    }
+    this.legend.setState(fields, track);
+    this.plots.setVisible(fields.plots);
+    if (fields.plots) this.plots.update(this.tracks, fields);
+    this.construction.setVisible(fields.construction);
+    this.explainPanel.hidden = !fields.construction;
+    // The plots fill the left column; then the construction panel goes to the bottom, wide and short.
+    const home = fields.plots ? this.bottom : this.left;
+    if (this.explainPanel.parentElement !== home) home.append(this.explainPanel);
+    this.explainPanel.classList.toggle('wide', fields.plots);
+    for (const band of [this.top, this.bottom]) band.classList.toggle('beside-column', fields.plots || fields.construction);
+    this.reference = fields.construction ? new ReferenceTrack(track) : null;
+    if (fields.construction) {
+      this.explainer.update({ position: track.position, orientation: track.orientation, tangents: track.tangents ?? 'catmull-rom', eulerOrder: track.eulerOrder ?? 'XYZ' });
+    }
+  }
+
+  /** The ghosts and the construction at `time`. */
+  private pose3d(time: number, fields: TeachFields): void {
+    if (fields.compare) {
+      this.ghosts.update(time, this.tracks, this.shownPositions, this.shownOrientations);
+    }
+    if (this.reference) {
+      const p = this.tracks.currentCompiled.sample(time, this.pose);
+      this.construction.update(this.reference, time, p.subarray(12, 15));
+      this.basis.update(this.reference.track.position, this.construction.current, this.reference.keyCount);
+    }
+  }
+
+  /** Copies a new model (a file was loaded, or the airplane came back) into the ghosts. */
+  private followModel(): void {
+    const model = this.deps.scene.animated.root.children[0] ?? null;
+    if (model === this.model || !model) return;
+    this.model = model;
+    this.ghosts.setModel(model);
+    this.shownTime = NaN;
+  }
+
+  /**
+   * Lines the orientation ghosts up along the camera's right. Runs inside the orbit's update, just before the
+   * frame is drawn, so the line-up never lags the camera (the camera's matrix is not updated yet: use its quaternion).
+   */
+  private followCamera(): void {
+    this.right.set(1, 0, 0).applyQuaternion(this.deps.scene.stage.camera.quaternion);
+    this.ghosts.setRight(this.right.x, this.right.y, this.right.z);
+    const fields = this.state.value;
+    if (fields.compare && Number.isFinite(this.shownTime) && this.shownFields) this.pose3d(this.shownTime, fields);
+  }
+
+  private setVisible(object: Object3D, visible: boolean): void {
+    if (object.visible === visible) return;
+    object.visible = visible;
+    this.deps.scene.stage.invalidate();
+  }
+}
