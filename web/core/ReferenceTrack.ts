@@ -3,7 +3,7 @@ import { bernsteinBasis, bsplineBasis, hermiteBasis, type Derivative } from './b
 import { eulerToQuat, quatToEuler } from './eulerAngles';
 import { solveInterpolatingBSpline, bsplineWithPhantoms } from './bsplineControlPoints';
 import { TrackError, TrackErrorCode } from './TrackError';
-import type { EulerOrder, Track } from './types';
+import { resolvedMethods, type EulerOrder, type Track } from './types';
 import { validateTrack } from './validateTrack';
 import { v3, v4 } from './float64';
 
@@ -36,11 +36,12 @@ export class ReferenceTrack {
   constructor(track: Track) {
     validateTrack(track);
     this.track = track;
-    this.eulerOrder = track.eulerOrder ?? 'XYZ';
+    const methods = resolvedMethods(track);
+    this.eulerOrder = methods.eulerOrder;
     this.times = track.keys.map((k) => k.time);
     this.positions = track.keys.map((k) => vec3.copy(v3(), k.position));
     this.rotations = track.keys.map((k) => normalizeScaled(v4(), k.rotation));
-    this.tangents = (track.tangents ?? 'catmull-rom') === 'forward-axis' ? this.forwardAxisTangents() : this.catmullRomTangents();
+    this.tangents = methods.tangents === 'forward-axis' ? this.forwardAxisTangents() : this.catmullRomTangents();
     const solved = track.position === 'bspline-interpolating' ? solveInterpolatingBSpline(this.positions) : this.positions;
     this.controlPoints = bsplineWithPhantoms(solved);
     this.eulers = this.rotations.map((q) => quatToEuler(v3(), q, this.eulerOrder) as vec3);

@@ -33,3 +33,15 @@ export const EULER_ORDERS: readonly EulerOrder[] = ['XYZ', 'YXZ', 'ZXY', 'ZYX', 
 
 /** A pose: a column-major 4x4 matrix, the order of three.js `Matrix4.elements`. */
 export type Pose = Float64Array | Float32Array | number[];
+
+/** A track's methods with the optional ones filled in: the one place their defaults are written. */
+export type ResolvedMethods = Required<Pick<Track, 'position' | 'orientation' | 'tangents' | 'eulerOrder'>>;
+
+export function resolvedMethods(track: Track): ResolvedMethods {
+  return {
+    position: track.position,
+    orientation: track.orientation,
+    tangents: track.tangents ?? 'catmull-rom',
+    eulerOrder: track.eulerOrder ?? 'XYZ',
+  };
+}

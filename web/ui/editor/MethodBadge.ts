@@ -1,4 +1,4 @@
-import type { Track } from '../../core/types';
+import { resolvedMethods, type Track } from '../../core/types';
 import { element } from '../dom';
 import type { Localizer } from '../strings';
 
@@ -34,10 +34,11 @@ export class MethodBadge {
     const t = this.localizer.t.bind(this.localizer);
     this.positionName.textContent = t('badge.position');
     this.orientationName.textContent = t('badge.orientation');
-    let position = t(`position.${track.position}`);
-    if (track.position === 'hermite') position += ` · ${t(`tangents.${track.tangents ?? 'catmull-rom'}`)}`;
-    let orientation = t(`orientation.${track.orientation}`);
-    if (track.orientation === 'euler') orientation += ` · ${track.eulerOrder ?? 'XYZ'}`;
+    const m = resolvedMethods(track);
+    let position = t(`position.${m.position}`);
+    if (m.position === 'hermite') position += ` · ${t(`tangents.${m.tangents}`)}`;
+    let orientation = t(`orientation.${m.orientation}`);
+    if (m.orientation === 'euler') orientation += ` · ${m.eulerOrder}`;
     this.position.textContent = position;
     this.orientation.textContent = orientation;
     const key = `${track.position}|${track.tangents}|${track.orientation}|${track.eulerOrder}`;

@@ -1,7 +1,7 @@
 import { Vector3, type Object3D } from 'three';
 import type { Core } from '../../core/Core';
 import { ReferenceTrack } from '../../core/ReferenceTrack';
-import { ORIENTATION_METHODS, POSITION_METHODS, type OrientationMethod, type PositionMethod, type Track } from '../../core/types';
+import { ORIENTATION_METHODS, POSITION_METHODS, resolvedMethods, type OrientationMethod, type PositionMethod, type Track } from '../../core/types';
 import { CompareGhosts } from '../../scene/CompareGhosts';
 import { CompareTrajectories } from '../../scene/CompareTrajectories';
 import { ConstructionOverlay } from '../../scene/ConstructionOverlay';
@@ -265,7 +265,7 @@ export class TeachingViews {
     for (const band of [this.top, this.bottom]) band.classList.toggle('beside-column', fields.plots || fields.construction);
     this.reference = fields.construction ? new ReferenceTrack(track) : null;
     if (fields.construction) {
-      this.explainer.update({ position: track.position, orientation: track.orientation, tangents: track.tangents ?? 'catmull-rom', eulerOrder: track.eulerOrder ?? 'XYZ' });
+      this.explainer.update(resolvedMethods(track));
     }
   }
 
