@@ -6,9 +6,9 @@
 
 #include "batch/batch.h"
 #include "batch/batch_paths.h"
+#include "offline/track_builder.h"
 #include "runtime/derivatives.h"
 #include "runtime/sample.h"
-#include "offline/track_builder.h"
 #include "runtime/track.h"
 
 #define KF_EXPORT(name) extern "C" __attribute__((export_name(#name)))

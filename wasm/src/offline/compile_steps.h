@@ -3,11 +3,11 @@
 #pragma once
 #include <cstdint>
 
-#include "offline/key.h"
 #include "common/methods.h"
 #include "common/quat.h"
-#include "runtime/track.h"
 #include "common/vec3.h"
+#include "offline/key.h"
+#include "runtime/track.h"
 
 namespace kf {
 

@@ -1,5 +1,6 @@
 // Each orientation method's per-segment data, so sampling needs no per-key lookups or fix-ups.
 #include "offline/compile_steps.h"
+
 #include "common/euler.h"
 
 namespace kf {

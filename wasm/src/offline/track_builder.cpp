@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <cstdlib>
 
-#include "offline/compile_steps.h"
 #include "common/euler.h"
+#include "offline/compile_steps.h"
 
 namespace kf {
 namespace {

@@ -3,8 +3,8 @@
 #include <cstdint>
 
 #include "common/error.h"
-#include "offline/key.h"
 #include "common/methods.h"
+#include "offline/key.h"
 
 namespace kf {
 
