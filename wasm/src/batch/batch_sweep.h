@@ -8,6 +8,7 @@
 
 #include "batch/batch.h"
 #include "batch/lane_kernels.h"
+#include "runtime/segment_search.h"
 
 namespace kf {
 
@@ -20,13 +21,8 @@ inline int32_t locateRecord(const PoseRecord* r, const BakedTrack& track, double
   } else if (t >= r[1].lower && t < r[1].upper) {  // every track has records 0 and 1
     return 1;
   }
-  int32_t lo = 0, hi = track.recordCount;  // invariant: r[lo].lower <= t < r[hi].lower (r[count]: +inf)
-  while (hi - lo > 1) {
-    const int32_t mid = lo + (hi - lo) / 2;
-    if (r[mid].lower <= t) lo = mid;
-    else hi = mid;
-  }
-  return lo;
+  // r[0].lower is -inf; the end, r[recordCount], stands for +inf.
+  return lastAtOrBefore(0, track.recordCount, t, [r](int32_t i) { return r[i].lower; });
 }
 
 // t moved by whole track durations into [first key, last key) (up to rounding, which the holds absorb).

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "runtime/segment_search.h"
+
 namespace kf {
 namespace {
 
@@ -19,15 +21,10 @@ Place locateForDerivative(const Track& track, double t, Side side) {
   if (side == Side::Right && t == times[last]) return {nullptr, 0};
   if (side == Side::Left && t == times[0]) return {nullptr, 0};
   if (t == times[last]) return {&track.segments[last - 1], 1};
-  int32_t lo = 0, hi = last;  // invariant: times[lo] <= t < times[hi]
-  while (hi - lo > 1) {
-    const int32_t mid = lo + (hi - lo) / 2;
-    if (times[mid] <= t) lo = mid;
-    else hi = mid;
-  }
-  if (side == Side::Left && t == times[lo]) return {&track.segments[lo - 1], 1};
-  const Segment& segment = track.segments[lo];
-  return {&segment, (t - times[lo]) / segment.duration};
+  const int32_t i = segmentIndex(track, t);
+  if (side == Side::Left && t == times[i]) return {&track.segments[i - 1], 1};
+  const Segment& segment = track.segments[i];
+  return {&segment, (t - times[i]) / segment.duration};
 }
 
 // d/ds and d²/ds² of c0 + c1 s + c2 s² + c3 s³.

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/euler.h"
+#include "runtime/segment_search.h"
 
 namespace kf {
 namespace {
@@ -18,14 +19,9 @@ Locus locate(const Track& track, double t) {
   const int32_t last = track.keyCount - 1;
   if (t < track.times[0]) return {nullptr, 0, track.firstPose};
   if (t >= track.times[last]) return {nullptr, 0, track.lastPose};
-  int32_t lo = 0, hi = last;  // invariant: times[lo] <= t < times[hi]
-  while (hi - lo > 1) {
-    const int32_t mid = lo + (hi - lo) / 2;
-    if (track.times[mid] <= t) lo = mid;
-    else hi = mid;
-  }
-  const Segment& segment = track.segments[lo];
-  return {&segment, (t - track.times[lo]) / segment.duration, nullptr};
+  const int32_t i = segmentIndex(track, t);
+  const Segment& segment = track.segments[i];
+  return {&segment, (t - track.times[i]) / segment.duration, nullptr};
 }
 
 Quat rotationAt(const Segment& segment, Methods methods, double s) {
