@@ -17,9 +17,9 @@ export const referenceContender: Contender = {
     return {
       frame(time) {
         last = time;
-        for (let i = 0; i < prepared.length; i++) prepared[i].sample(out, wrap(time + offsets[i], starts[i], durations[i]));
+        for (let i = 0; i < prepared.length; i++) prepared[i].sample(wrap(time + offsets[i], starts[i], durations[i]), out);
       },
-      pose: (i, pose) => void prepared[i].sample(pose, wrap(last + offsets[i], starts[i], durations[i])),
+      pose: (i, pose) => void prepared[i].sample(wrap(last + offsets[i], starts[i], durations[i]), pose),
       dispose() {},
     };
   },

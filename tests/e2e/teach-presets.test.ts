@@ -94,7 +94,7 @@ const POINTS: Record<PresetId, (page: Page) => Promise<void>> = {
     const times = Array.from({ length: 61 }, (_, i) => 0.5 + i * 0.075);
     const poses = await read(page, (h, ts) => ts.map((t) => h.sampleCore(t)), times);
     poses.forEach((pose, i) => {
-      const expected = positive.sample(new Float64Array(16), times[i]);
+      const expected = positive.sample(times[i], new Float64Array(16));
       pose.forEach((v, k) => expect(v).toBeCloseTo(expected[k], 9));
     });
     expect((await teaching(page)).plots.angular.marks.some((m) => m.kind === 'step')).toBe(false);

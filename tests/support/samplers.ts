@@ -12,6 +12,6 @@ export const referenceSampler: Sampler = {
   name: 'reference',
   prepare(track) {
     const prepared = new ReferenceTrack(track);
-    return (time, out) => prepared.sample(out, time) as Float64Array;
+    return (time, out) => prepared.sample(time, out) as Float64Array;
   },
 };

@@ -41,7 +41,7 @@ describe('the WASM core agrees with the TS reference', () => {
         cores.forEach((core) => {
           const compiled = core.compile(track);
           for (const time of times) {
-            reference.sample(expected, time);
+            reference.sample(time, expected);
             compiled.sample(time, pose);
             let error = 0;
             for (let k = 0; k < 16; k++) error = Math.max(error, Math.abs(pose[k] - expected[k]) / scale);

@@ -40,7 +40,7 @@ describe.each(paths)('the batch on the $name', (path) => {
       tracks.forEach(({ times }, i) => (offsets[i] = times[(round * 7 + i) % times.length]));
       const matrices = batch.sample(0);
       tracks.forEach(({ reference, scale }, i) => {
-        reference.sample(expected, offsets[i]);
+        reference.sample(offsets[i], expected);
         singles[i].sample(offsets[i], single);
         worstReference = Math.max(worstReference, relativeError(matrices, 16 * i, expected, scale));
         worstSingle = Math.max(worstSingle, relativeError(matrices, 16 * i, single, scale));

@@ -22,7 +22,7 @@ function worstError(batch: BatchSampler, entries: readonly { track: Track; scale
   const matrices = batch.matrices;
   let worst = 0;
   entries.forEach(({ track, scale }, slot) => {
-    new ReferenceTrack(track).sample(expected, time + batch.offsets[slot]);
+    new ReferenceTrack(track).sample(time + batch.offsets[slot], expected);
     worst = Math.max(worst, relativeError(matrices, 16 * slot, expected, scale));
   });
   return worst;
@@ -81,7 +81,7 @@ describe.each(paths)('the batch on the $name', (path) => {
         const [start, end] = [track.keys[0].time, track.keys[track.keys.length - 1].time];
         const t = time + batch.offsets[slot];
         const wrapped = end > start ? t - Math.floor((t - start) * (1 / (end - start))) * (end - start) : t; // as batch_sweep.h
-        new ReferenceTrack(track).sample(expected, wrapped);
+        new ReferenceTrack(track).sample(wrapped, expected);
         worst = Math.max(worst, relativeError(matrices, 16 * slot, expected, scale));
       });
     }

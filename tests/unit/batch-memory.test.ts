@@ -26,7 +26,7 @@ describe.each(paths)('the batch on the $name', (path) => {
       const matrices = batch.sample(time);
       expect(matrices).toHaveLength(16 * batch.size);
       for (let i = 0; i < entries.length; i += i < 7 ? 1 : 499) {
-        entries[i].reference.sample(expected, time + batch.offsets[i]);
+        entries[i].reference.sample(time + batch.offsets[i], expected);
         expect(relativeError(matrices, 16 * i, expected, entries[i].scale)).toBeLessThanOrEqual(TOLERANCE);
       }
     };

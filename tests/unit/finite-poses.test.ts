@@ -69,7 +69,7 @@ function referenceNumbers(track: Track, times: readonly number[]): number[] {
   const v = vec3.create();
   const out: number[] = [];
   for (const t of times) {
-    out.push(...reference.sample(pose, t));
+    out.push(...reference.sample(t, pose));
     for (const side of ['left', 'right'] as const) {
       out.push(...reference.positionDerivativeAt(v, t, 1, side), ...reference.positionDerivativeAt(v, t, 2, side), ...reference.angularVelocityAt(v, t, side));
     }

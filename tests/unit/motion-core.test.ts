@@ -5,7 +5,8 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { quat } from 'gl-matrix';
 import { ReferenceTrack } from '../../web/core/reference';
-import { rotationVector, type Side } from '../../web/core/ReferenceTrack';
+import { rotationVector } from '../../web/core/ReferenceTrack';
+import type { MotionSide } from '../../web/core/Core';
 import { loadCore, TrackError, TrackErrorCode, type CoreVariant, type Track } from '../../web/core/index';
 import { EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, TANGENT_MODES } from '../../web/core/types';
 import { keysArb } from '../support/arbitraries';
@@ -22,7 +23,7 @@ const norm = (a: ArrayLike<number>, at = 0) => Math.hypot(a[at], a[at + 1], a[at
 const gap = (a: ArrayLike<number>, at: number, b: ArrayLike<number>) => Math.hypot(a[at] - b[0], a[at + 1] - b[1], a[at + 2] - b[2]);
 
 /** The reference's motion at `time` in the core's layout: velocity, acceleration, angular velocity. */
-function referenceMotion(reference: ReferenceTrack, time: number, side: Side): Float64Array[] {
+function referenceMotion(reference: ReferenceTrack, time: number, side: MotionSide): Float64Array[] {
   return [
     reference.positionDerivativeAt(v3(), time, 1, side) as Float64Array,
     reference.positionDerivativeAt(v3(), time, 2, side) as Float64Array,

@@ -5,6 +5,7 @@ import { BATCH_LOOP, BATCH_SIMD, type BatchExports } from './batchExports';
 import { TrackError, TrackErrorCode } from './TrackError';
 import type { Track } from './types';
 import { WasmArrayView } from './WasmArrayView';
+import { WasmScratch } from './WasmScratch';
 
 /** How a batch samples. */
 export interface BatchOptions {
@@ -31,7 +32,6 @@ const MATRIX_FLOATS = 16;
 const BYTES_PER_FLOAT = 4;
 /** Statuses from here up are BatchErrorCodes, below TrackErrorCodes. */
 const FIRST_BATCH_CODE = 100;
-const MAX_CURVE_POINTS = Math.floor(0x7fffffff / (3 * BYTES_PER_FLOAT));
 
 /** Frees the WASM side of batches the app dropped without dispose(). */
 const finalizer = new FinalizationRegistry<{ exports: BatchExports; handle: number }>(({ exports, handle }) => exports.kf_batch_destroy(handle));
@@ -57,12 +57,11 @@ export class BatchSampler {
   private count = 0;
   private matricesPointer = 0;
   private offsetsPointer = 0;
-  private curvePointer = 0;
-  private curveCapacity = 0;
   private flags = 0;
   private readonly matrixView: WasmArrayView<Float32Array>;
   private readonly offsetView: WasmArrayView<Float64Array>;
   private readonly curveView: WasmArrayView<Float32Array>;
+  private readonly curve: WasmScratch;
 
   constructor(private readonly exports: BatchExports, private readonly wire: TrackWire, options: BatchOptions = {}) {
     const handle = exports.kf_batch_create();
@@ -72,6 +71,7 @@ export class BatchSampler {
     this.matrixView = new WasmArrayView(exports.memory, Float32Array);
     this.offsetView = new WasmArrayView(exports.memory, Float64Array);
     this.curveView = new WasmArrayView(exports.memory, Float32Array);
+    this.curve = new WasmScratch(exports, BYTES_PER_FLOAT);
     try {
       this.setOptions({ simd: options.simd ?? exports.kf_simd_available() === 1, loop: options.loop ?? false });
       if (options.capacity !== undefined) this.reserve(options.capacity);
@@ -164,10 +164,10 @@ export class BatchSampler {
   sampleCurve<T extends Float32Array | Float64Array>(slot: number, t0: number, t1: number, count: number, out: T): T {
     const handle = this.live();
     checkSlot(slot, this.count);
-    if (!Number.isInteger(count) || count < 0 || count > MAX_CURVE_POINTS) throw new BatchError(BatchErrorCode.BadCount, `${count} points`);
+    if (!Number.isInteger(count) || count < 0 || count > this.curve.maxPoints) throw new BatchError(BatchErrorCode.BadCount, `${count} points`);
     if (out.length < 3 * count) throw new RangeError(`sampleCurve: out has room for ${Math.floor(out.length / 3)} of ${count} points`);
     if (typeof t0 !== 'number' || typeof t1 !== 'number') throw new TrackError(TrackErrorCode.NonFiniteSampleTime);
-    const pointer = this.curveScratch(count);
+    const pointer = this.curve.ensure(count);
     this.check(this.exports.kf_batch_sample_curve(handle, slot, t0, t1, count, pointer));
     const points = this.curveView.at(pointer, 3 * count);
     if (out instanceof Float32Array) out.set(points);
@@ -192,11 +192,9 @@ export class BatchSampler {
     if (this.handle === 0) return;
     finalizer.unregister(this);
     this.exports.kf_batch_destroy(this.handle);
-    this.exports.kf_free(this.curvePointer);
+    this.curve.dispose();
     this.handle = 0;
     this.count = 0;
-    this.curvePointer = 0;
-    this.curveCapacity = 0;
   }
 
   /** Throws the error of a nonzero status. */
@@ -210,18 +208,6 @@ export class BatchSampler {
     this.count = exports.kf_batch_size(handle);
     this.matricesPointer = exports.kf_batch_matrices(handle);
     this.offsetsPointer = exports.kf_batch_offsets(handle);
-  }
-
-  /** The curve scratch region, grown (doubling) to hold `count` points; a byte pointer. */
-  private curveScratch(count: number): number {
-    if (count <= this.curveCapacity) return this.curvePointer;
-    const capacity = Math.min(MAX_CURVE_POINTS, Math.max(count, 2 * this.curveCapacity, 256));
-    const pointer = this.exports.kf_alloc(3 * BYTES_PER_FLOAT * capacity);
-    if (pointer === 0) throw new TrackError(TrackErrorCode.OutOfMemory);
-    this.exports.kf_free(this.curvePointer);
-    this.curvePointer = pointer;
-    this.curveCapacity = capacity;
-    return pointer;
   }
 
   /** The handle, or a throw once disposed. */

@@ -2,13 +2,11 @@ import { mat4, quat, vec3, vec4 } from 'gl-matrix';
 import { bernsteinBasis, bsplineBasis, hermiteBasis, type Derivative } from './basis';
 import { eulerToQuat, quatToEuler } from './eulerAngles';
 import { solveInterpolatingBSpline, bsplineWithPhantoms } from './bsplineControlPoints';
+import type { MotionSide } from './Core';
 import { TrackError, TrackErrorCode } from './TrackError';
 import { resolvedMethods, type EulerOrder, type Track } from './types';
 import { validateTrack } from './validateTrack';
 import { v3, v4 } from './float64';
-
-/** Which side of a key's own time a derivative is taken on. */
-export type Side = 'left' | 'right';
 
 /**
  * The plain statement of the interpolation math in double precision: the oracle the WASM core is
@@ -51,8 +49,8 @@ export class ReferenceTrack {
     return this.times.length;
   }
 
-  /** Writes the pose at `time` (column-major 4x4) into `out`. */
-  sample(out: mat4, time: number): mat4 {
+  /** Writes the pose at `time` (column-major 4x4) into `out`; the argument order of CompiledTrack.sample. */
+  sample(time: number, out: mat4): mat4 {
     if (!Number.isFinite(time)) throw new TrackError(TrackErrorCode.NonFiniteSampleTime);
     this.positionAt(this.position, time);
     this.rotationAt(this.rotation, time);
@@ -80,7 +78,7 @@ export class ReferenceTrack {
    * The segment whose motion is under `time` for derivatives: `side` picks, at a key's own time, the
    * segment after it ('right') or before it ('left'). Null where the pose is held (outside the keys).
    */
-  segmentForDerivative(time: number, side: Side): { index: number; s: number } | null {
+  segmentForDerivative(time: number, side: MotionSide): { index: number; s: number } | null {
     const t = this.times;
     const last = t.length - 1;
     if (last === 0 || time < t[0] || time > t[last]) return null;
@@ -99,7 +97,7 @@ export class ReferenceTrack {
   }
 
   /** Writes the velocity (derivative 1) or acceleration (2) of the position at `time`, per unit time, into `out`. */
-  positionDerivativeAt(out: vec3, time: number, derivative: 1 | 2, side: Side = 'right'): vec3 {
+  positionDerivativeAt(out: vec3, time: number, derivative: 1 | 2, side: MotionSide = 'right'): vec3 {
     const seg = this.segmentForDerivative(time, side);
     if (seg === null) return vec3.zero(out);
     return this.positionOnSegment(out, seg.index, seg.s, time, derivative);
@@ -154,7 +152,7 @@ export class ReferenceTrack {
   }
 
   /** Writes the angular velocity (world frame, radians per unit time) of the orientation at `time` into `out`. */
-  angularVelocityAt(out: vec3, time: number, side: Side = 'right'): vec3 {
+  angularVelocityAt(out: vec3, time: number, side: MotionSide = 'right'): vec3 {
     const seg = this.segmentForDerivative(time, side);
     if (seg === null || this.track.orientation === 'none') return vec3.zero(out);
     const { index: i, s } = seg;

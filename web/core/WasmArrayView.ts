@@ -1,5 +1,8 @@
 /** A typed-array constructor the view can make over WASM memory. */
-type ViewConstructor<T> = new (buffer: ArrayBuffer, byteOffset: number, length: number) => T;
+interface ViewConstructor<T> {
+  new (buffer: ArrayBuffer, byteOffset: number, length: number): T;
+  readonly BYTES_PER_ELEMENT: number;
+}
 
 /**
  * A typed view of `length` elements at a byte pointer into WASM memory, re-created only when the memory
@@ -23,5 +26,10 @@ export class WasmArrayView<T extends Float32Array | Float64Array> {
       this.view = new this.make(buffer, pointer, length);
     }
     return this.view;
+  }
+
+  /** The whole memory (index = byte pointer / element size); re-read it after any call that may allocate. */
+  whole(): T {
+    return this.at(0, Math.floor(this.memory.buffer.byteLength / this.make.BYTES_PER_ELEMENT));
   }
 }

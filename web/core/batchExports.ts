@@ -1,5 +1,4 @@
-// The batch part of the C ABI (wasm/README.md, "The batch ABI"), typed and checked apart from the loader's
-// list, so a .wasm without it still loads for single tracks.
+// The batch part of the C ABI (wasm/README.md, "The batch ABI"), typed apart from the loader's CoreExports.
 import type { CoreExports } from './wasmLoader';
 
 /** The batch exports of keyframe-core.wasm; int32 statuses are 0, a TrackErrorCode or a BatchErrorCode. */
@@ -30,16 +29,7 @@ export interface BatchExports {
 export const BATCH_SIMD = 1;
 export const BATCH_LOOP = 2;
 
-const BATCH_FUNCTIONS: readonly (keyof BatchExports)[] = [
-  'kf_simd_available', 'kf_batch_create', 'kf_batch_destroy', 'kf_batch_set_options', 'kf_batch_reserve', 'kf_batch_add',
-  'kf_batch_replace', 'kf_batch_remove', 'kf_batch_size', 'kf_batch_matrices', 'kf_batch_offsets', 'kf_batch_sample',
-  'kf_batch_sample_curve', 'kf_batch_start_time', 'kf_batch_end_time', 'kf_sincos',
-];
-
-/** The core's exports as BatchExports; throws if the .wasm predates the batch. */
+/** The core's exports as BatchExports (both .wasm builds have them; the loader checked the ABI version). */
 export function batchExports(exports: CoreExports): BatchExports {
-  const all = exports as unknown as Record<string, unknown>;
-  const missing = BATCH_FUNCTIONS.filter((name) => typeof all[name] !== 'function');
-  if (missing.length > 0) throw new Error(`keyframe-core: the .wasm lacks ${missing.join(', ')}; rebuild it`);
   return exports as unknown as BatchExports;
 }

@@ -6,7 +6,9 @@ import type { CompiledTrack, Core, MotionSide } from './Core';
 import { MOTION_DOUBLES, MOTION_SIDES, MOTION_UNKNOWN_SIDE, motionExports } from './motionExports';
 import { TrackError, TrackErrorCode } from './TrackError';
 import { EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, TANGENT_MODES, type Pose, type Track } from './types';
-import { instantiateCore, type CoreExports, type CoreInstance, type MemoryViews } from './wasmLoader';
+import { instantiateCore, type CoreExports, type CoreInstance } from './wasmLoader';
+import type { WasmArrayView } from './WasmArrayView';
+import { WasmScratch } from './WasmScratch';
 
 export * from './types';
 export * from './trackLimits';
@@ -44,9 +46,8 @@ export const WASM_FILES: Readonly<Record<CoreVariant, string>> = {
 const KEY_DOUBLES = 8; // [time, px, py, pz, qx, qy, qz, qw]
 const POSE_DOUBLES = 16;
 const BYTES_PER_DOUBLE = 8;
-/** The most keys whose wire form fits kf_alloc's int32 byte count. */
-const MAX_KEYS = Math.floor(0x7fffffff / (KEY_DOUBLES * BYTES_PER_DOUBLE));
-const MAX_CURVE_POINTS = Math.floor(0x7fffffff / (3 * BYTES_PER_DOUBLE));
+/** The most keys whose wire form fits kf_alloc's int32 byte count (the format's own limit, MAX_KEYS, is far lower). */
+const MAX_WIRE_KEYS = Math.floor(0x7fffffff / (KEY_DOUBLES * BYTES_PER_DOUBLE));
 /** In Node, from this file (web/core/) to the build output; not a literal, so vite leaves it alone. */
 const NODE_WASM_DIR = '../../public/wasm/';
 const NODE_FS = 'node:fs/promises';
@@ -96,25 +97,24 @@ export async function loadCore(options: LoadCoreOptions = {}): Promise<WasmCore>
   return createCore(instance, variant);
 }
 
-/** What every compiled track of one core shares: the module, its views, and scratch regions in its memory. */
+/** What every compiled track of one core shares: the module, its memory as doubles, and scratch regions in it. */
 interface CoreContext {
   readonly exports: CoreExports;
-  readonly views: MemoryViews;
+  readonly doubles: WasmArrayView<Float64Array>;
   /** 16 doubles kf_track_sample writes into (a byte pointer). */
   readonly posePointer: number;
-  /** A region for kf_track_sample_curve, grown on demand. */
-  curvePointer: number;
-  curveCapacity: number;
+  /** The points kf_track_sample_curve writes, grown on demand. */
+  readonly curve: WasmScratch;
   /** Frees the WASM side of tracks the app dropped without dispose(). */
   readonly finalizer: FinalizationRegistry<number>;
 }
 
 /** The Core over one instantiated module: a persistent pose scratch, tracks compiled into its memory. */
 function createCore(instance: CoreInstance, variant: CoreVariant): WasmCore {
-  const { exports, views } = instance;
+  const { exports, doubles } = instance;
   const posePointer = allocDoubles(exports, POSE_DOUBLES);
   const context: CoreContext = {
-    exports, views, posePointer, curvePointer: 0, curveCapacity: 0,
+    exports, doubles, posePointer, curve: new WasmScratch(exports, BYTES_PER_DOUBLE),
     finalizer: new FinalizationRegistry((handle) => exports.kf_track_destroy(handle)),
   };
   return {
@@ -186,10 +186,10 @@ function withWireTrack<T>(context: CoreContext, track: Track, call: WireTrackCal
   const { exports } = context;
   const doc = asDocument(track);
   const keys: readonly unknown[] = Array.isArray(doc.keys) ? doc.keys : [];
-  if (keys.length > MAX_KEYS) throw new TrackError(TrackErrorCode.OutOfMemory, -1, `${keys.length} keys`);
+  if (keys.length > MAX_WIRE_KEYS) throw new TrackError(TrackErrorCode.OutOfMemory, -1, `${keys.length} keys`);
   const keysPointer = keys.length > 0 ? allocDoubles(exports, keys.length * KEY_DOUBLES) : 0;
   try {
-    writeKeys(context.views.f64, keysPointer / BYTES_PER_DOUBLE, keys); // the view after kf_alloc: it may have grown memory
+    writeKeys(context.doubles.whole(), keysPointer / BYTES_PER_DOUBLE, keys); // the view after kf_alloc: it may have grown memory
     return call(
       keysPointer, keys.length,
       methodCode(POSITION_METHODS, doc.position), methodCode(ORIENTATION_METHODS, doc.orientation),
@@ -231,17 +231,6 @@ function refusal(code: TrackErrorCode, key: number, doc: Partial<Record<keyof Tr
   return new TrackError(code, key, field ? String(doc[field]) : undefined);
 }
 
-/** The curve scratch region, grown (doubling) to hold `count` points; a byte pointer. */
-function curveScratch(context: CoreContext, count: number): number {
-  if (count <= context.curveCapacity) return context.curvePointer;
-  const capacity = Math.min(MAX_CURVE_POINTS, Math.max(count, 2 * context.curveCapacity, 256));
-  const pointer = allocDoubles(context.exports, capacity * 3);
-  context.exports.kf_free(context.curvePointer);
-  context.curvePointer = pointer;
-  context.curveCapacity = capacity;
-  return pointer;
-}
-
 /** Copies `count` doubles from WASM memory (double index `from`) into `out` at `offset`. */
 function copyOut(f64: Float64Array, from: number, out: Pose, offset: number, count: number): void {
   for (let k = 0; k < count; k++) out[offset + k] = f64[from + k];
@@ -263,22 +252,22 @@ class WasmCompiledTrack implements CompiledTrack {
   sample<T extends Pose>(time: number, out: T, offset = 0): T {
     const handle = this.live();
     if (!(offset >= 0 && offset + POSE_DOUBLES <= out.length)) throw new RangeError(`sample: out has no room for 16 numbers at ${offset}`);
-    const { exports, views, posePointer } = this.context;
+    const { exports, doubles, posePointer } = this.context;
     const code = typeof time === 'number' ? exports.kf_track_sample(handle, time, posePointer) : TrackErrorCode.NonFiniteSampleTime;
     if (code !== 0) throw new TrackError(code);
-    copyOut(views.f64, posePointer / BYTES_PER_DOUBLE, out, offset, POSE_DOUBLES);
+    copyOut(doubles.whole(), posePointer / BYTES_PER_DOUBLE, out, offset, POSE_DOUBLES);
     return out;
   }
 
   sampleCurve<T extends Float32Array | Float64Array>(t0: number, t1: number, count: number, out: T): T {
     const handle = this.live();
-    if (!Number.isInteger(count) || count < 0 || count > MAX_CURVE_POINTS) throw new RangeError(`sampleCurve: bad count ${count}`);
+    if (!Number.isInteger(count) || count < 0 || count > this.context.curve.maxPoints) throw new RangeError(`sampleCurve: bad count ${count}`);
     if (out.length < 3 * count) throw new RangeError(`sampleCurve: out has room for ${Math.floor(out.length / 3)} of ${count} points`);
     if (typeof t0 !== 'number' || typeof t1 !== 'number') throw new TrackError(TrackErrorCode.NonFiniteSampleTime);
-    const pointer = curveScratch(this.context, count);
+    const pointer = this.context.curve.ensure(count);
     const code = this.context.exports.kf_track_sample_curve(handle, t0, t1, count, pointer);
     if (code !== 0) throw new TrackError(code);
-    copyOut(this.context.views.f64, pointer / BYTES_PER_DOUBLE, out, 0, 3 * count);
+    copyOut(this.context.doubles.whole(), pointer / BYTES_PER_DOUBLE, out, 0, 3 * count);
     return out;
   }
 
@@ -288,11 +277,11 @@ class WasmCompiledTrack implements CompiledTrack {
     const sideCode = MOTION_SIDES.indexOf(side);
     if (sideCode < 0) throw new RangeError(`sampleMotion: the side must be 'left' or 'right', not ${String(side)}`);
     // The pose scratch holds 16 doubles, room for the 9 of a motion: nothing else runs in between.
-    const { exports, views, posePointer } = this.context;
+    const { exports, doubles, posePointer } = this.context;
     const code = typeof time === 'number' ? motionExports(exports).kf_track_sample_motion(handle, time, sideCode, posePointer) : TrackErrorCode.NonFiniteSampleTime;
     if (code === MOTION_UNKNOWN_SIDE) throw new RangeError(`sampleMotion: the core refused the side ${sideCode}`);
     if (code !== 0) throw new TrackError(code);
-    copyOut(views.f64, posePointer / BYTES_PER_DOUBLE, out, offset, MOTION_DOUBLES);
+    copyOut(doubles.whole(), posePointer / BYTES_PER_DOUBLE, out, offset, MOTION_DOUBLES);
     return out;
   }
 

@@ -1,5 +1,4 @@
-// The motion part of the C ABI (wasm/README.md, kf_track_sample_motion), typed and checked apart from the
-// loader's list, so a .wasm that predates it still loads for poses.
+// The motion part of the C ABI (wasm/README.md, kf_track_sample_motion), typed apart from the loader's CoreExports.
 import type { MotionSide } from './Core';
 import type { CoreExports } from './wasmLoader';
 
@@ -15,9 +14,7 @@ export const MOTION_SIDES: readonly MotionSide[] = ['right', 'left'];
 /** kf::MotionError::UnknownSide. */
 export const MOTION_UNKNOWN_SIDE = 201;
 
-/** The core's exports as MotionExports; throws if the .wasm predates kf_track_sample_motion. */
+/** The core's exports as MotionExports (both .wasm builds have it; the loader checked the ABI version). */
 export function motionExports(exports: CoreExports): MotionExports {
-  const motion = exports as unknown as Partial<MotionExports>;
-  if (typeof motion.kf_track_sample_motion !== 'function') throw new Error('keyframe-core: the .wasm lacks kf_track_sample_motion; rebuild it');
-  return motion as MotionExports;
+  return exports as unknown as MotionExports;
 }

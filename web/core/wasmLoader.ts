@@ -1,5 +1,6 @@
 // A small typed loader for keyframe-core.wasm: instantiates it with exactly the imports it declares,
 // checks its ABI, and keeps a Float64Array view of its memory that survives memory growth.
+import { WasmArrayView } from './WasmArrayView';
 
 /** The exported C ABI of keyframe-core.wasm (wasm/README.md); pointers are byte offsets into `memory`. */
 export interface CoreExports {
@@ -27,33 +28,16 @@ const FUNCTIONS: readonly (keyof CoreExports)[] = [
 
 /**
  * Everything the loader can supply. The standalone build imports only the growth notice of
- * emscripten's sbrk; views notice a grown memory by themselves (MemoryViews compares buffers).
+ * emscripten's sbrk; views notice a grown memory by themselves (WasmArrayView compares buffers).
  */
 const AVAILABLE_IMPORTS: Record<string, Record<string, WebAssembly.ImportValue>> = {
   env: { emscripten_notify_memory_growth: () => {} },
 };
 
-/** Float64 view of a WASM memory, re-created only when the memory has grown (which replaces its buffer). */
-export class MemoryViews {
-  private buffer: ArrayBuffer | null = null;
-  private view = new Float64Array(0);
-
-  constructor(private readonly memory: WebAssembly.Memory) {}
-
-  /** The whole memory as doubles: index = byte pointer / 8. Re-read it after any call that may allocate. */
-  get f64(): Float64Array {
-    if (this.memory.buffer !== this.buffer) {
-      this.buffer = this.memory.buffer;
-      this.view = new Float64Array(this.buffer);
-    }
-    return this.view;
-  }
-}
-
-/** A ready core module: its exports and its memory views. */
+/** A ready core module: its exports and its memory as doubles (`doubles.whole()[pointer / 8]`). */
 export interface CoreInstance {
   readonly exports: CoreExports;
-  readonly views: MemoryViews;
+  readonly doubles: WasmArrayView<Float64Array>;
 }
 
 /** The import object for `module`: exactly what it declares; throws if it wants something unknown. */
@@ -85,5 +69,5 @@ export async function instantiateCore(source: BufferSource | WebAssembly.Module)
   const initialize = instance.exports._initialize;
   if (typeof initialize === 'function') initialize(); // the reactor's constructors (STANDALONE_WASM --no-entry)
   const exports = checkExports(instance.exports);
-  return { exports, views: new MemoryViews(exports.memory) };
+  return { exports, doubles: new WasmArrayView(exports.memory, Float64Array) };
 }
