@@ -8,6 +8,7 @@
 
 #include "batch/batch.h"
 #include "batch/lane_kernels.h"
+#include "runtime/curve_times.h"
 #include "runtime/segment_search.h"
 
 namespace kf {
@@ -38,6 +39,25 @@ inline void localTimes(const PoseRecord& record, double t, float* s, float* u) {
   *u = float(1 - local);
 }
 
+// One group of W lanes: each lane's record, its local s and 1 - s, and where its result goes.
+template <int32_t W>
+struct LaneGroup {
+  const PoseRecord* records[W];
+  alignas(16) float s[W], u[W];
+  float* out[W];
+
+  void set(int32_t lane, const PoseRecord& record, double t, float* destination) {
+    records[lane] = &record;
+    localTimes(record, t, s + lane, u + lane);
+    out[lane] = destination;
+  }
+};
+
+// The item lane `lane` of the group starting at `first` takes: a tail shorter than a group repeats its last item.
+inline int32_t laneItem(int32_t first, int32_t lane, int32_t count) {
+  return first + lane < count ? first + lane : count - 1;
+}
+
 // How a sweep gets each slot's time.
 struct SweepClock {
   double time;
@@ -52,11 +72,9 @@ bool sweepBucket(Bucket& bucket, const SweepClock& clock, float* matrices) {
   const int32_t count = bucket.count;
   bool finite = true;
   for (int32_t i = 0; i < count; i += W) {
-    const PoseRecord* records[W];
-    alignas(16) float s[W], u[W];
-    float* out[W];
+    LaneGroup<W> group;
     for (int32_t lane = 0; lane < W; ++lane) {
-      const int32_t index = i + lane < count ? i + lane : count - 1;
+      const int32_t index = laneItem(i, lane, count);
       BatchEntry& entry = bucket.entries[index];
       PoseRecord& record = bucket.current[index];
       double t = clock.time + clock.offsets[entry.slot];
@@ -69,13 +87,11 @@ bool sweepBucket(Bucket& bucket, const SweepClock& clock, float* matrices) {
         entry.cursor = locateRecord(entry.records, *entry.track, t, entry.cursor);
         record = entry.records[entry.cursor];
       }
-      records[lane] = &record;
-      localTimes(record, t, s + lane, u + lane);
-      out[lane] = matrices + 16 * entry.slot;
+      group.set(lane, record, t, matrices + 16 * entry.slot);
     }
     typename L::F m[16];
-    evaluatePose<L, K>(records, L::lanes(s), L::lanes(u), m);
-    L::storePose(m, out);
+    evaluatePose<L, K>(group.records, L::lanes(group.s), L::lanes(group.u), m);
+    L::storePose(m, group.out);
   }
   return finite;
 }
@@ -91,26 +107,22 @@ int32_t sweepBatch(Batch& batch, double time) {
   return status(finite ? Error::None : Error::NonFiniteSampleTime);
 }
 
-// `count` positions (x, y, z floats) of one track at even times from t0 to t1, both exactly included (the
-// times of sample.cpp's sampleCurve): lanes are points, each located from the previous point's record.
+// `count` positions (x, y, z floats) of one track at the times of curveSampleTime (the single track's curve):
+// lanes are points, each located from the previous point's record.
 template <class L>
 void sweepCurve(const BakedTrack& track, double t0, double t1, int32_t count, float* out3) {
   constexpr int32_t W = L::kWidth;
   int32_t cursor = 0;
   for (int32_t i = 0; i < count; i += W) {
-    const PoseRecord* records[W];
-    alignas(16) float s[W], u[W];
-    float* out[W];
+    LaneGroup<W> group;
     for (int32_t lane = 0; lane < W; ++lane) {
-      const int32_t k = i + lane < count ? i + lane : count - 1;
-      const double t = k == 0 ? t0 : k == count - 1 ? t1 : t0 + (t1 - t0) * (double(k) / double(count - 1));
+      const int32_t k = laneItem(i, lane, count);
+      const double t = curveSampleTime(t0, t1, k, count);
       cursor = locateRecord(track.records, track, t, cursor);
-      records[lane] = &track.records[cursor];
-      localTimes(*records[lane], t, s + lane, u + lane);
-      out[lane] = out3 + 3 * k;
+      group.set(lane, track.records[cursor], t, out3 + 3 * k);
     }
-    const Lane4<typename L::F> p = positionAt<L>(records, L::lanes(s), L::lanes(u));
-    L::storePosition(p.x, p.y, p.z, out);
+    const Lane4<typename L::F> p = positionAt<L>(group.records, L::lanes(group.s), L::lanes(group.u));
+    L::storePosition(p.x, p.y, p.z, group.out);
   }
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/euler.h"
+#include "runtime/curve_times.h"
 #include "runtime/segment_search.h"
 
 namespace kf {
@@ -56,9 +57,7 @@ Error samplePose(const Track& track, double t, double* out) {
 Error sampleCurve(const Track& track, double t0, double t1, int32_t count, double* out) {
   if (!std::isfinite(t0) || !std::isfinite(t1)) return Error::NonFiniteSampleTime;
   for (int32_t k = 0; k < count; ++k) {
-    // The ends are t0 and t1 exactly, so the curve's ends are the poses' positions there.
-    const double t = k == 0 ? t0 : k == count - 1 ? t1 : t0 + (t1 - t0) * (double(k) / double(count - 1));
-    const Vec3 p = positionAt(locate(track, t));
+    const Vec3 p = positionAt(locate(track, curveSampleTime(t0, t1, k, count)));
     out[3 * k] = p.x;
     out[3 * k + 1] = p.y;
     out[3 * k + 2] = p.z;
