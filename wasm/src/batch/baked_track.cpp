@@ -6,15 +6,12 @@
 #include <cstring>
 #include <limits>
 
+#include "common/euler.h"
+
 namespace kf {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-// The signs three.js's setFromEuler combines its products with, per order (x, y, z, w); as euler.cpp.
-constexpr float kEulerSigns[int32_t(EulerOrder::Count)][4] = {
-    {1, -1, 1, -1}, {1, -1, -1, 1}, {-1, 1, 1, -1}, {-1, 1, -1, 1}, {1, 1, -1, -1}, {-1, -1, 1, 1},
-};
 
 void setRow(PoseRecord& record, Row row, double x, double y, double z, double w) {
   float* r = record.rows[row];
@@ -49,7 +46,8 @@ void setSlerp(PoseRecord& record, const SlerpSpan& span) {
 void setEuler(PoseRecord& record, Vec3 a, Vec3 b, EulerOrder order) {
   setRow(record, kRotation0, a.x, a.y, a.z, 0);
   setRow(record, kRotation1, b.x - a.x, b.y - a.y, b.z - a.z, 0);
-  std::memcpy(record.rows[kRotation2], kEulerSigns[int32_t(order)], sizeof kEulerSigns[0]);
+  const double* sign = kEulerSigns[int32_t(order)];
+  setRow(record, kRotation2, sign[0], sign[1], sign[2], sign[3]);
 }
 
 void setRotation(PoseRecord& record, const RotationSpan& span, Kernel kernel, EulerOrder order) {

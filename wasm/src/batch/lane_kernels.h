@@ -25,8 +25,8 @@ inline F blend(const Lane4<F>& b, const Lane4<F>& w) {
   return (b.x * w.x + b.y * w.y) + (b.z * w.z + b.w * w.w);
 }
 
-// three.js Quaternion.setFromEuler of the angles e0 + s de; the order lives only in the signs, so the six
-// orders are one code path (as eulerAngles.ts's EULER_SIGNS).
+// three.js Quaternion.setFromEuler of the angles e0 + s de; the order lives only in the signs (common/euler.h's
+// kEulerSigns, as quatFromEuler uses them), so the six orders are one code path.
 template <class F>
 inline Lane4<F> eulerQuat(const Lane4<F>& e0, const Lane4<F>& de, const Lane4<F>& signs, F s) {
   F s1, c1, s2, c2, s3, c3;

@@ -64,21 +64,10 @@ Vec3 eulerFromQuat(Quat q, EulerOrder order) {
 Quat quatFromEuler(Vec3 angles, EulerOrder order) {
   const double c1 = std::cos(angles.x / 2), c2 = std::cos(angles.y / 2), c3 = std::cos(angles.z / 2);
   const double s1 = std::sin(angles.x / 2), s2 = std::sin(angles.y / 2), s3 = std::sin(angles.z / 2);
-  // Every order shares these four products and differs only in the signs that combine them.
-  const double xA = s1 * c2 * c3, xB = c1 * s2 * s3;
-  const double yA = c1 * s2 * c3, yB = s1 * c2 * s3;
-  const double zA = c1 * c2 * s3, zB = s1 * s2 * c3;
-  const double wA = c1 * c2 * c3, wB = s1 * s2 * s3;
-  switch (order) {
-    case EulerOrder::XYZ: return {xA + xB, yA - yB, zA + zB, wA - wB};
-    case EulerOrder::YXZ: return {xA + xB, yA - yB, zA - zB, wA + wB};
-    case EulerOrder::ZXY: return {xA - xB, yA + yB, zA + zB, wA - wB};
-    case EulerOrder::ZYX: return {xA - xB, yA + yB, zA - zB, wA + wB};
-    case EulerOrder::YZX: return {xA + xB, yA + yB, zA - zB, wA - wB};
-    case EulerOrder::XZY:
-    case EulerOrder::Count: break;  // unreachable: the compile step refuses unknown orders
-  }
-  return {xA - xB, yA - yB, zA + zB, wA + wB};
+  // A + sign B: a product with ±1 is exact and a + (-b) is a - b, so this is three.js's expression to the bit.
+  const double* sign = kEulerSigns[int32_t(order)];
+  return {s1 * c2 * c3 + sign[0] * (c1 * s2 * s3), c1 * s2 * c3 + sign[1] * (s1 * c2 * s3),
+          c1 * c2 * s3 + sign[2] * (s1 * s2 * c3), c1 * c2 * c3 + sign[3] * (s1 * s2 * s3)};
 }
 
 }  // namespace kf
