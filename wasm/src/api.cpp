@@ -15,7 +15,8 @@
 
 namespace {
 
-// Why the last kf_track_create refused (kAccepted after a success). The core is single-threaded.
+// Why the last kf_track_create, kf_batch_add or kf_batch_replace refused (kAccepted after a success). The core
+// is single-threaded.
 kf::Refusal lastRefusal = kf::kAccepted;
 
 // Bumped when a signature or a layout changes; the loader refuses a mismatching .wasm.

@@ -1,5 +1,5 @@
 // A compiled kf::Track baked for the batch sampler: one 128-byte record per time span, in float except the
-// times. The math stays in the compile step (track.cpp); baking only re-expresses each segment's data in the
+// times. The math stays in the compile step (offline/track_builder.cpp); baking only re-expresses each segment's data in the
 // form the lane kernels read, so every lane of a kernel runs the same instructions.
 #pragma once
 #include <cstdint>
@@ -26,7 +26,7 @@ struct alignas(128) PoseRecord {
   // Position rows (x, y, z): the segment's cubic in s as Bezier control points b0..b3 (see setPosition).
   // Rotation rows by kernel:
   //   Step   q.xyzw | unused | unused
-  //   Euler  e0.xyz 0 | (e1 - e0).xyz 0 | the order's signs sx sy sz sw (see eulerQuat in batch_lanes.h)
+  //   Euler  e0.xyz 0 | (e1 - e0).xyz 0 | the order's kEulerSigns sx sy sz sw (see eulerQuat in lane_kernels.h)
   //   Slerp  a.xyzw | c.xyzw | theta 0 0 0     q(s) = cos(s theta) a + sin(s theta) c, c the unit of b - (a.b) a
   float rows[kRowCount][4];
 };

@@ -1,5 +1,5 @@
 // Four floats in one WASM SIMD128 register: the lane type of the batch's SIMD path (KF_SIMD builds only).
-// Plain operators so the lane math (batch_lanes.h, poly_trig.h) is one template for float and F4.
+// Plain operators so the lane math (lane_kernels.h, poly_trig.h) is one template for float and F4.
 #pragma once
 #if KF_SIMD
 #include <wasm_simd128.h>

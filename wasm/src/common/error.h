@@ -18,7 +18,7 @@ enum class Error : int32_t {
   UnknownEulerOrder = 10,
   NonFiniteSampleTime = 11,
   OutOfMemory = 12,
-  KeysTooClose = 13,        // a key less than kSmallestKeyGap after the previous one
+  KeysTooClose = 13,        // a key closer to the previous one than the smallest gap (limits.h)
   TimeOutOfRange = 14,      // |time| above kLargestKeyTime
   PositionOutOfRange = 15,  // a |coordinate| above kLargestCoordinate
 };

@@ -9,7 +9,7 @@
 namespace kf {
 
 // At a key's own time, which segment a derivative is taken on: the one after the key, or the one before.
-// The values are the wire codes of kf_track_sample_motion (web/core/index.ts: MOTION_SIDES).
+// The values are the wire codes of kf_track_sample_motion (web/core/motionExports.ts: MOTION_SIDES).
 enum class Side : int32_t { Right = 0, Left = 1, Count };
 
 // Why a motion query was refused beyond a kf::Error (the batch's own codes start at 101).

@@ -39,5 +39,4 @@ struct Track {
   const Segment* segments;
 };
 
-
 }  // namespace kf
