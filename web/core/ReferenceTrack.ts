@@ -1,8 +1,10 @@
 import { mat4, quat, vec3, vec4 } from 'gl-matrix';
+import { bezierGroup, bezierGroupParameter, type BezierGroup } from './bezierGroups';
 import { bernsteinBasis, bsplineBasis, hermiteBasis, type Derivative } from './basis';
 import { eulerToQuat, quatToEuler } from './eulerAngles';
 import { solveInterpolatingBSpline, bsplineWithPhantoms } from './bsplineControlPoints';
 import type { MotionSide } from './Core';
+import { normalizeKeyRotation } from './quaternion';
 import { TrackError, TrackErrorCode } from './TrackError';
 import { resolvedMethods, type EulerOrder, type Track } from './types';
 import { validateTrack } from './validateTrack';
@@ -27,6 +29,7 @@ export class ReferenceTrack {
   readonly eulerOrder: EulerOrder;
 
   private readonly weights = new Float64Array(4);
+  private readonly group: BezierGroup = { first: 0, last: 0 };
   private readonly position = v3();
   private readonly rotation = v4();
   private readonly euler = v3();
@@ -38,7 +41,7 @@ export class ReferenceTrack {
     this.eulerOrder = methods.eulerOrder;
     this.times = track.keys.map((k) => k.time);
     this.positions = track.keys.map((k) => vec3.copy(v3(), k.position));
-    this.rotations = track.keys.map((k) => normalizeScaled(v4(), k.rotation));
+    this.rotations = track.keys.map((k) => normalizeKeyRotation(v4(), k.rotation));
     this.tangents = methods.tangents === 'forward-axis' ? this.forwardAxisTangents() : this.catmullRomTangents();
     const solved = track.position === 'bspline-interpolating' ? solveInterpolatingBSpline(this.positions) : this.positions;
     this.controlPoints = bsplineWithPhantoms(solved);
@@ -120,12 +123,10 @@ export class ReferenceTrack {
         vec3.scaleAndAdd(out, out, this.tangents[i + 1], w[3] * d);
         return vec3.scale(out, out, d ** -derivative);
       case 'bezier': {
-        const a = 3 * Math.floor(i / 3);
-        const b = Math.min(a + 3, this.keyCount - 1);
-        const span = this.times[b] - this.times[a];
-        const u = (Math.min(Math.max(time, this.times[a]), this.times[b]) - this.times[a]) / span;
-        bernsteinBasis(w, b - a, u, derivative);
-        return vec3.scale(out, weightedSum(out, p, a, w, b - a + 1), span ** -derivative);
+        const { first, last } = bezierGroup(this.group, i, this.keyCount);
+        const u = bezierGroupParameter(this.group, this.times, time);
+        bernsteinBasis(w, last - first, u, derivative);
+        return vec3.scale(out, weightedSum(out, p, first, w, last - first + 1), (this.times[last] - this.times[first]) ** -derivative);
       }
       case 'bspline':
       case 'bspline-interpolating':
@@ -212,20 +213,6 @@ function weightedSum(out: vec3, points: readonly vec3[], first: number, w: Array
   vec3.zero(out);
   for (let k = 0; k < count; k++) vec3.scaleAndAdd(out, out, points[first + k], w[k]);
   return out;
-}
-
-/**
- * Normalizes a key's rotation. A squared length that would under- or overflow is first divided by the
- * largest component, so any finite nonzero q keeps its direction; in the normal range the plain
- * formula is kept, bit for bit the core's, so both take the same branches (Euler's gimbal test, the
- * hemisphere of a 180° turn, where a·b is 0 up to rounding).
- */
-function normalizeScaled(out: quat, q: ArrayLike<number>): quat {
-  const squared = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
-  if (squared >= 1e-280 && squared <= 1e280) return quat.normalize(out, q as quat);
-  const m = Math.max(Math.abs(q[0]), Math.abs(q[1]), Math.abs(q[2]), Math.abs(q[3]));
-  // Divided, not scaled by 1 / m, which is infinite for a subnormal m.
-  return quat.normalize(out, vec4.set(out, q[0] / m, q[1] / m, q[2] / m, q[3] / m));
 }
 
 /**

@@ -1,6 +1,7 @@
 import { ConeGeometry, Group, Mesh, MeshBasicMaterial, Quaternion, Vector3 } from 'three';
 import { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import { bernsteinBasis, bsplineBasis, hermiteBasis } from '../core/basis';
+import { bezierGroup, bezierGroupParameter, type BezierGroup } from '../core/bezierGroups';
 import type { ReferenceTrack } from '../core/ReferenceTrack';
 import { FatPolyline } from './FatPolyline';
 
@@ -57,6 +58,7 @@ export class ConstructionOverlay {
   /** The de Casteljau points of one level, as views made once (drawing allocates nothing). */
   private readonly levelPoints = [0, 1, 2, 3].map((k) => this.level.subarray(3 * k, 3 * k + 3));
   private readonly weights = new Float64Array(4);
+  private readonly group: BezierGroup = { first: 0, last: 0 };
   private readonly tip = new Vector3();
   private readonly tipXyz = new Float64Array(3);
   private readonly direction = new Vector3();
@@ -158,10 +160,9 @@ export class ConstructionOverlay {
 
   /** The group's points, their polygon, and de Casteljau's levels at u: each level lerps the one before. */
   private bezier(reference: ReferenceTrack, i: number, time: number): void {
-    const a = 3 * Math.floor(i / 3);
-    const b = Math.min(a + 3, reference.keyCount - 1);
+    const { first: a, last: b } = bezierGroup(this.group, i, reference.keyCount);
     const t = reference.times;
-    const u = (Math.min(Math.max(time, t[a]), t[b]) - t[a]) / (t[b] - t[a]);
+    const u = bezierGroupParameter(this.group, t, time);
     const degree = b - a;
     bernsteinBasis(this.weights, degree, u);
     this.controlPolygon(reference.positions, a, degree + 1);

@@ -3,7 +3,7 @@ import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js
 import { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import type { CompiledTrack } from '../core/Core';
 import type { Track } from '../core/types';
-import { hasControlPolygon, keyRole } from '../state/document/keyRoles';
+import { hasControlPolygon, keyRole } from '../core/keyRoles';
 import { FatPolyline } from './FatPolyline';
 
 /** Curve samples per second of animation, and the bounds on their number. */

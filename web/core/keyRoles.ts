@@ -1,4 +1,5 @@
-import type { PositionMethod } from '../../core/types';
+import { bezierPassesThrough } from './bezierGroups';
+import type { PositionMethod } from './types';
 
 /** Whether the curve passes through a key ('through') or the key only pulls it ('control'). */
 export type KeyRole = 'through' | 'control';
@@ -13,7 +14,7 @@ export function keyRole(method: PositionMethod, index: number, count: number): K
   const end = index === 0 || index === count - 1;
   switch (method) {
     case 'bezier':
-      return end || index % 3 === 0 ? 'through' : 'control';
+      return bezierPassesThrough(index, count) ? 'through' : 'control';
     case 'bspline':
       return end ? 'through' : 'control';
     default:
