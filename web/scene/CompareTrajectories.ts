@@ -1,18 +1,15 @@
 import { Group } from 'three';
 import { POSITION_METHODS, type PositionMethod } from '../core/types';
+import { CurveSamples } from './CurveSamples';
 import { FatPolyline } from './FatPolyline';
 import type { MethodTracks } from './MethodTracks';
 import { POSITION_STYLES } from './methodStyles';
-
-/** Curve samples per second of animation, and the bound on their number (as the main trajectory). */
-const SAMPLES_PER_SECOND = 90;
-const MAX_SAMPLES = 4000;
 
 /** One path per position method over the same keys, each in its colour and dash pattern, sampled by the core. */
 export class CompareTrajectories {
   readonly root = new Group();
   private readonly lines = new Map<PositionMethod, FatPolyline>();
-  private samples = new Float32Array(0);
+  private readonly samples = new CurveSamples();
 
   constructor() {
     this.root.name = 'compare-trajectories';
@@ -30,7 +27,7 @@ export class CompareTrajectories {
   update(tracks: MethodTracks, shown: readonly PositionMethod[]): void {
     for (const [method, line] of this.lines) {
       line.line.visible = shown.includes(method);
-      if (line.line.visible) this.draw(line, tracks, method);
+      if (line.line.visible) this.samples.draw(line, tracks.position(method));
     }
   }
 
@@ -56,14 +53,5 @@ export class CompareTrajectories {
       const line = this.lines.get(method)!;
       return { method, visible: this.root.visible && line.line.visible, segments: line.line.geometry.instanceCount, color: POSITION_STYLES[method].css };
     });
-  }
-
-  private draw(line: FatPolyline, tracks: MethodTracks, method: PositionMethod): void {
-    const compiled = tracks.position(method);
-    const span = compiled.endTime - compiled.startTime;
-    const count = Math.min(MAX_SAMPLES, Math.max(2, Math.ceil(span * SAMPLES_PER_SECOND) + 1));
-    if (this.samples.length < count * 3) this.samples = new Float32Array(count * 3 * 2);
-    compiled.sampleCurve(compiled.startTime, compiled.endTime, count, this.samples);
-    line.setPoints(this.samples, span > 0 ? count : 0);
   }
 }

@@ -4,11 +4,9 @@ import { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import type { CompiledTrack } from '../core/Core';
 import type { Track } from '../core/types';
 import { hasControlPolygon, keyRole } from '../core/keyRoles';
+import { CurveSamples } from './CurveSamples';
 import { FatPolyline } from './FatPolyline';
 
-/** Curve samples per second of animation, and the bounds on their number. */
-const SAMPLES_PER_SECOND = 90;
-const MAX_SAMPLES = 4000;
 /** Orientation triads: one per this many seconds, at most MAX_TRIADS. */
 const TRIAD_STEP = 0.25;
 const MAX_TRIADS = 200;
@@ -24,7 +22,7 @@ export class Trajectory {
   private readonly polygon = new FatPolyline({ color: 0xb8c2d3, width: 1.5, opacity: 0.8, dash: { size: 0.18, gap: 0.12 } });
   private readonly triads: InstancedMesh;
   private readonly points: CSS2DObject[] = [];
-  private samples = new Float32Array(0);
+  private readonly samples = new CurveSamples();
   private keyXyz = new Float32Array(0);
 
   constructor() {
@@ -37,7 +35,7 @@ export class Trajectory {
 
   /** Redraws everything for `track`, compiled as `compiled`. */
   update(track: Track, compiled: CompiledTrack): void {
-    this.drawCurve(compiled);
+    this.samples.draw(this.curve, compiled);
     this.drawTriads(compiled);
     this.drawKeyPoints(track);
   }
@@ -49,14 +47,6 @@ export class Trajectory {
   setResolution(width: number, height: number): void {
     this.curve.setResolution(width, height);
     this.polygon.setResolution(width, height);
-  }
-
-  private drawCurve(compiled: CompiledTrack): void {
-    const span = compiled.endTime - compiled.startTime;
-    const count = Math.min(MAX_SAMPLES, Math.max(2, Math.ceil(span * SAMPLES_PER_SECOND) + 1));
-    if (this.samples.length < count * 3) this.samples = new Float32Array(count * 3 * 2);
-    compiled.sampleCurve(compiled.startTime, compiled.endTime, count, this.samples);
-    this.curve.setPoints(this.samples, span > 0 ? count : 0);
   }
 
   private drawTriads(compiled: CompiledTrack): void {

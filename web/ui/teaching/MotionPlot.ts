@@ -1,6 +1,6 @@
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
-import { element } from '../dom';
+import { element, followPointer } from '../dom';
 
 /** One plotted line: its name (for the hook), colour, dash pattern (CSS px) and values. */
 export interface PlotSeries {
@@ -133,16 +133,7 @@ export class MotionPlot {
   private scrub(plot: uPlot, down: PointerEvent): void {
     const seek = (e: PointerEvent) => this.options.seek(plot.posToVal(e.clientX - plot.over.getBoundingClientRect().left, 'x'));
     seek(down);
-    plot.over.setPointerCapture(down.pointerId);
-    const move = (e: PointerEvent) => seek(e);
-    const up = () => {
-      plot.over.removeEventListener('pointermove', move);
-      plot.over.removeEventListener('pointerup', up);
-      plot.over.removeEventListener('pointercancel', up);
-    };
-    plot.over.addEventListener('pointermove', move);
-    plot.over.addEventListener('pointerup', up);
-    plot.over.addEventListener('pointercancel', up);
+    followPointer(plot.over, down, seek, () => {});
   }
 
   private placePlayhead(): void {
