@@ -1,11 +1,11 @@
-import { loadCore, type CoreVariant } from '../../web/core/index';
+import type { WasmCore } from '../../web/core/index';
+import { loadBothCores } from './core';
 import { referenceSampler, type Sampler } from './samplers';
 
-/** A WASM core variant as a sampler (tracks compiled once, kept for the test run). */
-async function coreSampler(variant: CoreVariant): Promise<Sampler> {
-  const core = await loadCore({ variant });
+/** A WASM core build as a sampler (tracks compiled once, kept for the test run). */
+function coreSampler(core: WasmCore): Sampler {
   return {
-    name: `wasm-${variant}`,
+    name: `wasm-${core.variant}`,
     prepare(track) {
       const compiled = core.compile(track);
       return (time, out) => compiled.sample(time, out);
@@ -13,7 +13,7 @@ async function coreSampler(variant: CoreVariant): Promise<Sampler> {
   };
 }
 
-/** The reference and every WASM core variant, as samplers. */
+/** The reference and every WASM core build, as samplers. */
 export async function allSamplers(): Promise<Sampler[]> {
-  return [referenceSampler, await coreSampler('scalar'), await coreSampler('simd')];
+  return [referenceSampler, ...(await loadBothCores()).map(coreSampler)];
 }

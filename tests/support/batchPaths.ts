@@ -1,8 +1,6 @@
-// The batch sampler's paths as the tests see them, and the tolerance they are held to.
-import { loadCore, type BatchOptions, type BatchSampler, type WasmCore } from '../../web/core/index';
-
-/** The core's tolerance: worst error relative to the scene's scale. */
-export const TOLERANCE = 1e-5;
+// The batch sampler's paths as the tests see them.
+import type { BatchOptions, BatchSampler, WasmCore } from '../../web/core/index';
+import { loadBothCores } from './core';
 
 /** One way to run a batch: a core build and the path on it. */
 export interface BatchPath {
@@ -13,7 +11,7 @@ export interface BatchPath {
 
 /** The scalar build's scalar path, and the SIMD build's scalar and SIMD paths. */
 export async function batchPaths(): Promise<BatchPath[]> {
-  const [scalar, simd] = await Promise.all([loadCore({ variant: 'scalar' }), loadCore({ variant: 'simd' })]);
+  const [scalar, simd] = await loadBothCores();
   return [
     { name: 'scalar build, scalar path', core: scalar, simd: false },
     { name: 'SIMD build, scalar path', core: simd, simd: false },

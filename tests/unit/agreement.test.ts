@@ -3,14 +3,13 @@
 // sampled before, inside, exactly at and after the keys. Worst error relative to the scene's scale.
 import { afterAll, describe, expect, it } from 'vitest';
 import { ReferenceTrack } from '../../web/core/reference';
-import { loadCore, type CoreVariant, type Track } from '../../web/core/index';
+import type { CoreVariant, Track } from '../../web/core/index';
+import { CORE_VARIANTS, loadBothCores, TOLERANCE } from '../support/core';
 import { COMBINATIONS, randomKeys, sampleTimes } from '../support/adversarialTracks';
 import { mulberry32 } from './random';
 
-const TOLERANCE = 1e-5;
 const TRACKS_PER_COMBINATION = 250;
-const VARIANTS: CoreVariant[] = ['scalar', 'simd'];
-const cores = await Promise.all(VARIANTS.map((variant) => loadCore({ variant })));
+const cores = await loadBothCores();
 
 /** Worst relative error per method pair and variant, with the case that gave it, for the report. */
 const worst = new Map<string, Record<string, number | string>>();

@@ -5,7 +5,8 @@ import { describe, expect, it } from 'vitest';
 import { ReferenceTrack } from '../../web/core/reference';
 import type { CompiledTrack } from '../../web/core/index';
 import { COMBINATIONS, pick, randomKeys, sampleTimes, trackOf } from '../support/adversarialTracks';
-import { batchOn, batchPaths, relativeError, TOLERANCE } from '../support/batchPaths';
+import { batchOn, batchPaths, relativeError } from '../support/batchPaths';
+import { TOLERANCE } from '../support/core';
 import { mulberry32 } from './random';
 
 const TRACKS = 1500;

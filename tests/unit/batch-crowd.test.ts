@@ -3,7 +3,7 @@ import { BoxGeometry, MeshStandardMaterial, Scene } from 'three';
 import { describe, expect, it } from 'vitest';
 import { CrowdScene } from '../../web/scene/CrowdScene';
 import { loadCore } from '../../web/core/index';
-import { maxDiff } from '../support/poseMath';
+import { maxDiff, rotationHealth } from '../support/poseMath';
 
 const core = await loadCore();
 
@@ -25,7 +25,15 @@ describe('CrowdScene', () => {
     expect(moved).toBeGreaterThan(900);
     crowd.update(2.5 + 7); // the tracks loop every 7 s
     expect(maxDiff(crowd.mesh.instanceMatrix.array, b)).toBeLessThan(1e-4);
-    expect(crowd.samplingMs).toBeGreaterThanOrEqual(0);
+    // Every instance's matrix is a pose: a rotation (orthonormal, det 1) and a translation, bottom row 0 0 0 1.
+    const m = crowd.mesh.instanceMatrix.array;
+    let worst = 0;
+    for (let i = 0; i < 1001; i++) {
+      const pose = m.subarray(16 * i, 16 * i + 16);
+      const { orthoError, det } = rotationHealth(pose);
+      worst = Math.max(worst, orthoError, Math.abs(det - 1), Math.abs(pose[3]), Math.abs(pose[7]), Math.abs(pose[11]), Math.abs(pose[15] - 1));
+    }
+    expect(worst).toBeLessThan(1e-5);
     expect(crowd.readout()).toMatch(/^1,001 instances · sampling \d+\.\d\d ms\/frame \(SIMD\)$/);
     crowd.dispose();
     expect(scene.children).not.toContain(crowd.mesh);

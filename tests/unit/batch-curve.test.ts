@@ -3,7 +3,8 @@ import { describe, expect, it } from 'vitest';
 import { vec3 } from 'gl-matrix';
 import { ReferenceTrack } from '../../web/core/reference';
 import { COMBINATIONS, randomKeys, trackOf } from '../support/adversarialTracks';
-import { batchOn, batchPaths, TOLERANCE } from '../support/batchPaths';
+import { batchOn, batchPaths } from '../support/batchPaths';
+import { TOLERANCE } from '../support/core';
 import { mulberry32 } from './random';
 
 const paths = await batchPaths();

@@ -4,7 +4,8 @@ import { describe, expect, it } from 'vitest';
 import { ReferenceTrack } from '../../web/core/reference';
 import { loadCore, type Key } from '../../web/core/index';
 import { COMBINATIONS, randomKeys, trackOf } from '../support/adversarialTracks';
-import { batchOn, batchPaths, relativeError, TOLERANCE } from '../support/batchPaths';
+import { batchOn, batchPaths, relativeError } from '../support/batchPaths';
+import { TOLERANCE } from '../support/core';
 import { mulberry32 } from './random';
 
 const paths = await batchPaths();

@@ -2,10 +2,10 @@
 // including for documents that are not Tracks at all (wrong types, wrong lengths, strings); the batch refuses
 // the same tracks the same way.
 import { describe, expect, it } from 'vitest';
-import { loadCore, TrackError, TrackErrorCode, type CoreVariant, type Track } from '../../web/core/index';
+import { TrackError, TrackErrorCode, type Track } from '../../web/core/index';
+import { CORE_VARIANTS, loadBothCores } from '../support/core';
 
-const VARIANTS: CoreVariant[] = ['scalar', 'simd'];
-const cores = await Promise.all(VARIANTS.map((variant) => loadCore({ variant })));
+const cores = await loadBothCores();
 
 const key = (time: unknown, extra: object = {}) => ({ time, position: [0, 0, 0], rotation: [0, 0, 0, 1], ...extra });
 const doc = (keys: unknown, extra: object = {}) => ({ keys, position: 'hermite', orientation: 'euler', ...extra }) as unknown as Track;

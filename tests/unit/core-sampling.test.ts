@@ -1,10 +1,10 @@
 // Sampling through the bridge: hand-computed values, output handling, curves, and no leaks.
 import { describe, expect, it } from 'vitest';
-import { loadCore, type CoreVariant, type Key, type Track, type Vec3 } from '../../web/core/index';
+import type { Key, Track, Vec3 } from '../../web/core/index';
+import { CORE_VARIANTS, loadBothCores } from '../support/core';
 import { mulberry32 } from './random';
 
-const VARIANTS: CoreVariant[] = ['scalar', 'simd'];
-const cores = await Promise.all(VARIANTS.map((variant) => loadCore({ variant })));
+const cores = await loadBothCores();
 
 const IDENTITY: Key['rotation'] = [0, 0, 0, 1];
 const key = (time: number, position: Vec3, rotation: Key['rotation'] = IDENTITY): Key => ({ time, position, rotation });

@@ -2,12 +2,12 @@
 // (what the motion plots mark): linear C0, Hermite C1, B-splines C2, Bézier joints C0 unless collinear.
 import { describe, expect, it } from 'vitest';
 import { ContinuityScratch, orientationContinuityAt, positionContinuityAt } from '../../web/core/continuity';
-import { loadCore, type CoreVariant, type Key, type Quat, type Track, type Vec3 } from '../../web/core/index';
+import type { Key, Quat, Track, Vec3 } from '../../web/core/index';
+import { CORE_VARIANTS, loadBothCores } from '../support/core';
 import { quatFromYawPitchRoll } from '../../web/state/document/StudioDocument';
 import { mulberry32 } from './random';
 
-const VARIANTS: CoreVariant[] = ['scalar', 'simd'];
-const cores = await Promise.all(VARIANTS.map((variant) => loadCore({ variant })));
+const cores = await loadBothCores();
 const IDENTITY: Quat = [0, 0, 0, 1];
 
 const TRIALS = 40;

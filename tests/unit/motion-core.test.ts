@@ -7,12 +7,12 @@ import { quat } from 'gl-matrix';
 import { ReferenceTrack } from '../../web/core/reference';
 import { rotationVector } from '../../web/core/ReferenceTrack';
 import type { MotionSide } from '../../web/core/Core';
-import { loadCore, TrackError, TrackErrorCode, type CoreVariant, type Track } from '../../web/core/index';
+import { TrackError, TrackErrorCode, type Track } from '../../web/core/index';
+import { CORE_VARIANTS, loadBothCores } from '../support/core';
 import { EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, TANGENT_MODES } from '../../web/core/types';
 import { keysArb } from '../support/arbitraries';
 
-const VARIANTS: CoreVariant[] = ['scalar', 'simd'];
-const cores = await Promise.all(VARIANTS.map((variant) => loadCore({ variant })));
+const cores = await loadBothCores();
 /** "1e-6 relative": of the reference value's size, with 1 as the floor so near-zero values compare absolutely. */
 const RELATIVE = 1e-6;
 const RUNS = 60;
