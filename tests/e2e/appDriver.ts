@@ -7,7 +7,7 @@ import { expect } from 'vitest';
 import type { Key } from '../../web/core/types';
 import type { StudioDocument } from '../../web/state/document/StudioDocument';
 import type { KeyframeStudioHook, ScreenPoint } from '../../web/app/TestHook';
-import { openApp, type OpenOptions } from './browser';
+import { openApp, readHook, type OpenOptions } from './browser';
 import { decodePng, type Image } from './pixels';
 
 /** Screenshots of key states go here (gitignored). */
@@ -38,7 +38,7 @@ export class App {
   // ---- Reading the state ----
 
   read<R, A = null>(fn: InPage<A, R>, arg: A = null as A): Promise<R> {
-    return this.page.evaluate(`(${fn.toString()})(window.__keyframeStudio, ${JSON.stringify(arg)})`) as Promise<R>;
+    return readHook(this.page, fn, arg);
   }
 
   /**

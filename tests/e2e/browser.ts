@@ -1,11 +1,35 @@
-import { chromium, type Browser, type Page } from 'playwright-core';
-import { inject } from 'vitest';
+import { chromium, type Browser, type Frame, type Page } from 'playwright-core';
+import { afterAll, beforeAll, inject } from 'vitest';
+import type { KeyframeStudioHook } from '../../web/app/TestHook';
 import { CHROMIUM_ARGS, CHROMIUM_PATH } from './chromium';
 
 export { CHROMIUM_ARGS };
 
 export function launchBrowser(): Promise<Browser> {
   return chromium.launch({ executablePath: CHROMIUM_PATH, args: CHROMIUM_ARGS });
+}
+
+/** One Chromium for the calling test file: launched before its tests, closed after them; call the result for it. */
+export function useBrowser(): () => Browser {
+  let browser: Browser | undefined;
+  beforeAll(async () => {
+    browser = await launchBrowser();
+  });
+  afterAll(async () => {
+    await browser?.close();
+  });
+  return () => {
+    if (!browser) throw new Error('useBrowser: the browser runs only inside the tests of the file');
+    return browser;
+  };
+}
+
+/**
+ * Calls `fn` on the app's hook in `target` (a page or the player's frame). Its source is sent as text, so it
+ * may use only its arguments: pass what it needs as `arg` (JSON).
+ */
+export function readHook<R, A = null>(target: Page | Frame, fn: (hook: KeyframeStudioHook, arg: A) => R, arg: A = null as A): Promise<R> {
+  return target.evaluate(`(${fn.toString()})(window.__keyframeStudio, ${JSON.stringify(arg)})`) as Promise<R>;
 }
 
 export interface AppPage {
@@ -30,8 +54,16 @@ export interface OpenOptions {
   beforeLoad?: (page: Page) => Promise<void>;
 }
 
-/** Opens the built app at `suffix` (query and hash) in a new page (in its own context) and waits until it is ready. */
-export async function openApp(browser: Browser, suffix = '', options: OpenOptions = {}): Promise<AppPage> {
+/** How openPage makes the page's context. */
+export interface PageOptions {
+  width?: number;
+  height?: number;
+  locale?: string;
+  reducedMotion?: 'reduce' | 'no-preference';
+}
+
+/** A new page in its own context (1280 × 800, en-US unless told), collecting console errors and uncaught exceptions. */
+export async function openPage(browser: Browser, options: PageOptions = {}): Promise<AppPage> {
   const context = await browser.newContext({
     viewport: { width: options.width ?? 1280, height: options.height ?? 800 },
     locale: options.locale ?? 'en-US',
@@ -41,6 +73,12 @@ export async function openApp(browser: Browser, suffix = '', options: OpenOption
   const errors: string[] = [];
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.on('pageerror', (e) => errors.push(String(e)));
+  return { page, errors };
+}
+
+/** Opens the built app at `suffix` (query and hash) in a new page (in its own context) and waits until it is ready. */
+export async function openApp(browser: Browser, suffix = '', options: OpenOptions = {}): Promise<AppPage> {
+  const { page, errors } = await openPage(browser, options);
   if (options.initScript) await page.addInitScript(options.initScript);
   await options.beforeLoad?.(page);
   await page.goto(`${options.base ?? inject('appUrl')}${suffix}`);

@@ -1,16 +1,13 @@
 // `?crowd=N`: thousands of instances posed by one WASM batch call a frame, with a frame-time readout.
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import type { Browser } from 'playwright-core';
-import { launchBrowser, openApp } from './browser';
+import { describe, expect, it } from 'vitest';
+import { useBrowser, openApp } from './browser';
 import { changedFraction, decodePng } from './pixels';
 
-let browser: Browser;
-beforeAll(async () => { browser = await launchBrowser(); });
-afterAll(async () => { await browser.close(); });
+const browser = useBrowser();
 
 describe('the crowd page', () => {
   it('animates the asked number of instances and says what sampling costs', async () => {
-    const { page, errors } = await openApp(browser, '?crowd=3000');
+    const { page, errors } = await openApp(browser(), '?crowd=3000');
     const readout = page.locator('.crowd-readout');
     await expect.poll(() => readout.textContent(), { timeout: 20_000 }).toMatch(/^3,000 instances · sampling \d+\.\d\d ms\/frame \((SIMD|scalar)\) · frame \d+\.\d ms$/);
     const whole = { x: 0, y: 0, width: 1280, height: 800 };
@@ -23,7 +20,7 @@ describe('the crowd page', () => {
   });
 
   it('opens the editor with a message for a size it cannot take', async () => {
-    const { page, errors } = await openApp(browser, '?crowd=12abc');
+    const { page, errors } = await openApp(browser(), '?crowd=12abc');
     await expect.poll(() => page.locator('.toast-text').allTextContents(), { timeout: 10_000 }).toContainEqual(expect.stringContaining('?crowd= takes a whole number from 1 to 100000.'));
     expect(await page.evaluate(() => window.__keyframeStudio!.document().track.keys.length)).toBeGreaterThan(0);
     expect(errors).toEqual([]);

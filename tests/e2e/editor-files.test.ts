@@ -1,9 +1,8 @@
 // Loading OBJ models in a real browser: through the file picker and by dropping files on the page.
 // A bad file shows a message and keeps the scene; a good one replaces the model.
-import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { App } from './appDriver';
-import { launchBrowser } from './browser';
+import { useBrowser } from './browser';
 import { around, changedFraction, saturatedFraction, type Image } from './pixels';
 
 /** A unit cube with a pyramid nose on its front (+Z): small, valid, and clearly not the airplane. */
@@ -45,13 +44,7 @@ const BAD_FILES: readonly { file: FileSpec; message: string }[] = [
   { file: text('readme.txt', 'v 0 0 0\n'), message: 'No .obj file was given. The model was not changed.' },
 ];
 
-let browser: Browser;
-beforeAll(async () => {
-  browser = await launchBrowser();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = useBrowser();
 
 /** Chooses `file` in the hidden file input, as the file picker does. */
 async function chooseFileInInput(app: App, file: FileSpec): Promise<void> {
@@ -106,7 +99,7 @@ function expectSameModel(a: Image, b: Image, regions: ReturnType<typeof around>[
 
 describe('model files', () => {
   it('a bad file, chosen or dropped, shows a message and keeps the scene', async () => {
-    const app = await App.open(browser);
+    const app = await App.open(browser());
     const doc = await app.document();
     const regions = await modelRegions(app);
     const before = await app.screenshot('files-0-airplane');
@@ -126,7 +119,7 @@ describe('model files', () => {
   });
 
   it('a good OBJ loads from the Load OBJ button and by a drop; Back to the airplane restores it', async () => {
-    const app = await App.open(browser);
+    const app = await App.open(browser());
     const doc = await app.document();
     const regions = await modelRegions(app);
     const airplane = await app.screenshot();

@@ -1,27 +1,20 @@
 // Moving a key with the translate gizmo's X arrow, in a real browser.
-import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { App, distance, maxDifference } from './appDriver';
-import { launchBrowser } from './browser';
+import { useBrowser } from './browser';
 import { around, changedFraction } from './pixels';
 
 const KEY = 2; // key 3, in the middle of the default track
 const DRAG_PIXELS = 140;
 
-let browser: Browser;
-beforeAll(async () => {
-  browser = await launchBrowser();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = useBrowser();
 
 /** Times spread over the whole track, for comparing trajectories. */
 const TIMES = Array.from({ length: 37 }, (_, i) => 1.2 + i * 0.1);
 
 describe('gizmo', () => {
   it('dragging the X arrow moves the selected key along X and changes the trajectory', async () => {
-    const app = await App.open(browser);
+    const app = await App.open(browser());
     const original = await app.keys();
     await app.selectKeyInScene(KEY);
     await app.frame(); // the gizmo is laid out for the selected key

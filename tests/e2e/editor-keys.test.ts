@@ -1,8 +1,7 @@
 // Adding keys by clicking the ground, and deleting keys (Delete key and toolbar button), in a real browser.
-import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { App } from './appDriver';
-import { launchBrowser } from './browser';
+import { useBrowser } from './browser';
 import { around, changedFraction, type Image } from './pixels';
 
 /** Floor points in open view of the default camera, well apart from the default keys and from each other's gizmo. */
@@ -10,13 +9,7 @@ const GROUND_POINTS: readonly (readonly [number, number])[] = [[-2, 4], [1, 3.5]
 /** Empty sky at the top of the view: a drawing there must not change when keys are added on the floor. */
 const SKY = { x: 260, y: 125, width: 200, height: 40 };
 
-let browser: Browser;
-beforeAll(async () => {
-  browser = await launchBrowser();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = useBrowser();
 
 /**
  * Asserts that the square around a key's point changed between two screenshots as a copy of the
@@ -29,7 +22,7 @@ function expectModelCopyChangedAround(before: Image, after: Image, point: { x: n
 
 describe('keys', () => {
   it('clicking the ground four times adds four keys at the clicked points, one time step apart after the last', async () => {
-    const app = await App.open(browser);
+    const app = await App.open(browser());
     const original = await app.keys();
     const before = await app.screenshot('keys-0-default');
 
@@ -65,7 +58,7 @@ describe('keys', () => {
   });
 
   it('deletes the selected key with the Delete key and with the toolbar button', async () => {
-    const app = await App.open(browser);
+    const app = await App.open(browser());
     const original = await app.keys();
     const deleteButton = app.toolButton('deleteKey');
     expect(await deleteButton.isDisabled(), 'Delete without a selection').toBe(true);
@@ -92,7 +85,7 @@ describe('keys', () => {
   });
 
   it('I adds a key after the selected one (halfway to the next), D duplicates the selected key a step ahead', async () => {
-    const app = await App.open(browser);
+    const app = await App.open(browser());
     const original = await app.keys();
     await app.selectKeyOnTimeline(1);
     await app.press('i');

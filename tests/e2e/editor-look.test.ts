@@ -1,9 +1,8 @@
 // What a person sees in a real browser: a drawn scene (not a blank page), motion on open, the help,
 // the two languages, the page without WebGL 2, and the app served from a sub-folder.
-import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { describe, expect, inject, it } from 'vitest';
 import { App } from './appDriver';
-import { launchBrowser } from './browser';
+import { useBrowser } from './browser';
 import { around, countPixels, distinctColours, meanColour, saturatedFraction } from './pixels';
 
 /** Makes WebGL 2 unavailable, as on an old browser or with the GPU turned off. */
@@ -14,13 +13,7 @@ const NO_WEBGL2 = `(() => {
   };
 })();`;
 
-let browser: Browser;
-beforeAll(async () => {
-  browser = await launchBrowser();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = useBrowser();
 
 /** The add-key button's visible label. */
 function addKeyLabel(app: App): Promise<string | null> {
@@ -29,7 +22,7 @@ function addKeyLabel(app: App): Promise<string | null> {
 
 describe('the look', () => {
   it('opens playing, and draws the ground, the model and the trajectory (not a blank page)', async () => {
-    const app = await App.open(browser, { reducedMotion: 'no-preference' });
+    const app = await App.open(browser(), { reducedMotion: 'no-preference' });
     expect(await app.playing(), 'the default animation plays on open').toBe(true);
     const t0 = await app.time();
     await app.waitFor((h, t) => h.time() > t + 0.1, t0);
@@ -58,7 +51,7 @@ describe('the look', () => {
   });
 
   it('without WebGL 2 the page says so, in both languages, instead of staying blank', async () => {
-    const app = await App.open(browser, { initScript: NO_WEBGL2, waitForReady: false });
+    const app = await App.open(browser(), { initScript: NO_WEBGL2, waitForReady: false });
     const alert = app.page.getByRole('alert');
     await alert.waitFor({ state: 'visible', timeout: 15_000 });
     const shown = await alert.innerText();
@@ -72,7 +65,7 @@ describe('the look', () => {
   });
 
   it('works from a sub-folder of a web server', async () => {
-    const app = await App.open(browser, { base: inject('subPathUrl') });
+    const app = await App.open(browser(), { base: inject('subPathUrl') });
     expect(app.page.url()).toContain('/course/cg2/keyframes/');
     await app.expectShownPoseFromCore();
     await app.finish();
@@ -81,7 +74,7 @@ describe('the look', () => {
 
 describe('help and language', () => {
   it('? opens the help listing the mouse and key actions; Esc closes it', async () => {
-    const app = await App.open(browser);
+    const app = await App.open(browser());
     const help = app.page.getByRole('dialog', { name: 'How to use' });
     expect(await help.isVisible()).toBe(false);
     await app.press('?');
@@ -110,7 +103,7 @@ describe('help and language', () => {
   });
 
   it('the language menu switches the visible words between English and Japanese', async () => {
-    const app = await App.open(browser);
+    const app = await App.open(browser());
     expect(await addKeyLabel(app)).toBe('Add key');
     await app.chooseInMenu('Language / 言語', '日本語');
     await app.waitFor((h) => h.language() === 'ja');
@@ -127,7 +120,7 @@ describe('help and language', () => {
   });
 
   it('a Japanese browser starts in Japanese', async () => {
-    const app = await App.open(browser, { locale: 'ja-JP' });
+    const app = await App.open(browser(), { locale: 'ja-JP' });
     expect(await app.read((h) => h.language())).toBe('ja');
     expect(await addKeyLabel(app)).toBe('キー追加');
     expect(await app.page.locator('.tl-field-label').textContent()).toBe('キー未選択');

@@ -1,10 +1,9 @@
 // Choosing the interpolation methods from the menu and by number keys, in a real browser: the shown
 // pose at a fixed time is the core's, and changes with the method as the lecture says it must.
-import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import type { OrientationMethod, PositionMethod } from '../../web/core/types';
 import { App, maxDifference } from './appDriver';
-import { launchBrowser } from './browser';
+import { useBrowser } from './browser';
 
 /** Each position method with its menu text and number key (web/ui/strings.ts, web/ui/editor/Shortcuts.ts). */
 const POSITIONS: readonly { method: PositionMethod; label: string; key: string }[] = [
@@ -26,17 +25,11 @@ const translation = (m: readonly number[]) => [m[12], m[13], m[14]];
 /** The 3×3 part of a column-major 4×4 matrix. */
 const linear = (m: readonly number[]) => [0, 1, 2, 4, 5, 6, 8, 9, 10].map((i) => m[i]);
 
-let browser: Browser;
-beforeAll(async () => {
-  browser = await launchBrowser();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = useBrowser();
 
 /** Opens the app and puts the playhead near FIXED_TIME by clicking the timeline; returns the time it got. */
 async function openAtFixedTime(): Promise<{ app: App; time: number }> {
-  const app = await App.open(browser);
+  const app = await App.open(browser());
   await app.click(await app.timelinePoint(FIXED_TIME));
   await app.waitFor((h, t) => Math.abs(h.time() - t) < 0.02, FIXED_TIME);
   return { app, time: await app.time() };

@@ -1,20 +1,13 @@
 // The timeline in a real browser: scrubbing the playhead, playing, and retiming keys (drag, typed time).
-import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { MIN_KEY_GAP } from '../../web/state/document/StudioDocument';
 import { App } from './appDriver';
-import { launchBrowser } from './browser';
+import { useBrowser } from './browser';
 
 /** One pixel of the default timeline is about 0.006 s; allow a few. */
 const TIME_TOLERANCE = 0.02;
 
-let browser: Browser;
-beforeAll(async () => {
-  browser = await launchBrowser();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = useBrowser();
 
 /** The readout next to the transport buttons shows `time` (two decimals). */
 async function expectReadout(app: App, time: number): Promise<void> {
@@ -37,7 +30,7 @@ async function expectStopped(app: App): Promise<void> {
 
 describe('timeline', () => {
   it('dragging the playhead poses the object as the core says at the time under the mouse', async () => {
-    const app = await App.open(browser);
+    const app = await App.open(browser());
     expect(await app.playing(), 'a still start (reduced motion)').toBe(false);
     const start = await app.expectShownPoseFromCore();
     expect(start.time).toBe(1);
@@ -65,7 +58,7 @@ describe('timeline', () => {
   });
 
   it('Space and the play button play and pause; Home and End jump to the ends', async () => {
-    const app = await App.open(browser);
+    const app = await App.open(browser());
     await app.press('Space');
     await expectRunning(app, 1);
     await app.press('Space');
@@ -90,7 +83,7 @@ describe('timeline', () => {
   });
 
   it('dragging a key marker retimes the key, never onto or past its neighbours', async () => {
-    const app = await App.open(browser);
+    const app = await App.open(browser());
     const original = await app.keys();
     const KEY = 2; // key 3 at 3 s, between 2 s and 4 s
 
@@ -129,7 +122,7 @@ describe('timeline', () => {
   });
 
   it('a typed time retimes the selected key; a time past a neighbour shows a message and is not applied', async () => {
-    const app = await App.open(browser);
+    const app = await App.open(browser());
     const original = await app.keys();
     const field = app.page.locator('#key-time-field');
     expect(await field.isDisabled(), 'no key selected').toBe(true);

@@ -3,7 +3,7 @@
 import type { Server } from 'node:http';
 import { tmpdir } from 'node:os';
 import type { Frame, Page } from 'playwright-core';
-import { expect } from 'vitest';
+import { afterAll, beforeAll, expect } from 'vitest';
 import type { PlayerEvent } from '../../web/ui/embed/EmbedApi';
 import { startStaticServer } from './staticServer';
 
@@ -37,6 +37,21 @@ const HOST_PAGE = `<!doctype html>
 export async function startHost(): Promise<{ url: string; server: Server }> {
   const { url, server } = await startStaticServer(tmpdir(), [], { '/lecture.html': HOST_PAGE });
   return { url: `${url}/lecture.html`, server };
+}
+
+/** The course page's server for the calling test file: started before its tests, closed after; call the result for its address. */
+export function useCourseHost(): () => string {
+  let host: { url: string; server: Server } | undefined;
+  beforeAll(async () => {
+    host = await startHost();
+  });
+  afterAll(async () => {
+    await new Promise((resolve) => host?.server.close(resolve));
+  });
+  return () => {
+    if (!host) throw new Error('useCourseHost: the page is served only inside the tests of the file');
+    return host.url;
+  };
 }
 
 /** What the player posted to the host page so far. */

@@ -1,33 +1,20 @@
 // The embedded player on a course page (cross-origin iframe, 480 × 270) in a real browser: it fits the
 // frame, plays without any editing, and answers the postMessage API (play, pause, seek, setMethods,
 // getState) while ignoring messages of any other shape.
-import type { Server } from 'node:http';
-import type { Browser, Frame, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import type { Frame, Page } from 'playwright-core';
+import { describe, expect, inject, it } from 'vitest';
 import type { PlayerEvent } from '../../web/ui/embed/EmbedApi';
-import { launchBrowser } from './browser';
-import { ask, playerFrame, received, startHost } from './embed-helpers';
+import { openPage, useBrowser } from './browser';
+import { ask, playerFrame, received, useCourseHost } from './embed-helpers';
 import { linkTo, sharedDocument } from './share-helpers';
 
-let browser: Browser;
-let host: { url: string; server: Server };
-beforeAll(async () => {
-  browser = await launchBrowser();
-  host = await startHost();
-});
-afterAll(async () => {
-  await browser?.close();
-  await new Promise((resolve) => host?.server.close(resolve));
-});
+const browser = useBrowser();
+const hostUrl = useCourseHost();
 
 /** Opens the course page with the player of `suffix` ('?embed#d=…') in a `w` × `h` iframe. */
 async function openCoursePage(suffix: string, w = 480, h = 270): Promise<{ page: Page; frame: Frame; errors: string[] }> {
-  const context = await browser.newContext({ viewport: { width: 1000, height: 700 }, locale: 'en-US', reducedMotion: 'reduce' });
-  const page = await context.newPage();
-  const errors: string[] = [];
-  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-  page.on('pageerror', (e) => errors.push(String(e)));
-  await page.goto(`${host.url}?w=${w}&h=${h}&src=${encodeURIComponent(`${inject('appUrl')}${suffix}`)}`);
+  const { page, errors } = await openPage(browser(), { width: 1000, height: 700, reducedMotion: 'reduce' });
+  await page.goto(`${hostUrl()}?w=${w}&h=${h}&src=${encodeURIComponent(`${inject('appUrl')}${suffix}`)}`);
   const frame = await playerFrame(page);
   await expect.poll(async () => (await received(page)).length).toBeGreaterThan(0);
   return { page, frame, errors };

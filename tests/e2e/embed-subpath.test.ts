@@ -1,29 +1,19 @@
 // The built site from a sub-folder of a course web server, in a real browser: the editor and the player
 // load their scripts, styles and .wasm from there, and the Embed button's snippet, pasted into a course
 // page, shows the player of the current document.
-import type { Server } from 'node:http';
-import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { describe, expect, inject, it } from 'vitest';
 import { App } from './appDriver';
-import { launchBrowser } from './browser';
-import { playerFrame, received, startHost } from './embed-helpers';
+import { openPage, useBrowser } from './browser';
+import { playerFrame, received, useCourseHost } from './embed-helpers';
 
-let browser: Browser;
-let host: { url: string; server: Server };
-beforeAll(async () => {
-  browser = await launchBrowser();
-  host = await startHost();
-});
-afterAll(async () => {
-  await browser?.close();
-  await new Promise((resolve) => host?.server.close(resolve));
-});
+const browser = useBrowser();
+const hostUrl = useCourseHost();
 
 describe('a sub-folder of a web server', () => {
   it('serves the editor with its .wasm from the sub-folder, and the Embed snippet works pasted into a page', async () => {
     const base = inject('subPathUrl');
     const requests: string[] = [];
-    const app = await App.open(browser, { base, initScript: '' });
+    const app = await App.open(browser(), { base, initScript: '' });
     app.page.on('request', (r) => requests.push(r.url()));
     await app.page.reload();
     await app.page.waitForFunction(() => window.__keyframeStudio?.ready === true);
@@ -49,11 +39,8 @@ describe('a sub-folder of a web server', () => {
     await app.finish();
 
     // Pasted into a course page (another site), the snippet plays the document from the sub-folder.
-    const context = await browser.newContext({ viewport: { width: 800, height: 500 }, reducedMotion: 'reduce' });
-    const page = await context.newPage();
-    const errors: string[] = [];
-    page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-    await page.goto(`${host.url}?html=${encodeURIComponent(html)}`);
+    const { page, errors } = await openPage(browser(), { width: 800, height: 500, reducedMotion: 'reduce' });
+    await page.goto(`${hostUrl()}?html=${encodeURIComponent(html)}`);
     const frame = await playerFrame(page);
     expect(frame.url().startsWith(`${base}?embed=menu#d=`)).toBe(true);
     await expect.poll(async () => (await received(page))[0]?.data).toMatchObject({ event: 'ready', position: 'linear' });
@@ -61,6 +48,6 @@ describe('a sub-folder of a web server', () => {
     const box = (await (await page.$('iframe'))!.boundingBox())!;
     expect([box.width, box.height]).toEqual([480, 270]);
     expect(errors).toEqual([]);
-    await context.close();
+    await page.context().close();
   });
 });

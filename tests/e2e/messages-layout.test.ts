@@ -1,19 +1,13 @@
 // Messages have one place of their own: at every window size, with the settings and the teaching panels open,
 // no toolbar, panel, badge or banner covers them, they never overlap one another, and each × closes its own.
 // Info messages stay readable for at least 4 s after the first frame is drawn; errors stay until closed.
-import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { describe, expect, inject, it } from 'vitest';
 import { App } from './appDriver';
-import { launchBrowser } from './browser';
+import { useBrowser } from './browser';
 import { linkTo, reopen, sharedDocument, storedDocument, toastText } from './share-helpers';
 
-let browser: Browser;
-beforeAll(async () => {
-  browser = await launchBrowser();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = useBrowser();
 
 const SIZES = [[360, 640], [640, 480], [1024, 768], [1280, 800], [1920, 1080]] as const;
 /** Window sizes whose screenshots are kept in /tmp for a person to look at. */
@@ -126,7 +120,7 @@ async function closeByMouse(app: App, text: string): Promise<void> {
 /** A broken link, a broken file and an info message, checked at `width` × `height`; then each × closes its message. */
 async function checkStack(width: number, height: number, prepare?: (app: App) => Promise<void>): Promise<void> {
   const size = `${width}x${height}`;
-  const app = await App.open(browser, { width, height, suffix: BROKEN_LINK });
+  const app = await App.open(browser(), { width, height, suffix: BROKEN_LINK });
   await toastText(app, 'error', BROKEN_LINK_MESSAGE);
   await prepare?.(app);
   await openBrokenFile(app, 'notes.json');
@@ -172,7 +166,7 @@ describe('where messages go', () => {
 
   for (const [width, height] of [[360, 640], [640, 480]] as const) {
     it(`at ${width}×${height} many messages with the “Back to my work” banner collapse to the newest with a count; none is lost`, async () => {
-      const app = await App.open(browser, { width, height });
+      const app = await App.open(browser(), { width, height });
       await app.press('1'); // the user's own work: linear
       await expect.poll(() => storedDocument(app, 'mine').then((d) => d?.track.position)).toBe('linear');
       await reopen(app, linkTo(inject('appUrl'), sharedDocument()));
@@ -221,7 +215,7 @@ async function untilAfterFirstFrame(page: Page, ms: number): Promise<void> {
 
 describe('how long messages stay', () => {
   it('a message shown before a slow first frame is readable 4 s after it; an error stays until its × closes it', async () => {
-    const app = await App.open(browser, { suffix: linkTo('', sharedDocument()), initScript: slowFirstFrame(3000) });
+    const app = await App.open(browser(), { suffix: linkTo('', sharedDocument()), initScript: slowFirstFrame(3000) });
     const opened = app.page.locator('.toast.info', { hasText: 'Opened a shared document.' });
     expect(await opened.isVisible(), 'shown before the first frame').toBe(true);
     await openBrokenFile(app, 'notes.json');
@@ -236,7 +230,7 @@ describe('how long messages stay', () => {
   });
 
   it('errors are alerts, info messages a status; the × has a name and works from the keyboard', async () => {
-    const app = await App.open(browser, { suffix: BROKEN_LINK });
+    const app = await App.open(browser(), { suffix: BROKEN_LINK });
     await app.press('s');
     await toastText(app, 'info', 'Snapping: on');
     expect(await app.page.getByRole('alert').filter({ hasText: BROKEN_LINK_MESSAGE }).count()).toBe(1);

@@ -2,21 +2,14 @@
 // a translated message naming what is wrong, and the app opens with the user's autosaved work. Notes
 // (a rotation normalized) are shown too. Nothing from a link is ever parsed as HTML.
 import { zlibSync } from 'fflate';
-import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { describe, expect, inject, it } from 'vitest';
 import { encodeBase64url } from '../../web/state/persistence/base64url';
 import { encodeToHash } from '../../web/state/persistence/DocumentCodec';
 import { App } from './appDriver';
-import { launchBrowser } from './browser';
+import { useBrowser } from './browser';
 import { closeToasts, linkTo, reopen, sharedDocument, storedDocument, toastText } from './share-helpers';
 
-let browser: Browser;
-beforeAll(async () => {
-  browser = await launchBrowser();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = useBrowser();
 
 /** A link whose payload is zlib of `json` exactly (no canonical form, any version). */
 const rawHash = (json: string, tamper = false): string => {
@@ -51,7 +44,7 @@ const BAD_LINKS: readonly { name: string; hash: string; message: string }[] = [
 
 describe('bad links', () => {
   it('each shows what is wrong and opens the user\'s own autosaved work instead', async () => {
-    const app = await App.open(browser);
+    const app = await App.open(browser());
     await app.press('1'); // the user's own work: linear
     await app.press('7'); // no orientation interpolation
     const mine = await app.document();
@@ -70,7 +63,7 @@ describe('bad links', () => {
   });
 
   it('says so in Japanese for a Japanese browser; with no saved work the default scene opens', async () => {
-    const app = await App.open(browser, { locale: 'ja-JP', suffix: truncated(valid, 0) });
+    const app = await App.open(browser(), { locale: 'ja-JP', suffix: truncated(valid, 0) });
     expect(await toastText(app, 'error', '共有リンクを開けませんでした'))
       .toBe('共有リンクを開けませんでした: リンクが途中で切れているか壊れています (最後までコピーしましたか)。 既定のシーンを表示しています。');
     await app.screenshot('share-4-broken-link-japanese');
@@ -81,7 +74,7 @@ describe('bad links', () => {
   it('shows what was changed on the way in (rotations normalized), and opens the document', async () => {
     const doc = sharedDocument();
     const keys = doc.track.keys.map((k, i) => (i === 0 || i === 3 ? { ...k, rotation: k.rotation.map((c) => c * 3) } : k));
-    const app = await App.open(browser, { suffix: rawHash(JSON.stringify({ ...doc, track: { ...doc.track, keys } })) });
+    const app = await App.open(browser(), { suffix: rawHash(JSON.stringify({ ...doc, track: { ...doc.track, keys } })) });
     expect(await toastText(app, 'info', 'normalized')).toBe('The rotation of key 1, 4 was not of unit length and was normalized.');
     const rotation = (await app.keys())[3].rotation;
     expect(Math.hypot(...rotation)).toBeCloseTo(1, 5);
@@ -91,7 +84,7 @@ describe('bad links', () => {
   it('puts nothing from a link into the page as HTML', async () => {
     const hostile = '<img src=x onerror="window.__pwned=1">';
     const doc = sharedDocument();
-    const app = await App.open(browser, { suffix: rawHash(JSON.stringify({ ...doc, track: { ...doc.track, position: hostile } })) });
+    const app = await App.open(browser(), { suffix: rawHash(JSON.stringify({ ...doc, track: { ...doc.track, position: hostile } })) });
     const text = await toastText(app, 'error', 'could not be opened');
     expect(text).toBe(`The shared link could not be opened: track.position: unknown position method “${hostile}”. The default scene is shown instead.`);
     expect(await app.page.locator('.toasts img').count()).toBe(0);

@@ -5,19 +5,12 @@
 import { createHash } from 'node:crypto';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
-import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { describe, expect, inject, it } from 'vitest';
 import { App } from './appDriver';
-import { launchBrowser } from './browser';
+import { useBrowser } from './browser';
 import { cspViolations, linkTo, RECORD_CSP_VIOLATIONS, sharedDocument } from './share-helpers';
 
-let browser: Browser;
-beforeAll(async () => {
-  browser = await launchBrowser();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = useBrowser();
 
 /** The policy of the served page, directive by directive. */
 async function servedPolicy(url: string): Promise<Map<string, string[]>> {
@@ -54,7 +47,7 @@ describe('Content-Security-Policy', () => {
   });
 
   it('is enforced: an inline script and an inline event handler are refused, and reported', async () => {
-    const app = await App.open(browser, { initScript: RECORD_CSP_VIOLATIONS });
+    const app = await App.open(browser(), { initScript: RECORD_CSP_VIOLATIONS });
     const ran = await app.page.evaluate(() => {
       const w = window as unknown as { __inline?: boolean; __handler?: boolean };
       const script = document.createElement('script');
@@ -74,7 +67,7 @@ describe('Content-Security-Policy', () => {
   });
 
   it('the app loads and works under it: no violation, no console error', async () => {
-    const app = await App.open(browser, { initScript: RECORD_CSP_VIOLATIONS, suffix: new URL(linkTo(inject('appUrl'), sharedDocument())).hash });
+    const app = await App.open(browser(), { initScript: RECORD_CSP_VIOLATIONS, suffix: new URL(linkTo(inject('appUrl'), sharedDocument())).hash });
     expect(await app.page.evaluate(() => getComputedStyle(document.querySelector('.lil-gui')!).getPropertyValue('--widget-height').trim()), 'lil-gui\'s stylesheet applies')
       .not.toBe('');
     await app.chooseInMenu('Position', 'Hermite');
@@ -101,7 +94,7 @@ describe('Content-Security-Policy', () => {
   });
 
   it('the embedded player runs under it too', async () => {
-    const app = await App.open(browser, { initScript: RECORD_CSP_VIOLATIONS, suffix: `?embed=menu${new URL(linkTo(inject('appUrl'), sharedDocument())).hash}` });
+    const app = await App.open(browser(), { initScript: RECORD_CSP_VIOLATIONS, suffix: `?embed=menu${new URL(linkTo(inject('appUrl'), sharedDocument())).hash}` });
     await app.press(' ');
     await app.page.waitForTimeout(300);
     expect(await cspViolations(app)).toEqual([]);

@@ -2,20 +2,13 @@
 // (file picker or a drop on the window) gives the same document back as one undoable step, and a bad
 // file shows a message and keeps the scene.
 import { readFileSync } from 'node:fs';
-import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { serializeDocument } from '../../web/state/persistence/DocumentCodec';
 import { App } from './appDriver';
-import { launchBrowser } from './browser';
+import { useBrowser } from './browser';
 import { closeToasts, sharedDocument, toastText } from './share-helpers';
 
-let browser: Browser;
-beforeAll(async () => {
-  browser = await launchBrowser();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = useBrowser();
 
 /** Clicks a toolbar button (or presses keys) and returns the file the browser downloads. */
 async function download(app: App, trigger: () => Promise<void>): Promise<{ name: string; text: string }> {
@@ -43,7 +36,7 @@ async function dropFile(app: App, name: string, text: string): Promise<void> {
 
 describe('.json files', () => {
   it('Save downloads the document; opened in another browser it gives it back, camera included', async () => {
-    const app = await App.open(browser);
+    const app = await App.open(browser());
     await app.press('3');
     await app.press('k');
     const saved = await app.read((h) => h.savedDocument());
@@ -54,7 +47,7 @@ describe('.json files', () => {
     await toastText(app, 'info', 'Downloaded as “keyframes.json”.');
     expect((await download(app, () => app.press('Control+s'))).text, 'Ctrl+S saves too').toBe(file.text);
 
-    const other = await App.open(browser);
+    const other = await App.open(browser());
     await openWithButton(other, 'keyframes.json', file.text);
     expect(await toastText(other, 'info', 'Opened')).toBe('Opened “keyframes.json” (Ctrl+Z undoes it).');
     expect(await other.document()).toEqual(await app.document());
@@ -67,7 +60,7 @@ describe('.json files', () => {
   });
 
   it('a .json dropped on the window opens it; a bad one shows what is wrong and keeps the scene', async () => {
-    const app = await App.open(browser);
+    const app = await App.open(browser());
     const doc = sharedDocument();
     await dropFile(app, 'lecture-3.json', serializeDocument(doc));
     await toastText(app, 'info', 'Opened “lecture-3.json”');

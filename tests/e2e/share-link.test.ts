@@ -1,23 +1,16 @@
 // Share by URL and never lose work, in a real browser: edits made with clicks and keys survive a
 // reload; the address bar always holds the current document, and opened anywhere else it gives the
 // same poses, view and camera; the Share button copies the link; a link never overwrites the user's work.
-import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { describe, expect, inject, it } from 'vitest';
 import type { SavedDocument } from '../../web/state/persistence/savedDocument';
 import { App } from './appDriver';
-import { launchBrowser } from './browser';
+import { useBrowser } from './browser';
 import {
   addressDocument, closeToasts, dragGizmo, linkTo, posesAt, reopen, SAMPLE_TIMES, settleCamera, sharedDocument,
   storedDocument, toastText, waitForAddress,
 } from './share-helpers';
 
-let browser: Browser;
-beforeAll(async () => {
-  browser = await launchBrowser();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = useBrowser();
 
 /** Edits of several kinds made as a person makes them: a click on the floor, a gizmo drag, keys, a new camera. */
 async function makeWork(app: App): Promise<void> {
@@ -42,7 +35,7 @@ function expectSameCamera(a: SavedDocument['camera'], b: SavedDocument['camera']
 
 describe('share by URL', () => {
   it('keeps edits made with clicks and keys across a reload right after them (document and camera)', async () => {
-    const app = await App.open(browser);
+    const app = await App.open(browser());
     await makeWork(app);
     const doc = await app.document();
     const saved = await app.read((h) => h.savedDocument());
@@ -59,14 +52,14 @@ describe('share by URL', () => {
   });
 
   it('the address bar follows edits; opened in another browser it gives the same poses at the same times', async () => {
-    const app = await App.open(browser);
+    const app = await App.open(browser());
     await makeWork(app);
     const address = await waitForAddress(app);
     const url = await app.page.evaluate(() => location.href);
     const doc = await app.document();
     const poses = await posesAt(app, SAMPLE_TIMES);
 
-    const other = await App.open(browser, { suffix: new URL(url).hash }); // a fresh browser profile: nothing autosaved
+    const other = await App.open(browser(), { suffix: new URL(url).hash }); // a fresh browser profile: nothing autosaved
     expect(await other.document(), 'the document').toEqual(doc);
     expect(await posesAt(other, SAMPLE_TIMES), 'the core\'s poses at the same times').toEqual(poses);
     const received = await other.read((h) => h.savedDocument());
@@ -83,7 +76,7 @@ describe('share by URL', () => {
   });
 
   it('the Share button copies the link to the clipboard and shows it', async () => {
-    const app = await App.open(browser);
+    const app = await App.open(browser());
     await app.page.context().grantPermissions(['clipboard-read', 'clipboard-write']);
     await app.press('4'); // B-spline
     await app.toolButton('share').click();
@@ -95,7 +88,7 @@ describe('share by URL', () => {
     expect(await app.page.evaluate(() => navigator.clipboard.readText())).toBe(link);
     expect(link).toBe(await app.page.evaluate(() => location.href));
     expect(decodeURIComponent(link)).toContain('#d=');
-    const opened = await App.open(browser, { suffix: new URL(link).hash });
+    const opened = await App.open(browser(), { suffix: new URL(link).hash });
     expect((await opened.document()).track.position).toBe('bspline');
     await opened.finish();
     expect(await dialog.locator('.kf-dialog-notes').textContent()).toMatch(/Link length: \d+ characters/);
@@ -110,8 +103,31 @@ describe('share by URL', () => {
     await app.finish();
   });
 
+  it('while the share or the embed dialog is open, the editor\'s keys do nothing, even with the focus tabbed out of it', async () => {
+    const app = await App.open(browser);
+    const before = await app.document();
+    for (const tool of ['share', 'embed']) {
+      await app.toolButton(tool).click();
+      const dialog = app.page.locator(`dialog.${tool}-dialog`);
+      await dialog.waitFor({ state: 'visible' });
+      // Tab past the dialog's last control: the focus leaves it for the page (the browser's own stop).
+      for (let i = 0; i < 10 && !(await app.page.evaluate(() => document.activeElement === document.body)); i++) await app.press('Tab');
+      expect(await app.page.evaluate(() => document.activeElement === document.body), 'the focus is on the page').toBe(true);
+      await app.press('1'); // linear
+      await app.press('t'); // hide the trajectory
+      await app.press('Delete');
+      expect(await dialog.isVisible(), `the ${tool} dialog stays open`).toBe(true);
+      expect(await app.document(), `nothing changed under the ${tool} dialog`).toEqual(before);
+      await dialog.locator('.kf-dialog-close').click();
+      await dialog.waitFor({ state: 'hidden' });
+    }
+    await app.press('1'); // the keys work again once it is closed
+    await app.waitFor((h) => h.document().track.position === 'linear');
+    await app.finish();
+  });
+
   it('where the clipboard cannot be written, the link is selected to copy with Ctrl+C', async () => {
-    const app = await App.open(browser, {
+    const app = await App.open(browser(), {
       initScript: `Object.defineProperty(navigator, 'clipboard', { value: { writeText: () => Promise.reject(new DOMException('denied', 'NotAllowedError')) } });`,
     });
     await app.toolButton('share').click();
@@ -129,7 +145,7 @@ describe('share by URL', () => {
   });
 
   it('a link opened over the user\'s work keeps that work apart: "Back to my work" returns to it', async () => {
-    const app = await App.open(browser);
+    const app = await App.open(browser());
     await app.press('1'); // linear: the user's own work
     await app.press('l'); // labels off
     const mine = await app.document();
@@ -167,7 +183,7 @@ describe('share by URL', () => {
   });
 
   it('a link pasted into the address of the open page opens like one loaded (hashchange)', async () => {
-    const app = await App.open(browser);
+    const app = await App.open(browser());
     await app.press('5');
     await expect.poll(() => storedDocument(app, 'mine').then((d) => d?.track.position)).toBe('bspline-interpolating');
     const shared = sharedDocument({ track: { ...sharedDocument().track, orientation: 'none' } });

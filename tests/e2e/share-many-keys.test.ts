@@ -2,21 +2,15 @@
 // the model, a label and a timeline marker each — and edits as usual, while the work of showing it does not grow
 // with the keys: a frame takes about as many draw calls as one of five keys, and opening it about as many
 // layouts (not one per key). Its load time is the load benchmark's (npm run bench:load), not a test's.
-import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
 import { MAX_KEYS } from '../../web/state/persistence/documentSchema';
 import { manyKeysDocument } from '../support/manyKeysDocument';
 import { App } from './appDriver';
-import { launchBrowser } from './browser';
+import { useBrowser } from './browser';
 import { linkTo } from './share-helpers';
 
-let browser: Browser;
-beforeAll(async () => {
-  browser = await launchBrowser();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = useBrowser();
 
 /** Counts WebGL draw calls in `window.__drawCalls` (an init script, before the app runs). */
 const COUNT_DRAW_CALLS = `(() => {
@@ -45,7 +39,7 @@ async function open(suffix: string): Promise<Opened> {
     await cdp.send('Performance.enable');
     metrics = async () => Object.fromEntries((await cdp.send('Performance.getMetrics')).metrics.map((m) => [m.name, m.value]));
   };
-  const app = await App.open(browser, { suffix, reducedMotion: 'no-preference', initScript: COUNT_DRAW_CALLS, beforeLoad });
+  const app = await App.open(browser(), { suffix, reducedMotion: 'no-preference', initScript: COUNT_DRAW_CALLS, beforeLoad });
   return { app, layouts: (await metrics!()).LayoutCount };
 }
 
@@ -90,7 +84,7 @@ describe(`a link with ${MAX_KEYS} keys`, () => {
   });
 
   it('edits as usual: the last key is selected on the timeline, its copy picked in the view, and deleted', async () => {
-    const app = await App.open(browser, { suffix: linkTo('', manyKeysDocument(MAX_KEYS)) });
+    const app = await App.open(browser(), { suffix: linkTo('', manyKeysDocument(MAX_KEYS)) });
     const last = MAX_KEYS - 1;
     await app.selectKeyOnTimeline(last);
     await app.press('Escape');

@@ -2,22 +2,15 @@
 // show the object where the core poses it, with finite numbers all along; the link of the bug report (keys
 // 1e-310 s apart, which once opened and then posed NaN, so that the airplane and its trajectory vanished) is
 // refused with a message naming the keys, and the user's own work stays.
-import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { describe, expect, inject, it } from 'vitest';
 import type { Key } from '../../web/core/types';
 import { quatFromYawPitchRoll } from '../../web/state/document/StudioDocument';
 import { App } from './appDriver';
-import { launchBrowser } from './browser';
+import { useBrowser } from './browser';
 import { around, distinctColours } from './pixels';
 import { linkTo, reopen, sharedDocument, storedDocument, toastText } from './share-helpers';
 
-let browser: Browser;
-beforeAll(async () => {
-  browser = await launchBrowser();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = useBrowser();
 
 /** The link of the bug report: Hermite keys at 0, 1e-310 and 1 s. */
 const TOO_CLOSE = '#d=eNqNy7EKwzAMhOF3uVkFq930KsFDKIKKNHGQRaAYv3vpkNAMhXLb8X8NG4QJ4eN9gjRM-qqQoSFsVkgirKVaWFkgQyKmlAleYjyuzzh32gnr5cZnx3-5E7kSE_8g-bvEQ322UBCKmy57jvpUX9H7G9ZJRuA';
@@ -37,7 +30,7 @@ describe('keys the smallest gap apart', () => {
   it('open from a link at huge coordinates, and the object is seen where the core poses it', async () => {
     const doc = sharedDocument({ camera: CAMERA });
     const link = linkTo(inject('appUrl'), { ...doc, track: { keys: KEYS, position: 'hermite', orientation: 'slerp', tangents: 'forward-axis' } });
-    const app = await App.open(browser, { suffix: new URL(link).hash });
+    const app = await App.open(browser(), { suffix: new URL(link).hash });
     expect(await toastText(app, 'info', 'Opened a shared document')).toContain('Opened a shared document');
     expect(await app.page.locator('.toast.error').count(), 'no refusal').toBe(0);
     expect((await app.keys()).map((k) => k.time)).toEqual(KEYS.map((k) => k.time));
@@ -72,7 +65,7 @@ describe('keys the smallest gap apart', () => {
   });
 
   it('closer than that (the bug report\'s link, 1e-310 s) are refused by name, and the user\'s work stays', async () => {
-    const app = await App.open(browser);
+    const app = await App.open(browser());
     await app.press('1'); // the user's own work: linear
     await expect.poll(() => storedDocument(app, 'mine').then((d) => d?.track.position)).toBe('linear');
     const mine = await app.document();
@@ -90,7 +83,7 @@ describe('keys the smallest gap apart', () => {
   });
 
   it('says so in Japanese for a Japanese browser', async () => {
-    const app = await App.open(browser, { locale: 'ja-JP', suffix: TOO_CLOSE });
+    const app = await App.open(browser(), { locale: 'ja-JP', suffix: TOO_CLOSE });
     expect(await toastText(app, 'error', '共有リンクを開けませんでした')).toBe(
       '共有リンクを開けませんでした: track.keys[1].time: キー2の時刻はキー1より0.000001秒以上後にしてください。 既定のシーンを表示しています。',
     );

@@ -1,18 +1,11 @@
 // Storage that refuses (full, or blocked as in some private modes) brings one message and never a
 // crash: editing, undo and sharing go on, and a reload still has the work, through the address bar.
-import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { App } from './appDriver';
-import { launchBrowser } from './browser';
+import { useBrowser } from './browser';
 import { toastText, waitForAddress } from './share-helpers';
 
-let browser: Browser;
-beforeAll(async () => {
-  browser = await launchBrowser();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = useBrowser();
 
 /** localStorage refuses every write, as a full one does (sessionStorage still works). */
 const FULL_STORAGE = `(() => {
@@ -31,7 +24,7 @@ const BLOCKED = 'This browser does not let Keyframe Studio autosave (private mod
 
 describe('storage that refuses', () => {
   it('full: one message at the first edit, editing goes on, and a reload keeps the work from the address', async () => {
-    const app = await App.open(browser, { initScript: FULL_STORAGE });
+    const app = await App.open(browser(), { initScript: FULL_STORAGE });
     expect(await app.page.locator('.toast').count()).toBe(0);
     await app.press('3');
     expect(await toastText(app, 'error', 'storage is full')).toBe(FULL);
@@ -54,7 +47,7 @@ describe('storage that refuses', () => {
 
   it('damaged: says so, keeps the damaged text aside, and opens the other copy', async () => {
     const setup = `localStorage.setItem('keyframe-studio:mine', '{"v":1,"track":{"keys":[');`;
-    const app = await App.open(browser, { initScript: setup });
+    const app = await App.open(browser(), { initScript: setup });
     expect(await toastText(app, 'error', 'could not be read'))
       .toBe('Your autosaved work could not be read: it is not JSON text. Its data was kept under “keyframe-studio:mine:damaged”.');
     expect(await app.page.evaluate(() => localStorage.getItem('keyframe-studio:mine:damaged'))).toBe('{"v":1,"track":{"keys":[');
@@ -63,7 +56,7 @@ describe('storage that refuses', () => {
   });
 
   it('blocked: one message at the start, and the editor works', async () => {
-    const app = await App.open(browser, { initScript: BLOCKED_STORAGE });
+    const app = await App.open(browser(), { initScript: BLOCKED_STORAGE });
     expect(await toastText(app, 'error', 'autosave')).toBe(BLOCKED);
     await app.press('2');
     await app.press('4');

@@ -1,19 +1,12 @@
 // A shared document with times the format allows but the editor never makes: keys before 0 and keys
 // closer than MIN_KEY_GAP (0.05 s). The timeline shows them in order, and dragging them neither reorders
 // keys nor brings an error; playback runs over the whole span.
-import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { describe, expect, inject, it } from 'vitest';
 import { App } from './appDriver';
-import { launchBrowser } from './browser';
+import { useBrowser } from './browser';
 import { dragMarker, linkTo, sharedDocument } from './share-helpers';
 
-let browser: Browser;
-beforeAll(async () => {
-  browser = await launchBrowser();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = useBrowser();
 
 const TIMES = [-2, -1.5, 0.5, 0.51, 0.52];
 
@@ -21,7 +14,7 @@ describe('keys before 0 and keys 10 ms apart', () => {
   it('are shown in order on the timeline, and dragging them keeps them in order without an error', async () => {
     const doc = sharedDocument();
     const keys = doc.track.keys.map((k, i) => ({ ...k, time: TIMES[i] }));
-    const app = await App.open(browser, { suffix: new URL(linkTo(inject('appUrl'), { ...doc, track: { ...doc.track, keys } })).hash });
+    const app = await App.open(browser(), { suffix: new URL(linkTo(inject('appUrl'), { ...doc, track: { ...doc.track, keys } })).hash });
     const times = async () => (await app.keys()).map((k) => k.time);
     expect(await times()).toEqual(TIMES);
 

@@ -1,20 +1,13 @@
 // Undo and redo in a real browser: through a sequence of every kind of edit, made with clicks, drags
 // and keys, Ctrl+Z (and the toolbar button) returns each earlier document in turn, Ctrl+Shift+Z and
 // Ctrl+Y go forward again, and a whole gizmo drag or timeline drag is one step.
-import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import type { StudioDocument } from '../../web/state/document/StudioDocument';
 import { App } from './appDriver';
-import { launchBrowser } from './browser';
+import { useBrowser } from './browser';
 import { dragGizmo, dragMarker } from './share-helpers';
 
-let browser: Browser;
-beforeAll(async () => {
-  browser = await launchBrowser();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = useBrowser();
 
 /** Waits until the document differs from `before`; returns it. */
 async function changedFrom(app: App, before: StudioDocument, what: string): Promise<StudioDocument> {
@@ -63,7 +56,7 @@ const EDITS: readonly { what: string; run: (app: App) => Promise<void> }[] = [
 
 describe('undo and redo', () => {
   it('step back through every kind of edit and forward again, one edit at a time', async () => {
-    const app = await App.open(browser);
+    const app = await App.open(browser());
     const undo = app.toolButton('undo');
     const redo = app.toolButton('redo');
     expect(await undo.isDisabled(), 'nothing to undo at first').toBe(true);
@@ -108,7 +101,7 @@ describe('undo and redo', () => {
   });
 
   it('Ctrl+Z in the key-time field undoes the typing, not the document', async () => {
-    const app = await App.open(browser);
+    const app = await App.open(browser());
     await app.press('2');
     await app.press('4');
     await app.selectKeyOnTimeline(2);

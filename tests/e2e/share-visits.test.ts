@@ -2,20 +2,13 @@
 // says so), and the next visit without a link, a reload or another tab resumes that work, not the
 // shared document shown before the bad link. Every order of good links, bad links, plain visits and
 // "Back to my work" is checked, with a reload after each step.
-import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { describe, expect, inject, it } from 'vitest';
 import { encodeToHash } from '../../web/state/persistence/DocumentCodec';
 import { App } from './appDriver';
-import { launchBrowser } from './browser';
+import { useBrowser } from './browser';
 import { closeToasts, reopen, sharedDocument, storedDocument, toastText } from './share-helpers';
 
-let browser: Browser;
-beforeAll(async () => {
-  browser = await launchBrowser();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = useBrowser();
 
 /** The shared link (B-spline positions), and the same link cut short, as a bad copy of it would be. */
 const good = encodeToHash(sharedDocument());
@@ -63,7 +56,7 @@ async function makeOwnWork(app: App): Promise<string> {
 }
 
 async function run(steps: readonly Step[], ownWork = true, screenshot?: string): Promise<void> {
-  const app = await App.open(browser);
+  const app = await App.open(browser());
   const ownLink = ownWork ? await makeOwnWork(app) : '';
   const names: string[] = [];
   for (const step of steps) {
@@ -77,7 +70,7 @@ async function run(steps: readonly Step[], ownWork = true, screenshot?: string):
     await expectShown(app, `${what} → reload`, step);
     expect(await app.page.locator('.toast.info').filter({ hasText: 'Opened a shared document' }).count(), `${what} → reload: no news`).toBe(0);
   }
-  // Another tab of the same browser, without a link, opens the same.
+  // Another tab of the same browser(), without a link, opens the same.
   const tab = await app.page.context().newPage();
   await tab.goto(inject('appUrl'));
   await tab.waitForFunction(READY, null, { timeout: 30_000 });

@@ -1,25 +1,18 @@
 // Compare mode in a real browser: the C key shows a path and a ghost per method (poses from the core), the
 // legend hides a method, the orientation ghosts line up without overlapping, C again puts the editor back.
-import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { ORIENTATION_METHODS, POSITION_METHODS } from '../../web/core/types';
-import { launchBrowser } from './browser';
+import { useBrowser } from './browser';
 import { changedFraction, clickTime, frames, openStill, read, SCENE, teaching } from './teach-helpers';
 
-let browser: Browser;
-beforeAll(async () => {
-  browser = await launchBrowser();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = useBrowser();
 
 const translation = (m: readonly number[]) => [m[12], m[13], m[14]];
 const distance = (a: readonly number[], b: readonly number[]) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 
 describe('compare mode', () => {
   it('the C key shows one path and one ghost per method, each posed by the core, and changes the picture', async () => {
-    const { page, errors } = await openStill(browser);
+    const { page, errors } = await openStill(browser());
     await clickTime(page, 2.4);
     const before = await page.screenshot();
     const off = await teaching(page);
@@ -64,7 +57,7 @@ describe('compare mode', () => {
   });
 
   it('a legend toggle hides one method from the comparison (and shows it again)', async () => {
-    const { page, errors } = await openStill(browser);
+    const { page, errors } = await openStill(browser());
     await clickTime(page, 2.4);
     await page.keyboard.press('c');
     await teaching(page);
@@ -91,7 +84,7 @@ describe('compare mode', () => {
   });
 
   it('scrubbing moves every ghost along its own path; C again leaves compare mode and restores the editor', async () => {
-    const { page, errors } = await openStill(browser);
+    const { page, errors } = await openStill(browser());
     await page.keyboard.press('c');
     await clickTime(page, 1.5);
     const early = await teaching(page);

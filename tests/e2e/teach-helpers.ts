@@ -3,7 +3,7 @@
 import type { Browser, Page } from 'playwright-core';
 import type { KeyframeStudioHook } from '../../web/app/TestHook';
 import type { TeachingSnapshot } from '../../web/ui/teaching/TeachingViews';
-import { openApp, type AppPage } from './browser';
+import { openApp, readHook, type AppPage } from './browser';
 
 type Hook = KeyframeStudioHook;
 
@@ -19,7 +19,7 @@ export function frames(page: Page): Promise<void> {
 
 /** Calls `read` on the hook in the page (its source is sent, so it may use only its arguments). */
 export function read<T, A = undefined>(page: Page, read: (hook: Hook, arg: A) => T, arg?: A): Promise<T> {
-  return page.evaluate(`(${read.toString()})(window.__keyframeStudio, ${JSON.stringify(arg ?? null)})`) as Promise<T>;
+  return readHook(page, read, (arg ?? null) as A);
 }
 
 export async function teaching(page: Page): Promise<TeachingSnapshot> {

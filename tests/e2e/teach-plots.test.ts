@@ -1,18 +1,12 @@
 // The motion plots and the construction panel in a real browser: P shows four drawn plots from the core's
 // derivatives, marked where the motion is only C0/C1, following a key dragged on the timeline and by the gizmo
 // (during the drag too); a click on a plot seeks; B shows the construction, the formula and the basis weights.
-import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launchBrowser } from './browser';
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import { useBrowser } from './browser';
 import { frames, openStill, plotInk, read, teaching } from './teach-helpers';
 
-let browser: Browser;
-beforeAll(async () => {
-  browser = await launchBrowser();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = useBrowser();
 
 /** The plotted speed of the current method: its values' sum (changes whenever the curve does). */
 async function speedSum(page: Page): Promise<number> {
@@ -24,7 +18,7 @@ const marksOf = async (page: Page, plot: 'position' | 'speed' | 'acceleration' |
 
 describe('motion plots', () => {
   it('P shows four drawn plots with the continuity of the current methods marked at the keys', async () => {
-    const { page, errors } = await openStill(browser);
+    const { page, errors } = await openStill(browser());
     expect(await page.locator('.motion-plots').isVisible()).toBe(false);
     await page.keyboard.press('p');
     const on = await teaching(page);
@@ -51,7 +45,7 @@ describe('motion plots', () => {
   });
 
   it('follows a key dragged on the timeline, and a click on a plot moves the playhead', async () => {
-    const { page, errors } = await openStill(browser);
+    const { page, errors } = await openStill(browser());
     await page.keyboard.press('p');
     const before = await speedSum(page);
     const marker = (await read(page, (h) => h.timelineKeyScreenPosition(2)))!;
@@ -79,7 +73,7 @@ describe('motion plots', () => {
   });
 
   it('follows a gizmo drag while it is in progress', async () => {
-    const { page, errors } = await openStill(browser);
+    const { page, errors } = await openStill(browser());
     await page.keyboard.press('p');
     const before = await speedSum(page);
     const key = (await read(page, (h) => h.keyScreenPosition(2)))!;
@@ -104,7 +98,7 @@ describe('motion plots', () => {
 
 describe('how the curve is built', () => {
   it('B shows the construction of the segment under the playhead, the formula, and the basis weights now', async () => {
-    const { page, errors } = await openStill(browser);
+    const { page, errors } = await openStill(browser());
     await page.keyboard.press('b');
     await page.keyboard.press('3'); // Bézier: keys 1–4 are one cubic
     // Home, then 15 steps of 0.1 s: t = 2.5, u = 1/2 over the group (exactly enough for the weights).

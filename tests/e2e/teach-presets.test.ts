@@ -1,19 +1,13 @@
 // Each example opens from the menu in one click, with its methods and teaching views, and its point can be
 // checked numerically through the hook (poses from the core, ghosts, plot series and badges).
-import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
 import { ReferenceTrack } from '../../web/core/reference';
 import { NEGATED_KEY, negated, PRESETS, presetById, type PresetId } from '../../web/state/presets';
-import { launchBrowser } from './browser';
+import { useBrowser } from './browser';
 import { angleBetween, frames, openStill, read, teaching } from './teach-helpers';
 
-let browser: Browser;
-beforeAll(async () => {
-  browser = await launchBrowser();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = useBrowser();
 
 /** Clicks the example's button in the settings' Teaching folder, then holds the playhead at `time` (keys: Home, then 0.1 s steps). */
 async function openPreset(page: Page, id: PresetId, time: number): Promise<void> {
@@ -30,7 +24,7 @@ const ghost = async (page: Page, kind: 'position' | 'orientation', method: strin
 
 describe.each(PRESETS.map((p) => ({ id: p.id })))('example $id', ({ id }) => {
   it('opens from the menu with its methods, its views and its caption, and shows its point', async () => {
-    const { page, errors } = await openStill(browser);
+    const { page, errors } = await openStill(browser());
     const preset = presetById(id);
     const start = preset.document.track.keys[0].time;
     await openPreset(page, id, start);
