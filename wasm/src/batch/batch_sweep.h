@@ -13,8 +13,8 @@
 
 namespace kf {
 
-// The record of `records` holding t: the cached one, the next (time moved forward), the first segment (where
-// a loop wraps to), or found by bisection (reading the record count from the track only then). t is finite.
+// Which of the track's records `r` holds t: the cached one, the next (time moved forward), the first segment
+// (where a loop wraps to), or found by bisection (reading the record count from the track only then). t is finite.
 inline int32_t locateRecord(const PoseRecord* r, const BakedTrack& track, double t, int32_t cursor) {
   if (t >= r[cursor].lower) {
     if (t < r[cursor].upper) return cursor;
