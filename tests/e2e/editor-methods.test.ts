@@ -5,7 +5,7 @@ import type { OrientationMethod, PositionMethod } from '../../web/core/types';
 import { App, maxDifference } from './appDriver';
 import { useBrowser } from './browser';
 
-/** Each position method with its menu text and number key (web/ui/strings.ts, web/ui/editor/Shortcuts.ts). */
+/** Each position method with its menu text and number key (web/ui/strings.ts, web/ui/editor/actionTable.ts). */
 const POSITIONS: readonly { method: PositionMethod; label: string; key: string }[] = [
   { method: 'linear', label: 'Linear', key: '1' },
   { method: 'hermite', label: 'Hermite', key: '2' },

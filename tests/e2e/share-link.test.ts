@@ -104,7 +104,7 @@ describe('share by URL', () => {
   });
 
   it('while the share or the embed dialog is open, the editor\'s keys do nothing, even with the focus tabbed out of it', async () => {
-    const app = await App.open(browser);
+    const app = await App.open(browser());
     const before = await app.document();
     for (const tool of ['share', 'embed']) {
       await app.toolButton(tool).click();

@@ -1,10 +1,13 @@
-import { EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS } from '../../core/types';
+import { EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, resolvedMethods } from '../../core/types';
 import type { DocumentStore } from '../../state/document/DocumentStore';
 import type { EditorState } from '../../state/EditorState';
 import type { KeyCommands } from '../../state/document/KeyCommands';
 import type { Playback } from '../../state/Playback';
 import type { ViewOptions } from '../../state/document/StudioDocument';
-import type { ActionTable } from './actions';
+import type { Action, Actions } from './ActionRegistry';
+import { perValue, type EditorActionId } from './actionTable';
+import type { IconName } from '../icons';
+import type { Localizer, StringId } from '../strings';
 
 /** How far the arrow keys step the playhead (seconds). */
 const TIME_STEP_KEY = 0.1;
@@ -18,6 +21,8 @@ export interface ActionDeps {
   readonly span: () => { start: number; end: number };
   readonly help: { readonly isOpen: boolean; toggle(): void; close(): void };
   readonly openModelPicker: () => void;
+  /** Shows the built-in airplane again. */
+  readonly showDefaultModel: () => void;
   readonly frameAll: () => void;
   /** Tells the user that snapping was turned on or off. */
   readonly snapChanged: (on: boolean) => void;
@@ -25,8 +30,19 @@ export interface ActionDeps {
   readonly teaching: { toggleCompare(): void; togglePlots(): void; toggleConstruction(): void };
 }
 
-/** What every action does: the one table shared by the shortcuts, the toolbar and the help. */
-export function createActions(d: ActionDeps): ActionTable {
+/** The actions with a help text of their own, `action.<id>` in the strings. */
+type Described = { [K in EditorActionId]: `action.${K}` extends StringId ? K : never }[EditorActionId];
+
+/** An action the help describes as `action.<id>`, with a shorter toolbar label when it has a button. */
+function act(id: Described, perform: () => void, tool?: { icon: IconName; label: StringId | ((l: Localizer) => string) }): Action {
+  const description = (l: Localizer) => l.t(`action.${id}`);
+  if (!tool) return { perform, label: description };
+  const label = tool.label;
+  return { perform, description, icon: tool.icon, label: typeof label === 'string' ? (l) => l.t(label) : label };
+}
+
+/** What the editor's own actions do, with their words and icons (their keys: actionTable.ts). */
+export function editorActions(d: ActionDeps): Actions<EditorActionId> {
   const { store, editor, keys, playback } = d;
   const track = () => store.document.track;
   const toggleView = (option: keyof Pick<ViewOptions, 'showTrajectory' | 'showKeys' | 'showLabels'>) => () =>
@@ -36,52 +52,63 @@ export function createActions(d: ActionDeps): ActionTable {
     playback.pause();
     playback.seek(Math.min(end, Math.max(Math.min(0, start), time)));
   };
+  const noSelection = () => editor.selected === null;
 
   return {
-    ...perValue('position', POSITION_METHODS, (method) => store.apply({ type: 'setPositionMethod', method })),
-    ...perValue('orientation', ORIENTATION_METHODS, (method) => store.apply({ type: 'setOrientationMethod', method })),
-    toggleTangents: () => store.apply({ type: 'setTangentMode', mode: track().tangents === 'forward-axis' ? 'catmull-rom' : 'forward-axis' }),
-    cycleEulerOrder: () => {
-      const i = EULER_ORDERS.indexOf(track().eulerOrder ?? 'XYZ');
+    ...perValue('position', POSITION_METHODS, (method): Action => {
+      const label = (l: Localizer) => l.t('action.position', { method: l.t(`position.${method}`) });
+      return { perform: () => store.apply({ type: 'setPositionMethod', method }), label };
+    }),
+    ...perValue('orientation', ORIENTATION_METHODS, (method): Action => {
+      const label = (l: Localizer) => l.t('action.orientation', { method: l.t(`orientation.${method}`) });
+      return { perform: () => store.apply({ type: 'setOrientationMethod', method }), label };
+    }),
+    toggleTangents: act('toggleTangents', () =>
+      store.apply({ type: 'setTangentMode', mode: track().tangents === 'forward-axis' ? 'catmull-rom' : 'forward-axis' })),
+    cycleEulerOrder: act('cycleEulerOrder', () => {
+      const i = EULER_ORDERS.indexOf(resolvedMethods(track()).eulerOrder);
       store.apply({ type: 'setEulerOrder', order: EULER_ORDERS[(i + 1) % EULER_ORDERS.length] });
-    },
-    playPause: () => {
+    }),
+    playPause: act('playPause', () => {
       const { start, end } = d.span();
       if (playback.playing) playback.pause();
       else playback.play(start, end);
+    }),
+    toStart: act('toStart', () => seek(d.span().start)),
+    toEnd: act('toEnd', () => seek(d.span().end)),
+    stepBack: act('stepBack', () => seek(playback.time - TIME_STEP_KEY)),
+    stepForward: act('stepForward', () => seek(playback.time + TIME_STEP_KEY)),
+    addKey: act('addKey', () => keys.addNearby(), { icon: 'add', label: 'tool.addKey' }),
+    duplicateKey: { ...act('duplicateKey', () => keys.duplicateSelected(), { icon: 'duplicate', label: 'tool.duplicate' }), enabled: () => !noSelection() },
+    deleteKey: {
+      ...act('deleteKey', () => keys.deleteSelected(), { icon: 'delete', label: 'tool.delete' }),
+      enabled: () => !noSelection() && track().keys.length > 1,
     },
-    toStart: () => seek(d.span().start),
-    toEnd: () => seek(d.span().end),
-    stepBack: () => seek(playback.time - TIME_STEP_KEY),
-    stepForward: () => seek(playback.time + TIME_STEP_KEY),
-    addKey: () => keys.addNearby(),
-    duplicateKey: () => keys.duplicateSelected(),
-    deleteKey: () => keys.deleteSelected(),
-    previousKey: () => keys.selectRelative(-1),
-    nextKey: () => keys.selectRelative(1),
-    escape: () => (d.help.isOpen ? d.help.close() : keys.select(null)),
-    translate: () => editor.set({ gizmoMode: 'translate' }),
-    rotate: () => editor.set({ gizmoMode: 'rotate' }),
-    toggleSpace: () => editor.set({ gizmoSpace: editor.value.gizmoSpace === 'local' ? 'world' : 'local' }),
-    toggleSnap: () => {
-      editor.set({ snap: !editor.value.snap });
-      d.snapChanged(editor.value.snap);
+    previousKey: act('previousKey', () => keys.selectRelative(-1)),
+    nextKey: act('nextKey', () => keys.selectRelative(1)),
+    escape: { ...act('escape', () => (d.help.isOpen ? d.help.close() : keys.select(null))), inHelp: true },
+    translate: { ...act('translate', () => editor.set({ gizmoMode: 'translate' }), { icon: 'move', label: 'tool.translate' }), active: () => editor.value.gizmoMode === 'translate' },
+    rotate: { ...act('rotate', () => editor.set({ gizmoMode: 'rotate' }), { icon: 'rotate', label: 'tool.rotate' }), active: () => editor.value.gizmoMode === 'rotate' },
+    toggleSpace: act('toggleSpace', () => editor.set({ gizmoSpace: editor.value.gizmoSpace === 'local' ? 'world' : 'local' }), {
+      icon: 'axes',
+      label: (l) => l.t(editor.value.gizmoSpace === 'local' ? 'tool.local' : 'tool.world'),
+    }),
+    toggleSnap: {
+      ...act('toggleSnap', () => {
+        editor.set({ snap: !editor.value.snap });
+        d.snapChanged(editor.value.snap);
+      }, { icon: 'snap', label: 'tool.snap' }),
+      active: () => editor.value.snap,
     },
-    toggleTrajectory: toggleView('showTrajectory'),
-    toggleKeys: toggleView('showKeys'),
-    toggleLabels: toggleView('showLabels'),
-    toggleCompare: () => d.teaching.toggleCompare(),
-    togglePlots: () => d.teaching.togglePlots(),
-    toggleConstruction: () => d.teaching.toggleConstruction(),
-    frameAll: d.frameAll,
-    loadModel: d.openModelPicker,
-    help: () => d.help.toggle(),
+    toggleTrajectory: act('toggleTrajectory', toggleView('showTrajectory')),
+    toggleKeys: act('toggleKeys', toggleView('showKeys')),
+    toggleLabels: act('toggleLabels', toggleView('showLabels')),
+    toggleCompare: act('toggleCompare', () => d.teaching.toggleCompare()),
+    togglePlots: act('togglePlots', () => d.teaching.togglePlots()),
+    toggleConstruction: act('toggleConstruction', () => d.teaching.toggleConstruction()),
+    frameAll: act('frameAll', d.frameAll),
+    loadModel: { ...act('loadModel', d.openModelPicker, { icon: 'upload', label: 'tool.loadModel' }), menuLabel: 'menu.loadModel' },
+    defaultModel: { perform: d.showDefaultModel, label: (l) => l.t('menu.defaultModel'), menuLabel: 'menu.defaultModel' },
+    help: { ...act('help', () => d.help.toggle(), { icon: 'help', label: 'tool.help' }), inHelp: true },
   };
-}
-
-/** One action `prefix:value` per value (the method keys). */
-function perValue<P extends string, V extends string>(prefix: P, values: readonly V[], run: (value: V) => void): Record<`${P}:${V}`, () => void> {
-  const actions = {} as Record<`${P}:${V}`, () => void>;
-  for (const value of values) actions[`${prefix}:${value}`] = () => run(value);
-  return actions;
 }

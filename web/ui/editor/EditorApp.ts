@@ -18,13 +18,14 @@ import { formatSeconds } from '../dom';
 import { editRefusalMessage } from '../documentMessages';
 import { DEFAULT_MODEL } from '../document/DocumentSession';
 import { DocumentUi } from '../document/DocumentUi';
-import { createActions } from './EditorActions';
+import { ActionRegistry } from './ActionRegistry';
+import { editorActions } from './EditorActions';
 import { HelpOverlay } from './HelpOverlay';
 import { Menu } from './Menu';
 import { MethodBadge } from './MethodBadge';
 import { modelErrorMessage } from '../messages';
 import { ModelFileInput } from './ModelFileInput';
-import { Shortcuts } from './Shortcuts';
+import { KeyboardShortcuts } from './KeyboardShortcuts';
 import type { Localizer } from '../strings';
 import { TeachingMenu } from '../teaching/TeachingMenu';
 import { TeachingViews } from '../teaching/TeachingViews';
@@ -98,8 +99,9 @@ export class EditorApp {
     // Dropped files: a .json document opens, model files load (web/ui/document/DocumentFileIo.ts sorts them).
     const fileInput = new ModelFileInput(app, localizer, (files) => void documents.session.openFiles(files, (models) => void importModel(models)));
 
-    // The UI.
-    const help = new HelpOverlay(app, localizer);
+    // The UI: one registry of actions, which the keys, the toolbar, the menu and the help read.
+    const registry = new ActionRegistry();
+    const help = new HelpOverlay(app, localizer, registry);
     // The teaching views: compare every method, plot the motion, show how the curve is built; the examples.
     const teaching = new TeachingViews({
       core, store, scene, overlay, localizer,
@@ -116,28 +118,34 @@ export class EditorApp {
     });
     const teachingMenu = new TeachingMenu(localizer, { set: (patch) => teaching.state.set(patch), openPreset: (id) => teaching.openPreset(id) });
     teaching.state.subscribe((fields) => teachingMenu.setState(fields));
-    const actions = createActions({
+    // Undo/redo, save/open, share, embed, autosave and the way back to the user's own work.
+    const documents = new DocumentUi({
+      app, overlay, store, history, playback, stage: scene.stage, toast, localizer, storage, tab, start,
+      showModel: (model) => scene.setModel(model), startTime: () => sampler.startTime,
+    });
+    registry.register(documents.actions);
+    registry.register(editorActions({
       store, editor, keys, playback, help, teaching,
       span: () => ({ start: sampler.startTime, end: sampler.endTime }),
       openModelPicker: () => fileInput.open(),
       frameAll: () => scene.frameAll(store.document.track.keys),
       snapChanged: (on) => toast.show(localizer.t('notice.snap', { state: localizer.t(on ? 'state.on' : 'state.off') }), 'info'),
-    });
-    new Shortcuts(actions, () => help.isOpen);
-    const toolbar = new Toolbar(overlay, localizer, actions);
-    const badge = new MethodBadge(overlay, localizer);
-    const menu = new Menu(overlay, localizer, {
-      edit: (edit) => store.apply(edit),
-      preview: (edit) => store.preview(edit),
-      commit: () => store.commit(),
-      setLanguage: (language) => (localizer.language = language),
-      loadModel: () => fileInput.open(),
-      extend: (gui) => teachingMenu.build(gui),
-      defaultModel: () => {
+      showDefaultModel: () => {
         scene.setModel(defaultModel());
         documents.session.modelShown(DEFAULT_MODEL);
         toast.show(localizer.t('model.default'), 'info');
       },
+    }));
+    new KeyboardShortcuts(registry, () => (help.isOpen ? 'help' : documents.dialogOpen ? 'dialog' : null));
+    const toolbar = new Toolbar(overlay, localizer, registry);
+    history.subscribe(() => toolbar.refresh());
+    const badge = new MethodBadge(overlay, localizer);
+    const menu = new Menu(overlay, localizer, registry, {
+      edit: (edit) => store.apply(edit),
+      preview: (edit) => store.preview(edit),
+      commit: () => store.commit(),
+      setLanguage: (language) => (localizer.language = language),
+      extend: (gui) => teachingMenu.build(gui),
     });
     const timeline = new Timeline(app, localizer, {
       seek: (time) => {
@@ -148,14 +156,9 @@ export class EditorApp {
       dragKeyTime: (index, time) => store.preview({ type: 'retimeKey', index, time, clamp: true }),
       releaseKeyTime: () => store.commit(),
       typeKeyTime: (index, time) => store.apply({ type: 'retimeKey', index, time, clamp: false }),
-      playPause: actions.playPause,
-      toStart: actions.toStart,
-      toEnd: actions.toEnd,
-    });
-    // Undo/redo, save/open, share, embed, autosave and the way back to the user's own work.
-    const documents = new DocumentUi({
-      app, overlay, toolbar: toolbar.root, store, history, playback, stage: scene.stage, toast, localizer, storage, tab, start,
-      showModel: (model) => scene.setModel(model), startTime: () => sampler.startTime, modal: () => help.isOpen,
+      playPause: () => registry.perform('playPause'),
+      toStart: () => registry.perform('toStart'),
+      toEnd: () => registry.perform('toEnd'),
     });
 
     // The shown pose follows the time and the track at once (not a frame later), so what a reader sees is current.
@@ -179,7 +182,7 @@ export class EditorApp {
       timeline.setKeys(doc.track.keys, editor.selected);
       timeline.setSnap(editor.value.snap);
       menu.setDocument(doc);
-      toolbar.setState(editor.value, doc.track.keys.length);
+      toolbar.refresh();
       badge.setTrack(doc.track);
     };
     store.subscribe(show);

@@ -1,8 +1,6 @@
-import { ORIENTATION_METHODS, POSITION_METHODS } from '../../core/types';
-import { DOCUMENT_KEY_ROWS } from '../document/DocumentTools';
-import type { ActionId } from './actions';
+import type { ActionRegistry } from './ActionRegistry';
+import { ACTION_IDS, BINDINGS, shortcutText } from './actionTable';
 import { button, element } from '../dom';
-import { KEY_BINDINGS } from './Shortcuts';
 import type { Localizer, StringId } from '../strings';
 
 const MOUSE_ACTIONS: readonly StringId[] = [
@@ -17,31 +15,32 @@ const LEGEND: readonly { swatch: string; id: StringId }[] = [
   { swatch: 'triad', id: 'legend.triads' },
 ];
 
-/** The words for an action in the help list. */
-function describe(localizer: Localizer, action: ActionId): string {
-  const [kind, value] = action.split(':');
-  if (kind === 'position' && (POSITION_METHODS as readonly string[]).includes(value)) {
-    return localizer.t('action.position', { method: localizer.t(`position.${value as (typeof POSITION_METHODS)[number]}`) });
-  }
-  if (kind === 'orientation' && (ORIENTATION_METHODS as readonly string[]).includes(value)) {
-    return localizer.t('action.orientation', { method: localizer.t(`orientation.${value as (typeof ORIENTATION_METHODS)[number]}`) });
-  }
-  return localizer.t(`action.${action}` as StringId);
+/** The help's key rows, [keys, what they do], one per action with keys, in the table's order. */
+export function helpKeyRows(registry: ActionRegistry, l: Localizer): [string, string][] {
+  return ACTION_IDS.filter((id) => BINDINGS[id].length > 0).map((id) => {
+    const action = registry.get(id);
+    return [shortcutText(id), (action.description ?? action.label)(l)];
+  });
 }
 
-/** The overlay that lists every mouse and keyboard action (from the shortcut table itself). */
+/** The overlay that lists every mouse and keyboard action (from the action table itself). */
 export class HelpOverlay {
   private readonly root = element('div', 'help-overlay');
   private readonly panel = element('div', 'help-panel');
+  /** Filled at the first opening (the registry is complete by then), and again on each language change after it. */
+  private rendered = false;
 
-  constructor(parent: HTMLElement, private readonly localizer: Localizer) {
+  constructor(parent: HTMLElement, private readonly localizer: Localizer, private readonly registry: ActionRegistry) {
     this.root.hidden = true;
     this.root.setAttribute('role', 'dialog');
     this.root.setAttribute('aria-modal', 'true');
     this.root.addEventListener('click', (e) => e.target === this.root && this.close());
     this.root.append(this.panel);
     parent.append(this.root);
-    localizer.bind(() => this.render());
+    localizer.bind(() => {
+      this.root.setAttribute('aria-label', localizer.t('help.title'));
+      if (this.rendered) this.render();
+    });
   }
 
   get isOpen(): boolean {
@@ -54,6 +53,7 @@ export class HelpOverlay {
   }
 
   open(): void {
+    if (!this.rendered) this.render();
     this.root.hidden = false;
   }
 
@@ -68,12 +68,8 @@ export class HelpOverlay {
     const close = button('help-close', () => this.close());
     close.textContent = t('help.close');
     header.append(title, close);
-    this.root.setAttribute('aria-label', t('help.title'));
 
-    const keyRows: [string, string][] = [
-      ...KEY_BINDINGS.map((b): [string, string] => [b.keys.join(' / '), describe(this.localizer, b.action)]),
-      ...DOCUMENT_KEY_ROWS.map(([keys, label]): [string, string] => [keys, t(label)]),
-    ];
+    const keyRows = helpKeyRows(this.registry, this.localizer);
     const half = Math.ceil(keyRows.length / 2);
     const keyboard = element('section', 'help-section help-wide');
     const keyColumns = element('div', 'help-columns');
@@ -85,6 +81,7 @@ export class HelpOverlay {
       this.legend(t('help.legend')),
     );
     this.panel.replaceChildren(header, element('p', 'help-intro', t('help.intro')), keyboard, lower);
+    this.rendered = true;
   }
 
   /** A titled list of plain sentences. */

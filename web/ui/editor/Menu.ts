@@ -1,7 +1,9 @@
 import GUI, { type Controller } from 'lil-gui';
-import { EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, TANGENT_MODES } from '../../core/types';
+import { EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, resolvedMethods, TANGENT_MODES } from '../../core/types';
 import type { Edit } from '../../state/document/Edit';
 import { MAX_PLAYBACK_SPEED, MIN_PLAYBACK_SPEED, type StudioDocument } from '../../state/document/StudioDocument';
+import type { ActionRegistry } from './ActionRegistry';
+import type { ActionId } from './actionTable';
 import { LANGUAGE_NAMES, LANGUAGES, type Language, type Localizer, type StringId } from '../strings';
 
 export interface MenuHandlers {
@@ -10,10 +12,18 @@ export interface MenuHandlers {
   preview(edit: Edit): void;
   commit(): void;
   setLanguage(language: Language): void;
-  loadModel(): void;
-  defaultModel(): void;
   /** Adds more folders (the teaching views'), on every rebuild, before the language choice. */
   extend?(gui: GUI): void;
+}
+
+/** The actions the "Model" folder lists as buttons (named by their `menuLabel`). */
+export const MENU_ACTIONS: readonly ActionId[] = ['loadModel', 'defaultModel'];
+
+/** A menu entry's name: the action's `menuLabel`. */
+export function menuEntryName(registry: ActionRegistry, id: ActionId, l: Localizer): string {
+  const name = registry.get(id).menuLabel;
+  if (!name) throw new Error(`action ${id} has no menu label`);
+  return l.t(name);
 }
 
 /** Options as lil-gui wants them: { shown label: value }. */
@@ -35,27 +45,27 @@ export class Menu {
     playbackSpeed: 1,
     loop: true,
     language: 'en' as Language,
-    loadModel: () => this.handlers.loadModel(),
-    defaultModel: () => this.handlers.defaultModel(),
   };
+  private readonly buttons = Object.fromEntries(MENU_ACTIONS.map((id) => [id, () => this.registry.perform(id)]));
   private tangentsControl: Controller | null = null;
   private eulerControl: Controller | null = null;
   private closedFolders = new Set<number>();
   /** Whether the whole panel is folded (kept across rebuilds); on a small screen it starts folded, leaving the scene visible. */
   private panelClosed = window.matchMedia('(max-width: 900px)').matches;
 
-  constructor(private readonly container: HTMLElement, private readonly localizer: Localizer, private readonly handlers: MenuHandlers) {
+  constructor(
+    private readonly container: HTMLElement,
+    private readonly localizer: Localizer,
+    private readonly registry: ActionRegistry,
+    private readonly handlers: MenuHandlers,
+  ) {
     localizer.bind(() => this.build());
   }
 
   /** Shows the document's settings (without sending them back as edits). */
   setDocument(doc: StudioDocument): void {
     const p = this.params;
-    p.position = doc.track.position;
-    p.tangents = doc.track.tangents ?? 'catmull-rom';
-    p.orientation = doc.track.orientation;
-    p.eulerOrder = doc.track.eulerOrder ?? 'XYZ';
-    Object.assign(p, {
+    Object.assign(p, resolvedMethods(doc.track), {
       showTrajectory: doc.view.showTrajectory, showKeys: doc.view.showKeys, showLabels: doc.view.showLabels,
       playbackSpeed: doc.view.playbackSpeed, loop: doc.view.loop,
     });
@@ -102,8 +112,7 @@ export class Menu {
     blurAfter(playback.add(p, 'loop').name(t('menu.loop')).onChange((loop: boolean) => this.handlers.edit({ type: 'setView', options: { loop } })));
 
     const model = gui.addFolder(t('menu.model'));
-    model.add(p, 'loadModel').name(t('menu.loadModel'));
-    model.add(p, 'defaultModel').name(t('menu.defaultModel'));
+    for (const id of MENU_ACTIONS) model.add(this.buttons, id).name(menuEntryName(this.registry, id, this.localizer));
 
     this.handlers.extend?.(gui);
 
