@@ -1,7 +1,8 @@
 import { element } from './dom';
 import { LANGUAGES, translate, type StringId, type StringParams } from './strings';
 
-export interface StartProblem {
+/** One reason the app cannot start (a missing capability, a core that failed to load). */
+export interface UnsupportedReason {
   readonly id: StringId;
   readonly params?: StringParams;
 }
@@ -9,7 +10,7 @@ export interface StartProblem {
 /** A full-page message in both languages, for when the app cannot start at all. */
 export function showUnsupportedPage(
   parent: HTMLElement,
-  problems: readonly StartProblem[],
+  problems: readonly UnsupportedReason[],
   title: StringId = 'unsupported.title',
   hint: StringId = 'unsupported.hint',
 ): void {

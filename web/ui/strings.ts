@@ -155,7 +155,7 @@ const STRINGS = {
   'state.off': { ja: 'オフ', en: 'off' },
   'notice.snap': { ja: 'スナップ: {state}', en: 'Snapping: {state}' },
 
-  // Teaching views: compare, plots, construction, examples (issue 6).
+  // Teaching views: compare, plots, construction, examples.
   'action.toggleCompare': { ja: '全手法を並べて比較 (軌道・ゴースト・凡例)', en: 'Compare every method side by side (paths, ghosts, legend)' },
   'action.togglePlots': { ja: '動きのグラフ (位置・速さ・加速度・角速度)', en: 'Motion plots (position, speed, acceleration, angular speed)' },
   'action.toggleConstruction': { ja: '曲線の作り方 (制御点・de Casteljau・基底関数・式)', en: 'How the curve is built (control points, de Casteljau, basis, formula)' },
@@ -266,7 +266,7 @@ const STRINGS = {
   'unsupported.startFailed': { ja: '起動中にエラーが発生しました: {detail}', en: 'An error stopped the start: {detail}' },
   'unsupported.coreFailed': { ja: '補間コア (WebAssembly) を読み込めませんでした: {detail}', en: 'The interpolation core (WebAssembly) could not be loaded: {detail}' },
 
-  // Sharing, files, autosave, undo and the embedded player (issue 4).
+  // Sharing, files, autosave, undo and the embedded player.
   'tool.undo': { ja: '元に戻す', en: 'Undo' },
   'tool.redo': { ja: 'やり直す', en: 'Redo' },
   'tool.save': { ja: 'ファイルに保存 (.json)', en: 'Save to a file (.json)' },

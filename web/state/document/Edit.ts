@@ -2,8 +2,8 @@ import type { EulerOrder, OrientationMethod, PositionMethod, Quat, TangentMode, 
 import type { StudioDocument, ViewOptions } from './StudioDocument';
 
 /**
- * Every change to the document, as a small plain object (serialisable, so that undo/redo,
- * URL sharing and autosave can record and replay them). Applied only by DocumentStore.
+ * Every change to the document, as a small plain object; applied only by DocumentStore (applyEdit).
+ * Undo, sharing and autosave keep whole documents, not edits.
  */
 export type Edit =
   /** A new key one time step after key `after` (or after the last key); later keys shift when needed. */

@@ -1,6 +1,6 @@
 import type { Key, Quat, Track, Vec3 } from '../../core/types';
 
-/** How the document is shown; saved with it (a later issue shares and autosaves whole documents). */
+/** How the document is shown; saved with it: links, files and autosave hold the whole document. */
 export interface ViewOptions {
   readonly showTrajectory: boolean;
   readonly showKeys: boolean;
