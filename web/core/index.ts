@@ -46,7 +46,7 @@ export const WASM_FILES: Readonly<Record<CoreVariant, string>> = {
 const KEY_DOUBLES = 8; // [time, px, py, pz, qx, qy, qz, qw]
 const POSE_DOUBLES = 16;
 const BYTES_PER_DOUBLE = 8;
-/** The most keys whose wire form fits kf_alloc's int32 byte count (the format's own limit, MAX_KEYS, is far lower). */
+/** The most keys whose wire form fits kf_alloc's int32 byte count (the saved format's MAX_KEYS, 1,000, is far lower). */
 const MAX_WIRE_KEYS = Math.floor(0x7fffffff / (KEY_DOUBLES * BYTES_PER_DOUBLE));
 /** In Node, from this file (web/core/) to the build output; not a literal, so vite leaves it alone. */
 const NODE_WASM_DIR = '../../public/wasm/';
