@@ -6,6 +6,7 @@ import { loadCore, POSITION_METHODS, ORIENTATION_METHODS, type WasmCore } from '
 import type { Track } from '../web/core/types';
 import { benchOffsets, benchTracks, KEYS_PER_TRACK, type MethodPair } from './benchTracks';
 import { wasmContender, type Contender, type Prepared } from './contenders';
+import { measureDragStep } from './dragStep';
 import { measureHandover } from './handover';
 import { DEFAULT_MEASURE, measureFrames, QUICK_MEASURE } from './measure';
 import { referenceContender } from './referenceContender';
@@ -167,6 +168,17 @@ async function main(): Promise<void> {
     ['sample + instanceMatrix.array.set(batch.matrices)', formatMs(hand.copy)],
     ['sample + instanceMatrix.array = batch.matrices (a view of WASM memory)', formatMs(hand.view)],
   ]));
+
+  const dragKeys = Math.min(...SIZES, 1000);
+  const drag = measureDragStep(simdCore, dragKeys, DEFAULT_MEASURE);
+  console.log(`\n## Editing a ${dragKeys.toLocaleString('en')}-key document (SIMD core)\n`);
+  console.log(markdownTable(['per step', 'ms (CPU)'], [
+    ['drag step (store.preview of a moveKey: edit, canonical key, drag check, compile)', formatMs(drag.step)],
+    ['the format\'s whole check alone (checkSavable: on load and at the end of a drag)', formatMs(drag.fullCheck)],
+    ['the drag check alone (checkDragStep)', formatMs(drag.dragCheck)],
+    ['the WASM compile alone (core.compile + dispose)', formatMs(drag.compile)],
+  ]));
+  console.log(`\nTarget: a drag step ≤ 0.5 ms at 1,000 keys: ${drag.step <= 0.5 ? 'yes' : 'NO'} (${formatMs(drag.step)} ms).`);
 
   console.log('\n## Sizes\n');
   const wasm = wasmSizes(wasmDir);

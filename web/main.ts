@@ -2,13 +2,12 @@
 import './styles.css';
 import { loadCore, type Core } from './core/index';
 import { checkCapabilities } from './app/capabilities';
-import { EmbedPlayer } from './ui/embed/EmbedPlayer';
-import { embedOptions } from './ui/embed/embedOptions';
-import { CrowdPage } from './ui/crowd/CrowdPage';
-import { crowdSize } from './ui/crowd/crowdOptions';
-import { detectLanguage, Localizer, type StringId } from './ui/strings';
 import { installTestHook } from './app/TestHook';
+import { pageMode } from './pageMode';
+import { CrowdPage } from './ui/crowd/CrowdPage';
 import { EditorApp } from './ui/editor/EditorApp';
+import { EmbedPlayer } from './ui/embed/EmbedPlayer';
+import { detectLanguage, Localizer, type StringId } from './ui/strings';
 import { showUnsupportedPage } from './ui/UnsupportedPage';
 
 const hook = installTestHook();
@@ -34,7 +33,6 @@ async function start(): Promise<void> {
     hook.reject(new Error('WebGL 2 or WebAssembly is missing'));
     return;
   }
-
   let core: Core;
   try {
     core = await loadCore();
@@ -42,23 +40,14 @@ async function start(): Promise<void> {
     fail('unsupported.coreFailed', error);
     return;
   }
-  const viewport = document.getElementById('viewport')!;
-  const overlay = document.getElementById('overlay')!;
-  // `index.html?embed#d=…`: the player for an iframe on a course page, not the editor.
-  const embed = embedOptions(location.search);
-  if (embed) {
-    new EmbedPlayer({ core, app, viewport, overlay, options: embed, hook });
+  const parts = { core, app, viewport: document.getElementById('viewport')!, overlay: document.getElementById('overlay')!, hook };
+  const mode = pageMode(location.search);
+  if (mode.kind === 'embed') {
+    new EmbedPlayer({ ...parts, options: mode.options }); // sets its own language (the host may fix it)
     return;
   }
   const localizer = new Localizer(detectLanguage(navigator.language));
   document.documentElement.lang = localizer.language;
-  // `index.html?crowd=10000`: the batch sampler's showcase, thousands of instances, not the editor.
-  const crowd = crowdSize(location.search);
-  if (crowd !== null && crowd !== 'invalid') {
-    new CrowdPage(core, viewport, overlay, crowd, localizer);
-    hook.resolve();
-    return;
-  }
-
-  new EditorApp({ core, app, viewport, overlay, hook, localizer, crowdInvalid: crowd === 'invalid' });
+  if (mode.kind === 'crowd') new CrowdPage(parts, mode.count, localizer);
+  else new EditorApp({ ...parts, localizer, crowdInvalid: mode.crowdInvalid });
 }

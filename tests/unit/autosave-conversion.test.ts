@@ -2,25 +2,18 @@
 // made comes back from a link, a file or the autosave with exactly the same numbers.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { validateTrack } from '../../web/core/validateTrack';
 import { canonicalize } from '../../web/state/persistence/canonicalDocument';
 import { canonicalStudioDocument } from '../../web/state/persistence/canonicalStudioDocument';
 import { decodeHash, encodeToHash, parseDocumentText, serializeDocument } from '../../web/state/persistence/DocumentCodec';
 import { fromSavedDocument, sceneOf, toSavedDocument, workKey } from '../../web/state/persistence/documentIo';
 import { MAX_KEYS } from '../../web/state/persistence/documentSchema';
 import { type SavedDocument } from '../../web/state/persistence/savedDocument';
-import { DocumentStore } from '../../web/state/document/DocumentStore';
 import type { Edit } from '../../web/state/document/Edit';
 import { checkSavable, UnsavableDocument } from '../../web/state/persistence/savableDocument';
-import { defaultDocument, freezeDocument, type StudioDocument } from '../../web/state/document/StudioDocument';
+import { defaultDocument, freezeDocument } from '../../web/state/document/StudioDocument';
 import { quatArb, trackArb, vec3Arb } from '../support/arbitraries';
+import { newStore } from '../support/newStore';
 
-function newStore(doc: StudioDocument = defaultDocument()): DocumentStore {
-  return new DocumentStore(doc, (d) => {
-    checkSavable(d);
-    validateTrack(d.track);
-  });
-}
 
 const camera = { position: [7.4, 7.2, 13.6], target: [1.2, 1.9, 0.6] } as SavedDocument['camera'];
 const model = { kind: 'builtin' as const, name: 'airplane' };

@@ -1,20 +1,11 @@
 // The undo history over the document store: every kind of edit is one step back and forth, a drag is
 // one step, and what changes nothing (a cancelled drag, a refused or idle edit) is no step.
 import { describe, expect, it } from 'vitest';
-import { validateTrack } from '../../web/core/validateTrack';
 import type { Edit } from '../../web/state/document/Edit';
-import { DocumentStore } from '../../web/state/document/DocumentStore';
-import { checkSavable } from '../../web/state/persistence/savableDocument';
-import { copyDocument, defaultDocument, quatFromYawPitchRoll, type StudioDocument } from '../../web/state/document/StudioDocument';
+import { copyDocument, defaultDocument, quatFromYawPitchRoll } from '../../web/state/document/StudioDocument';
 import { UndoHistory } from '../../web/state/document/UndoHistory';
+import { newStore } from '../support/newStore';
 
-/** A store checked as the app checks it (the format's validator, then the core's rules). */
-function newStore(doc: StudioDocument = defaultDocument()): DocumentStore {
-  return new DocumentStore(doc, (d) => {
-    checkSavable(d);
-    validateTrack(d.track);
-  });
-}
 
 /** One edit of every kind the editor makes. */
 const EVERY_KIND: readonly Edit[] = [

@@ -4,31 +4,27 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import type { Key } from '../../web/core/types';
-import { validateTrack } from '../../web/core/validateTrack';
 import { timeRange } from '../../web/state/document/applyEdit';
-import { DocumentStore } from '../../web/state/document/DocumentStore';
-import { checkSavable } from '../../web/state/persistence/savableDocument';
 import { defaultDocument, MIN_KEY_GAP } from '../../web/state/document/StudioDocument';
 import { SMALLEST_KEY_GAP } from '../../web/core/trackLimits';
 import { toSavedDocument } from '../../web/state/persistence/documentIo';
 import { MAX_MAGNITUDE, parseDocument } from '../../web/state/persistence/documentSchema';
 import { refusalMessage } from '../../web/ui/messages';
 import { Localizer } from '../../web/ui/strings';
+import type { DocumentModel } from '../../web/app/DocumentModel';
+import { newStore } from '../support/newStore';
 
 const at = (...times: number[]): Key[] => times.map((time) => ({ time, position: [time, 0, 0], rotation: [0, 0, 0, 1] }));
 
-function storeWith(keys: Key[]): { store: DocumentStore; refusals: unknown[] } {
+function storeWith(keys: Key[]): { store: DocumentModel; refusals: unknown[] } {
   const doc = defaultDocument();
-  const store = new DocumentStore({ ...doc, track: { ...doc.track, keys } }, (d) => {
-    checkSavable(d);
-    validateTrack(d.track);
-  });
+  const store = newStore({ ...doc, track: { ...doc.track, keys } });
   const refusals: unknown[] = [];
   store.onRefused(({ error }) => refusals.push(error));
   return { store, refusals };
 }
 
-const times = (store: DocumentStore) => store.document.track.keys.map((k) => k.time);
+const times = (store: DocumentModel) => store.document.track.keys.map((k) => k.time);
 
 describe('timeRange', () => {
   it('is MIN_KEY_GAP inside the neighbours, from 0 up to the format\'s limit, for keys the editor made', () => {

@@ -7,7 +7,8 @@ export const CLICK_TOLERANCE = 5;
 
 export interface PickHandlers {
   onKey(index: number): void;
-  onGround(x: number, z: number): void;
+  /** The floor at (x, z); `restingHeight`: how high a key's origin sits when the model rests there. */
+  onGround(x: number, z: number, restingHeight: number): void;
   onNothing(): void;
 }
 
@@ -27,6 +28,7 @@ export class KeyPicker {
     private readonly markers: KeyMarkers,
     /** True while the pointer is on a gizmo handle or dragging it. */
     private readonly gizmoBusy: () => boolean,
+    private readonly restingHeight: () => number,
     private readonly handlers: PickHandlers,
   ) {
     const canvas = stage.renderer.domElement;
@@ -61,7 +63,7 @@ export class KeyPicker {
     const key = this.keyAt(e.clientX, e.clientY);
     if (key !== null) return this.handlers.onKey(key);
     const ground = this.groundAt(e.clientX, e.clientY, this.hit);
-    if (ground) return this.handlers.onGround(ground.x, ground.z);
+    if (ground) return this.handlers.onGround(ground.x, ground.z, this.restingHeight());
     this.handlers.onNothing();
   }
 

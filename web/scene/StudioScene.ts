@@ -1,4 +1,5 @@
 import { Box3, Mesh, Vector3, type Material, type Object3D, type Texture } from 'three';
+import type { CompiledTrack } from '../core/Core';
 import type { Key, Track } from '../core/types';
 import type { EditorFields } from '../state/EditorState';
 import type { StudioDocument } from '../state/document/StudioDocument';
@@ -8,7 +9,6 @@ import { KeyGizmo, type GizmoHandlers } from './KeyGizmo';
 import { KeyMarkers, type KeyLabeler } from './KeyMarkers';
 import { KeyPicker, type PickHandlers } from './KeyPicker';
 import { Stage } from './Stage';
-import type { TrackSampler } from '../app/TrackSampler';
 import { Trajectory } from './Trajectory';
 
 export type StudioSceneHandlers = GizmoHandlers & PickHandlers;
@@ -22,12 +22,15 @@ export class StudioScene {
   readonly gizmo: KeyGizmo;
   readonly picker: KeyPicker;
   private model: Object3D | null = null;
+  /** How high a key's origin sits when the model rests on the floor (a click on the floor adds a key there). */
   private modelRestingHeight = MODEL_SIZE / 2;
   private shownTrack: Track | null = null;
+  /** The shown track compiled in the core (given with the document), which poses the object. */
+  private compiled: CompiledTrack | null = null;
   private readonly box = new Box3();
   private readonly point = new Vector3();
 
-  constructor(container: HTMLElement, private readonly sampler: TrackSampler, labeler: KeyLabeler, handlers: StudioSceneHandlers) {
+  constructor(container: HTMLElement, labeler: KeyLabeler, handlers: StudioSceneHandlers) {
     this.stage = new Stage(container);
     this.markers = new KeyMarkers(labeler);
     this.stage.scene.add(this.animated.root, this.markers.root, this.trajectory.root);
@@ -35,7 +38,7 @@ export class StudioScene {
     this.stage.onBeforeDraw(() => this.markers.sortFrom(this.stage.camera.position));
     // The gizmo listens to the canvas before the picker, so the picker can tell a gizmo press.
     this.gizmo = new KeyGizmo(this.stage, handlers);
-    this.picker = new KeyPicker(this.stage, this.markers, () => this.gizmo.busy, handlers);
+    this.picker = new KeyPicker(this.stage, this.markers, () => this.gizmo.busy, () => this.modelRestingHeight, handlers);
     this.gizmo.controls.addEventListener('change', () => this.stage.invalidate());
   }
 
@@ -50,19 +53,15 @@ export class StudioScene {
     this.stage.invalidate();
   }
 
-  /** How high a key's origin sits when the model rests on the floor. */
-  restingHeight(): number {
-    return this.modelRestingHeight;
-  }
-
-  /** Shows the document and the editor state (after any change of either). */
-  show(doc: StudioDocument, editor: EditorFields): void {
+  /** Shows the document, its track compiled in the core, and the editor state (after any change of either). */
+  show(doc: StudioDocument, compiled: CompiledTrack, editor: EditorFields): void {
+    this.compiled = compiled;
     const { track, view } = doc;
     const selected = editor.selected !== null && editor.selected < track.keys.length ? editor.selected : null;
     this.markers.update(track.keys, selected);
     this.markers.setVisible(view.showKeys, view.showLabels);
     if (track !== this.shownTrack) {
-      this.trajectory.update(track, this.sampler.current);
+      this.trajectory.update(track, compiled);
       this.shownTrack = track;
     }
     this.trajectory.setVisible(view.showTrajectory);
@@ -75,7 +74,8 @@ export class StudioScene {
 
   /** Poses the animated object at `time`, exactly as the core samples it. */
   showTime(time: number): void {
-    this.sampler.sample(time, this.animated.poseElements);
+    if (!this.compiled) return; // nothing shown yet
+    this.compiled.sample(time, this.animated.poseElements);
     this.animated.poseChanged();
     this.stage.invalidate();
   }

@@ -78,12 +78,12 @@ export class UndoHistory {
     return true;
   }
 
-  private record(change: DocumentChange): void {
+  private record(change: DocumentChange<unknown>): void {
     if (change.transient || this.restoring) return;
     const before = this.committed;
-    this.committed = change.after;
+    this.committed = change.document;
     // A cancelled drag comes back to the committed document; an edit may change nothing.
-    if (sameContent(before, change.after)) return;
+    if (sameContent(before, change.document)) return;
     this.past.push(before);
     if (this.past.length > this.limit) this.past.shift();
     this.future = [];

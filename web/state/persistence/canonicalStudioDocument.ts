@@ -15,10 +15,20 @@ export function canonicalStudioDocument(doc: StudioDocument, before?: StudioDocu
   const sameTrack = doc.track === before?.track;
   const sameView = doc.view === before?.view;
   if (sameTrack && sameView) return doc;
-  const known = new Set<Key>(before?.track.keys ?? []);
-  const changed = sameTrack ? [] : doc.track.keys.filter((k) => !known.has(k));
+  const known = knownKeys(doc.track.keys, before?.track.keys ?? []);
+  const changed = sameTrack ? [] : doc.track.keys.filter((k, i) => !known(k, i));
   const canonical = canonicalize({ v: 1, track: { ...doc.track, keys: changed }, view: doc.view });
   const rounded = canonical.track.keys[Symbol.iterator]();
-  const track = sameTrack ? doc.track : { ...canonical.track, keys: doc.track.keys.map((k) => (known.has(k) ? k : rounded.next().value!)) };
+  const track = sameTrack ? doc.track : { ...canonical.track, keys: doc.track.keys.map((k, i) => (known(k, i) ? k : rounded.next().value!)) };
   return freezeDocument({ track, view: sameView ? doc.view : canonical.view });
+}
+
+/**
+ * Whether key `k` at `i` is one of `before` (so canonical already). Keys in place when the count is the same
+ * (a drag step: compared by index, no set of a thousand keys per step), else looked up.
+ */
+function knownKeys(keys: readonly Key[], before: readonly Key[]): (k: Key, i: number) => boolean {
+  if (keys.length === before.length) return (k, i) => k === before[i];
+  const known = new Set<Key>(before);
+  return (k) => known.has(k);
 }

@@ -4,6 +4,14 @@ import { CrowdScene } from '../../scene/CrowdScene';
 import { Stage } from '../../scene/Stage';
 import { element } from '../dom';
 import type { Localizer } from '../strings';
+import type { installTestHook } from '../../app/TestHook';
+
+export interface CrowdPageParts {
+  readonly core: Core;
+  readonly viewport: HTMLElement;
+  readonly overlay: HTMLElement;
+  readonly hook: ReturnType<typeof installTestHook>;
+}
 
 /** How often the readout text changes: steady enough to read. */
 const READOUT_INTERVAL_MS = 250;
@@ -20,7 +28,8 @@ export class CrowdPage {
   private lastFrame = 0;
   private frameMs = 0;
 
-  constructor(core: Core, viewport: HTMLElement, overlay: HTMLElement, count: number, private readonly localizer: Localizer) {
+  /** Ready (to the test hook) once built: its frames need nothing more. */
+  constructor({ core, viewport, overlay, hook }: CrowdPageParts, count: number, private readonly localizer: Localizer) {
     this.stage = new Stage(viewport);
     this.stage.scene.fog = null;
     this.stage.camera.far = 1000;
@@ -35,6 +44,7 @@ export class CrowdPage {
     this.crowd = new CrowdScene(core, this.stage.scene, arrow, new MeshStandardMaterial({ roughness: 0.6, flatShading: true }), { count, spacing: 1.6 });
     overlay.append(this.readout);
     requestAnimationFrame(this.frame);
+    hook.resolve();
   }
 
   private readonly frame = (now: number): void => {

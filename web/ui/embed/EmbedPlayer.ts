@@ -1,13 +1,11 @@
 import type { Core } from '../../core/Core';
-import { StudioScene } from '../../scene/StudioScene';
-import { TrackSampler } from '../../app/TrackSampler';
+import { createDocumentModel } from '../../app/DocumentModel';
+import { PlayerRuntime } from '../../app/PlayerRuntime';
 import { documentUrl } from '../../state/persistence/AddressBar';
 import { decodeHash } from '../../state/persistence/DocumentCodec';
 import { fromSavedDocument, sceneOf, toSavedDocument } from '../../state/persistence/documentIo';
-import { DocumentStore } from '../../state/document/DocumentStore';
 import { DEFAULT_EDITOR_FIELDS } from '../../state/EditorState';
-import { Playback } from '../../state/Playback';
-import { copyDocument, defaultDocument } from '../../state/document/StudioDocument';
+import { defaultDocument } from '../../state/document/StudioDocument';
 import { createBuiltinModel } from '../../scene/builtinModels';
 import { element, formatSeconds } from '../dom';
 import { documentErrorText } from '../documentMessages';
@@ -17,8 +15,12 @@ import type { EmbedOptions } from './embedOptions';
 import { readCamera, writeCamera } from '../../scene/stageCamera';
 import { detectLanguage, Localizer } from '../strings';
 import type { installTestHook } from '../../app/TestHook';
+import type { DocumentModel } from '../../app/DocumentModel';
+import type { StudioScene } from '../../scene/StudioScene';
+import type { Playback } from '../../state/Playback';
+import { resolvedMethods } from '../../core/types';
 import { Timeline } from '../Timeline';
-import '../document/share.css';
+import './embed.css';
 
 export interface EmbedPlayerParts {
   readonly core: Core;
@@ -38,10 +40,7 @@ const noop = (): void => {};
  * through EmbedApi.
  */
 export class EmbedPlayer {
-  private readonly sampler: TrackSampler;
-  private readonly store: DocumentStore;
-  private readonly playback: Playback;
-  private readonly scene: StudioScene;
+  private readonly runtime: PlayerRuntime;
   private readonly timeline: Timeline;
   private readonly api: EmbedApi;
   private readonly menu: EmbedMethodMenu | null = null;
@@ -51,12 +50,11 @@ export class EmbedPlayer {
     const localizer = new Localizer(p.options.language ?? detectLanguage(navigator.language));
     document.documentElement.lang = localizer.language;
     const link = decodeHash(location.hash);
-    this.sampler = new TrackSampler(p.core);
-    this.store = new DocumentStore(link.ok ? fromSavedDocument(link.document) : defaultDocument(), (doc) => this.sampler.use(doc.track));
-    this.playback = new Playback(this.store.document.track.keys[0].time);
-
-    this.scene = new StudioScene(p.viewport, this.sampler, (i, t) => localizer.t('key.label', { n: i + 1, t: formatSeconds(t) }), {
-      onMove: noop, onRotate: noop, onRelease: noop, onKey: noop, onGround: noop, onNothing: noop,
+    this.runtime = new PlayerRuntime({
+      viewport: p.viewport,
+      store: createDocumentModel(p.core, link.ok ? fromSavedDocument(link.document) : defaultDocument()),
+      labeler: (i, t) => localizer.t('key.label', { n: i + 1, t: formatSeconds(t) }),
+      handlers: { onMove: noop, onRotate: noop, onRelease: noop, onKey: noop, onGround: noop, onNothing: noop },
     });
     this.scene.setModel(createBuiltinModel(link.ok ? link.document.model?.name ?? 'airplane' : 'airplane') ?? createBuiltinModel('airplane')!);
     // The wheel scrolls the course page, not the camera.
@@ -69,9 +67,9 @@ export class EmbedPlayer {
     this.timeline = new Timeline(p.app, localizer, {
       seek: (time) => this.seek(time),
       selectKey: noop, dragKeyTime: noop, releaseKeyTime: noop, typeKeyTime: noop,
-      playPause: () => (this.playback.playing ? this.pause() : this.play()),
-      toStart: () => this.seek(this.sampler.startTime),
-      toEnd: () => this.seek(this.sampler.endTime),
+      playPause: () => this.runtime.playPause(),
+      toStart: () => this.seek(this.runtime.startTime),
+      toEnd: () => this.seek(this.runtime.endTime),
     });
     if (p.options.menu) this.menu = new EmbedMethodMenu(p.overlay, localizer, (choice) => this.setMethods(choice));
     this.addEditorLink(localizer);
@@ -82,24 +80,41 @@ export class EmbedPlayer {
       setMethods: (choice) => this.setMethods(choice), state: () => this.state(),
     }, link.ok ? undefined : link.empty ? 'noDocument' : link.error.reason);
     this.playback.onPlayingChanged(() => this.api.announceState());
+    this.runtime.onPose(() => this.timeline.setTime(this.playback.time, this.playback.playing));
+    this.runtime.onFrame((time) => this.timeline.setTime(time, this.playback.playing));
     this.store.subscribe(() => this.show());
     this.listenKeys();
     this.show();
-    if (!window.matchMedia('(prefers-reduced-motion: reduce)').matches) this.play();
-    this.run();
+    this.runtime.run(() => {
+      this.connectHook();
+      this.p.hook.resolve();
+      this.api.announceReady();
+    });
+  }
+
+  private get store(): DocumentModel {
+    return this.runtime.store;
+  }
+
+  private get playback(): Playback {
+    return this.runtime.playback;
+  }
+
+  private get scene(): StudioScene {
+    return this.runtime.scene;
   }
 
   private play(): void {
-    this.playback.play(this.sampler.startTime, this.sampler.endTime);
+    this.runtime.play();
   }
 
   private pause(): void {
     this.playback.pause();
   }
 
+  /** Keeps playing (a host page's seek is not a pause). */
   private seek(time: number): void {
-    this.playback.seek(Math.min(this.sampler.endTime, Math.max(this.sampler.startTime, time)));
-    this.pose();
+    this.playback.seek(Math.min(this.runtime.endTime, Math.max(this.runtime.startTime, time)));
   }
 
   private setMethods(choice: MethodChoice): void {
@@ -116,30 +131,24 @@ export class EmbedPlayer {
     const track = this.store.document.track;
     return {
       time: this.playback.time, playing: this.playback.playing,
-      start: this.sampler.startTime, end: this.sampler.endTime, loop: this.store.document.view.loop,
-      position: track.position, orientation: track.orientation,
-      tangents: track.tangents ?? 'catmull-rom', eulerOrder: track.eulerOrder ?? 'XYZ',
+      start: this.runtime.startTime, end: this.runtime.endTime, loop: this.store.document.view.loop,
+      ...resolvedMethods(track),
     };
   }
 
   private show(): void {
     const doc = this.store.document;
-    this.scene.show(doc, DEFAULT_EDITOR_FIELDS);
+    this.scene.show(doc, this.store.compiled, DEFAULT_EDITOR_FIELDS);
     this.timeline.setKeys(doc.track.keys, null);
     this.menu?.setTrack(doc.track);
-    this.pose();
-  }
-
-  private pose(): void {
-    this.scene.showTime(this.playback.time);
-    this.timeline.setTime(this.playback.time, this.playback.playing);
+    this.runtime.pose();
   }
 
   /** Space plays and pauses, Home and End jump, while the frame has the focus. */
   private listenKeys(): void {
     window.addEventListener('keydown', (e) => {
       if (e.ctrlKey || e.metaKey || e.altKey || e.target instanceof HTMLSelectElement) return;
-      const action = { ' ': () => (this.playback.playing ? this.pause() : this.play()), Home: () => this.seek(this.sampler.startTime), End: () => this.seek(this.sampler.endTime) }[e.key];
+      const action = { ' ': () => this.runtime.playPause(), Home: () => this.seek(this.runtime.startTime), End: () => this.seek(this.runtime.endTime) }[e.key];
       if (!action) return;
       e.preventDefault();
       action();
@@ -167,50 +176,16 @@ export class EmbedPlayer {
     this.p.overlay.append(notice);
   }
 
-  /** Every frame: advance, pose, draw; ready (to the test hook and the host) after the first frame. */
-  private run(): void {
-    let last = performance.now();
-    let first = true;
-    this.scene.stage.renderer.setAnimationLoop((now: number) => {
-      const dt = Math.min(0.25, Math.max(0, (now - last) / 1000));
-      last = now;
-      const view = this.store.document.view;
-      const before = this.playback.time;
-      this.playback.advance(dt, this.sampler.startTime, this.sampler.endTime, view.playbackSpeed, view.loop);
-      if (this.playback.time !== before) this.pose();
-      this.timeline.setTime(this.playback.time, this.playback.playing);
-      if (this.scene.render() && first) {
-        first = false;
-        this.connectHook();
-        this.p.hook.resolve();
-        this.api.announceReady();
-      }
-    });
-  }
-
   private connectHook(): void {
     const stage = this.scene.stage;
-    const screen = (x: number, y: number, z: number) => stage.worldToScreen(x, y, z, { x: 0, y: 0 });
-    this.p.hook.connect({
-      document: () => copyDocument(this.store.document),
+    this.p.hook.connect(this.runtime.readers({
       savedDocument: () => toSavedDocument(this.store.document, { camera: readCamera(stage) }),
-      camera: () => readCamera(stage) ?? null,
-      time: () => this.playback.time,
-      playing: () => this.playback.playing,
       selectedKey: () => null,
       language: () => document.documentElement.lang,
-      animatedMatrix: () => Array.from(this.scene.animated.matrix.elements),
-      sampleCore: (time) => Array.from(this.sampler.sample(time, new Float64Array(16))),
-      keyScreenPosition: (i) => {
-        const key = this.store.document.track.keys[i];
-        return key ? screen(...key.position) : null;
-      },
-      worldToScreen: ([x, y, z]) => screen(x, y, z),
-      groundToScreen: (x, z) => screen(x, 0, z),
       gizmoHandleScreenPosition: () => null,
       playheadScreenPosition: () => this.timeline.playheadScreenPosition(),
       timelineTimeToScreenX: (t) => this.timeline.timeToScreenX(t),
       timelineKeyScreenPosition: (i) => this.timeline.keyScreenPosition(i),
-    });
+    }));
   }
 }
