@@ -66,7 +66,7 @@ const CASES: Case[] = [
   { name: `${MAX_KEYS + 1} keys`, result: parse(withTrack({ keys: Array.from({ length: MAX_KEYS + 1 }, (_, i) => key(i)) })), reason: 'tooManyKeys', path: 'track.keys', params: { count: MAX_KEYS + 1, max: MAX_KEYS } },
   { name: 'duplicate times', result: parse(withKey(2, { time: 2 })), reason: 'timesNotIncreasing', path: 'track.keys[2].time', params: { key: 3, previous: 2 } },
   { name: 'decreasing times', result: parse(withKey(1, { time: 0 })), reason: 'timesNotIncreasing', path: 'track.keys[1].time', params: { key: 2, previous: 1 } },
-  { name: 'the issue\'s link: keys 1e-310 s apart', result: () => decodeHash(TOO_CLOSE_LINK), reason: 'keysTooClose', path: 'track.keys[1].time', params: { key: 2, previous: 1, gap: SMALLEST_KEY_GAP } },
+  { name: 'a shared link with keys 1e-310 s apart', result: () => decodeHash(TOO_CLOSE_LINK), reason: 'keysTooClose', path: 'track.keys[1].time', params: { key: 2, previous: 1, gap: SMALLEST_KEY_GAP } },
   { name: 'keys 1e-300 s apart, forward-axis', result: parse(withTrack({ keys: [key(0), key(1e-300), key(1)], tangents: 'forward-axis' })), reason: 'keysTooClose', path: 'track.keys[1].time', params: { key: 2, previous: 1 } },
   { name: 'keys 0.9e-6 s apart at 1e6 s', result: parse(withTrack({ keys: [key(999999), key(999999.9999991), key(1e6)] })), reason: 'keysTooClose', path: 'track.keys[2].time', params: { key: 3, previous: 2 } },
   { name: 'a time beyond the limit', result: parse(withKey(2, { time: 1e6 + 1 })), reason: 'outOfRange', path: 'track.keys[2].time', params: { key: 3, min: -1e6, max: 1e6 } },
