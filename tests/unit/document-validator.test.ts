@@ -6,6 +6,7 @@ import { decodeHash, type LinkResult, MAX_DOCUMENT_BYTES, MAX_FILE_LENGTH, MAX_H
 import { ERROR_REASONS, type ErrorReason, type ReasonParams } from '../../web/state/persistence/documentReasons';
 import { MAX_KEYS, parseDocument } from '../../web/state/persistence/documentSchema';
 import { SMALLEST_KEY_GAP } from '../../web/core/trackLimits';
+import { TANGENT_MODES } from '../../web/core/types';
 import { reasonText } from '../../web/ui/documentMessages';
 import { isStringId, Localizer } from '../../web/ui/strings';
 import { DEFAULT_VIEW, MAX_PLAYBACK_SPEED, MIN_PLAYBACK_SPEED } from '../../web/state/document/StudioDocument';
@@ -120,6 +121,11 @@ describe('parseDocument accepts', () => {
     const keys = [key(-1e6, { position: [1e6, -1e6, 1e6] }), key(0), key(1e-6), key(1), key(1.000001), key(999999.999999), key(1e6, { position: [-1e6, 1e6, -1e6] })];
     const r = parseDocument(withTrack({ keys, tangents: 'forward-axis' }));
     expect(r.ok && r.document.track.keys.map((k) => k.time)).toEqual(keys.map((k) => k.time));
+  });
+
+  it.each(TANGENT_MODES)('version 1 with the tangent mode %s, unchanged', (tangents) => {
+    const r = parseDocument(withTrack({ tangents }));
+    expect(r.ok && r.document.track.tangents).toBe(tangents);
   });
 
   it('a non-unit quaternion, normalized with a note', () => {

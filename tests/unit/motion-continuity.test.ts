@@ -3,6 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import { ContinuityScratch, orientationContinuityAt, positionContinuityAt } from '../../web/core/continuity';
 import type { Key, Quat, Track, Vec3 } from '../../web/core/index';
+import { TANGENT_MODES } from '../../web/core/types';
 import { CORE_VARIANTS, loadBothCores } from '../support/core';
 import { quatFromYawPitchRoll } from '../../web/state/document/StudioDocument';
 import { mulberry32 } from './random';
@@ -49,7 +50,7 @@ describe.each(cores)('the $variant core\'s continuity at the keys', (core) => {
   ] as const)('%s is %s at every inner key of evenly timed keys', (position, expected) => {
     const random = mulberry32(0xc0de);
     for (let n = 0; n < TRIALS; n++) {
-      const tangents = n % 2 ? 'forward-axis' : 'catmull-rom'; // forward-axis: still one tangent per key, so Hermite stays C1
+      const tangents = TANGENT_MODES[n % TANGENT_MODES.length]; // each mode: one tangent per key, so Hermite stays C1
       expect(positionsAt({ keys: genericKeys(random, 6, false), position, orientation: 'slerp', tangents })).toEqual([expected, expected, expected, expected]);
     }
   });
@@ -61,6 +62,15 @@ describe.each(cores)('the $variant core\'s continuity at the keys', (core) => {
       expect(positionsAt({ keys, position: 'hermite', orientation: 'slerp' })).toEqual(['C1', 'C1', 'C1', 'C1']);
       expect(positionsAt({ keys, position: 'bspline', orientation: 'slerp' })).toEqual(['G1', 'G1', 'G1', 'G1']);
       expect(positionsAt({ keys, position: 'bspline-interpolating', orientation: 'slerp' })).toEqual(['G1', 'G1', 'G1', 'G1']);
+    }
+  });
+
+  it('keys at uneven times: next-difference stays C1 (per second); the sample code\'s axis is G1 (one unit tangent per key in each segment\'s s: the same direction, the speed 1/d jumps)', () => {
+    const random = mulberry32(0xface);
+    for (let n = 0; n < TRIALS; n++) {
+      const keys = genericKeys(random, 6, true);
+      expect(positionsAt({ keys, position: 'hermite', orientation: 'slerp', tangents: 'next-difference' })).toEqual(['C1', 'C1', 'C1', 'C1']);
+      expect(positionsAt({ keys, position: 'hermite', orientation: 'slerp', tangents: 'sample-code-axis' })).toEqual(['G1', 'G1', 'G1', 'G1']);
     }
   });
 

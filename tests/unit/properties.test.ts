@@ -2,7 +2,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { bernsteinBasis, bsplineBasis, hermiteBasis } from '../../web/core/basis';
-import type { Key, Track } from '../../web/core/types';
+import { TANGENT_MODES, type Key, type Track } from '../../web/core/types';
 import { keysArb, trackArb } from '../support/arbitraries';
 import { maxDiff, rotationAngleBetween, rotationHealth, translation } from '../support/poseMath';
 import { allSamplers } from '../support/allSamplers';
@@ -34,7 +34,7 @@ describe.each(samplers)('$name', (sampler) => {
   const at = (t: Track, time: number) => sampler.prepare(t)(time, pose());
 
   it.each(['linear', 'hermite', 'bspline-interpolating'] as const)('%s passes through every key', (method) => {
-    fc.assert(fc.property(keysArb(1, 12), fc.constantFrom('catmull-rom', 'forward-axis' as const), (keys, tangents) => {
+    fc.assert(fc.property(keysArb(1, 12), fc.constantFrom(...TANGENT_MODES), (keys, tangents) => {
       const f = sampler.prepare(track(keys, method, 'slerp', { tangents }));
       for (const k of keys) expect(maxDiff(translation(f(k.time, pose())), k.position)).toBeLessThan(1e-9 * 20);
     }), { numRuns: RUNS });

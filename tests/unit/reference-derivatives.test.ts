@@ -4,7 +4,7 @@ import fc from 'fast-check';
 import { quat } from 'gl-matrix';
 import { ReferenceTrack } from '../../web/core/reference';
 import { rotationVector } from '../../web/core/ReferenceTrack';
-import { EULER_ORDERS, POSITION_METHODS, type Track } from '../../web/core/types';
+import { EULER_ORDERS, POSITION_METHODS, TANGENT_MODES, type Track } from '../../web/core/types';
 import { keysArb } from '../support/arbitraries';
 
 const v = () => new Float64Array(3);
@@ -22,7 +22,7 @@ describe('reference derivatives', () => {
   const s = fc.double({ min: 0.05, max: 0.95, noNaN: true });
 
   it.each(POSITION_METHODS)('%s: velocity and acceleration match central differences of the position', (position) => {
-    fc.assert(fc.property(keysArb(2, 8), fc.nat(), s, fc.constantFrom('catmull-rom', 'forward-axis' as const), (keys, pick, u, tangents) => {
+    fc.assert(fc.property(keysArb(2, 8), fc.nat(), s, fc.constantFrom(...TANGENT_MODES), (keys, pick, u, tangents) => {
       const track = new ReferenceTrack({ keys, position, orientation: 'slerp', tangents });
       const { time, d } = inside(track, pick % (keys.length - 1), u);
       const h = 1e-4 * d;

@@ -6,7 +6,7 @@ import { solveInterpolatingBSpline, bsplineWithPhantoms } from './bsplineControl
 import type { MotionSide } from './Core';
 import { normalizeKeyRotation } from './quaternion';
 import { TrackError, TrackErrorCode } from './TrackError';
-import { resolvedMethods, type EulerOrder, type Track } from './types';
+import { resolvedMethods, type EulerOrder, type TangentMode, type Track } from './types';
 import { validateTrack } from './validateTrack';
 import { v3, v4 } from './float64';
 
@@ -20,13 +20,14 @@ export class ReferenceTrack {
   readonly times: number[];
   readonly positions: vec3[];
   readonly rotations: quat[];
-  /** Hermite tangents per unit time, one per key. */
+  /** Hermite tangents, one per key: per unit time, or per unit s with sample-code-axis (see tangentScale). */
   readonly tangents: vec3[];
   /** B-spline control points P_{-1}..P_n (phantoms at both ends); solved ones for the interpolating B-spline. */
   readonly controlPoints: vec3[];
   /** Each key's Euler angles in the track's order. */
   readonly eulers: vec3[];
   readonly eulerOrder: EulerOrder;
+  readonly tangentMode: TangentMode;
 
   private readonly weights = new Float64Array(4);
   private readonly group: BezierGroup = { first: 0, last: 0 };
@@ -39,10 +40,11 @@ export class ReferenceTrack {
     this.track = track;
     const methods = resolvedMethods(track);
     this.eulerOrder = methods.eulerOrder;
+    this.tangentMode = methods.tangents;
     this.times = track.keys.map((k) => k.time);
     this.positions = track.keys.map((k) => vec3.copy(v3(), k.position));
     this.rotations = track.keys.map((k) => normalizeKeyRotation(v4(), k.rotation));
-    this.tangents = methods.tangents === 'forward-axis' ? this.forwardAxisTangents() : this.catmullRomTangents();
+    this.tangents = this.hermiteTangents(methods.tangents);
     const solved = track.position === 'bspline-interpolating' ? solveInterpolatingBSpline(this.positions) : this.positions;
     this.controlPoints = bsplineWithPhantoms(solved);
     this.eulers = this.rotations.map((q) => quatToEuler(v3(), q, this.eulerOrder) as vec3);
@@ -119,8 +121,8 @@ export class ReferenceTrack {
         hermiteBasis(w, s, derivative);
         vec3.scale(out, p[i], w[0]);
         vec3.scaleAndAdd(out, out, p[i + 1], w[1]);
-        vec3.scaleAndAdd(out, out, this.tangents[i], w[2] * d);
-        vec3.scaleAndAdd(out, out, this.tangents[i + 1], w[3] * d);
+        vec3.scaleAndAdd(out, out, this.tangents[i], w[2] * this.tangentScale(i));
+        vec3.scaleAndAdd(out, out, this.tangents[i + 1], w[3] * this.tangentScale(i));
         return vec3.scale(out, out, d ** -derivative);
       case 'bezier': {
         const { first, last } = bezierGroup(this.group, i, this.keyCount);
@@ -179,6 +181,40 @@ export class ReferenceTrack {
     return out;
   }
 
+  /**
+   * What segment i's tangents are multiplied by in its own s: its duration for tangents per unit time;
+   * 1 for the lecture's sample code, whose p(s) = H₀p₀ + H₁p₁ + h₀v₀ + h₁v₁ has no duration factor.
+   */
+  tangentScale(i: number): number {
+    return this.tangentMode === 'sample-code-axis' ? 1 : this.times[i + 1] - this.times[i];
+  }
+
+  private hermiteTangents(mode: TangentMode): vec3[] {
+    switch (mode) {
+      case 'forward-axis': return this.forwardAxisTangents();
+      case 'next-difference': return this.nextDifferenceTangents();
+      case 'sample-code-axis': return this.sampleCodeAxisTangents();
+      case 'catmull-rom': return this.catmullRomTangents();
+    }
+  }
+
+  /** The lecture's first way: the difference to the next key over its duration (the last key: the last segment's). */
+  private nextDifferenceTangents(): vec3[] {
+    const p = this.positions;
+    const t = this.times;
+    const last = p.length - 1;
+    return p.map((_, i) => {
+      if (last === 0) return v3();
+      const a = i < last ? i : i - 1;
+      return vec3.scale(v3(), vec3.sub(v3(), p[a + 1], p[a]), 1 / (t[a + 1] - t[a]));
+    });
+  }
+
+  /** The lecture's sample code: column 2 of the key's rotation matrix, negated (unit length, per unit s). */
+  private sampleCodeAxisTangents(): vec3[] {
+    return this.rotations.map((q) => vec3.transformQuat(v3(), [0, 0, -1], q));
+  }
+
   private catmullRomTangents(): vec3[] {
     const p = this.positions;
     const t = this.times;
@@ -193,17 +229,12 @@ export class ReferenceTrack {
 
   /** The key's forward axis (local +Z, the model's front) times the speed to the next key (the last key: from the previous). */
   private forwardAxisTangents(): vec3[] {
-    const p = this.positions;
-    const t = this.times;
-    const last = p.length - 1;
-    return p.map((_, i) => {
-      if (last === 0) return v3();
-      const a = i < last ? i : i - 1;
-      const speed = vec3.distance(p[a + 1], p[a]) / (t[a + 1] - t[a]);
+    return this.nextDifferenceTangents().map((chord, i) => {
       const forward = vec3.transformQuat(v3(), [0, 0, 1], this.rotations[i]);
-      return vec3.scale(forward, forward, speed);
+      return vec3.scale(forward, forward, vec3.length(chord));
     });
   }
+
 }
 
 const AXES = { X: [1, 0, 0], Y: [0, 1, 0], Z: [0, 0, 1] } as const;

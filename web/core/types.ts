@@ -12,7 +12,7 @@ export interface Key {
 
 export type PositionMethod = 'linear' | 'hermite' | 'bezier' | 'bspline' | 'bspline-interpolating';
 export type OrientationMethod = 'none' | 'euler' | 'slerp';
-export type TangentMode = 'catmull-rom' | 'forward-axis';
+export type TangentMode = 'catmull-rom' | 'forward-axis' | 'next-difference' | 'sample-code-axis';
 export type EulerOrder = 'XYZ' | 'YXZ' | 'ZXY' | 'ZYX' | 'YZX' | 'XZY';
 
 export interface Track {
@@ -28,7 +28,7 @@ export interface Track {
 /** Every method, in the order of the core's enums (the index is the wire code). */
 export const POSITION_METHODS: readonly PositionMethod[] = ['linear', 'hermite', 'bezier', 'bspline', 'bspline-interpolating'];
 export const ORIENTATION_METHODS: readonly OrientationMethod[] = ['none', 'euler', 'slerp'];
-export const TANGENT_MODES: readonly TangentMode[] = ['catmull-rom', 'forward-axis'];
+export const TANGENT_MODES: readonly TangentMode[] = ['catmull-rom', 'forward-axis', 'next-difference', 'sample-code-axis'];
 export const EULER_ORDERS: readonly EulerOrder[] = ['XYZ', 'YXZ', 'ZXY', 'ZYX', 'YZX', 'XZY'];
 
 /** A pose: a column-major 4x4 matrix, the order of three.js `Matrix4.elements`. */

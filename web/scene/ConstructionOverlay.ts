@@ -36,7 +36,7 @@ type Point = { readonly [index: number]: number };
 
 /**
  * How the current curve is built, for the segment under the playhead: the control polygon; Hermite's tangents as
- * arrows (length tangent × d/3, the equivalent Bézier handles); the Bézier group's points and de Casteljau's
+ * arrows (length tangent × tangentScale/3, the equivalent Bézier handles); the Bézier group's points and de Casteljau's
  * intermediate lines and points at the current u; the B-spline's four control points and, for the interpolating
  * one, every solved control point linked to the key it reproduces. Each control point carries its current weight.
  * The geometry is the TS reference's (the teaching statement of the math); the result point is the core's pose.
@@ -148,13 +148,13 @@ export class ConstructionOverlay {
 
   private hermite(reference: ReferenceTrack, i: number, s: number): void {
     const p = reference.positions;
-    const d = reference.times[i + 1] - reference.times[i];
+    const handle = reference.tangentScale(i) / 3;
     hermiteBasis(this.weights, s);
     this.polygonThrough(p, i, 2);
     this.point('control', p[i], weightText(this.weights[0]));
     this.point('control', p[i + 1], weightText(this.weights[1]));
-    this.arrow(0, p[i], reference.tangents[i], d / 3, weightText(this.weights[2]));
-    this.arrow(1, p[i + 1], reference.tangents[i + 1], d / 3, weightText(this.weights[3]));
+    this.arrow(0, p[i], reference.tangents[i], handle, weightText(this.weights[2]));
+    this.arrow(1, p[i + 1], reference.tangents[i + 1], handle, weightText(this.weights[3]));
     this.setState(i, s, s, 3, i, 4);
   }
 

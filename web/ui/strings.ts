@@ -42,6 +42,8 @@ const STRINGS = {
   'position.bspline-interpolating': { ja: '補間B-Spline曲線', en: 'Interpolating B-spline' },
   'tangents.catmull-rom': { ja: 'Catmull-Rom', en: 'Catmull-Rom' },
   'tangents.forward-axis': { ja: 'キーの正面 (+Z)', en: 'Key front (+Z)' },
+  'tangents.next-difference': { ja: '方法1: 次のキーとの差分', en: 'Method 1: difference to the next key' },
+  'tangents.sample-code-axis': { ja: '方法2: キーの向き (サンプルコード, −Z)', en: 'Method 2: key direction (sample code, −Z)' },
   'orientation.none': { ja: '補間なし', en: 'None' },
   'orientation.euler': { ja: 'オイラー角', en: 'Euler angles' },
   'orientation.slerp': { ja: '四元数 (球面線形補間)', en: 'Quaternion slerp' },
@@ -127,7 +129,7 @@ const STRINGS = {
 
   'action.position': { ja: '位置の補間: {method}', en: 'Position: {method}' },
   'action.orientation': { ja: '向きの補間: {method}', en: 'Orientation: {method}' },
-  'action.toggleTangents': { ja: 'Hermiteの接線: 前後のキーの差 (Catmull-Rom) ↔ キーの正面 (+Z)', en: 'Hermite tangents: from neighbours (Catmull-Rom) ↔ key front (+Z)' },
+  'action.toggleTangents': { ja: 'Hermiteの接線を順に切り替え: Catmull-Rom → キーの正面 (+Z) → 方法1 (次のキーとの差分) → 方法2 (キーの向き)', en: 'Cycle Hermite tangents: Catmull-Rom → key front (+Z) → method 1 (next key difference) → method 2 (key direction)' },
   'action.cycleEulerOrder': { ja: 'オイラー角の順序を切り替え', en: 'Next Euler order' },
   'action.playPause': { ja: '再生 / 一時停止', en: 'Play / pause' },
   'action.toStart': { ja: '先頭へ', en: 'Jump to start' },
@@ -187,8 +189,8 @@ const STRINGS = {
   'explain.close': { ja: '閉じる (B)', en: 'Close (B)' },
   'explain.linear': { ja: '隣り合う2つのキーを直線で結びます。キーで速度が急に変わります (C0)。', en: 'Joins neighbouring keys by straight lines; the velocity changes abruptly at every key (C0).' },
   'explain.hermite': {
-    ja: '区間の両端の位置と速度 (接線 v) から3次式を作ります。キーで速度は連続、加速度は不連続です (C1)。矢印は接線 × d/3 (同じ曲線の Bézier 制御点)。',
-    en: 'A cubic from the two end positions and velocities (tangents v): the velocity is continuous at the keys, the acceleration jumps (C1). Arrows: tangent × d/3 (the same curve\'s Bézier handles).',
+    ja: '区間の両端の位置と速度 (接線 v) から3次式を作ります。キーで速度は連続、加速度は不連続です (C1)。矢印は接線 × d/3 (同じ曲線の Bézier 制御点)。方法2 (サンプルコード) は接線に d を掛けないので、矢印は接線 × 1/3 で、区間の長さが違うキーでは速さが変わります (G1)。',
+    en: 'A cubic from the two end positions and velocities (tangents v): the velocity is continuous at the keys, the acceleration jumps (C1). Arrows: tangent × d/3 (the same curve\'s Bézier handles). Method 2 (the sample code) does not multiply its tangents by d: its arrows are tangent × 1/3, and the speed jumps at a key between segments of different durations (G1).',
   },
   'explain.bezier': {
     ja: 'キー4つずつ (1–4, 4–7, …) で1本の曲線。通るのは両端だけで、中の2点は曲線を引っ張ります。つなぎ目は前後の点が一直線のときだけ滑らか。線は de Casteljau の作図 (線形補間の繰り返し)。',

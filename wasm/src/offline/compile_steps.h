@@ -11,7 +11,9 @@
 
 namespace kf {
 
-// Hermite tangent (per unit time) of every key, by the tangent mode. tangents: keyCount entries.
+// Hermite tangent of every key, by the tangent mode: per unit time, or per unit s where
+// tangentsPerSegmentParameter(mode) (the lecture's sample code: no duration factor). tangents: keyCount entries.
+inline bool tangentsPerSegmentParameter(TangentMode mode) { return mode == TangentMode::SampleCodeAxis; }
 void hermiteTangents(const RawKey* keys, const Quat* rotations, int32_t keyCount, TangentMode mode, Vec3* tangents);
 
 // B-spline control points with the phantom ends: out[0] = P_{-1}, out[1 + i] = P_i, out[keyCount + 1] = P_n.

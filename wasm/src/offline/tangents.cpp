@@ -1,4 +1,5 @@
-// Hermite tangents: Catmull-Rom (the neighbours' chord) or along each key's forward axis.
+// Hermite tangents: Catmull-Rom (the neighbours' chord), along each key's forward axis, the chord to the next
+// key (the lecture's first way) or the sample code's negated third rotation column (its second way).
 #include "offline/compile_steps.h"
 
 namespace kf {
@@ -13,21 +14,34 @@ void catmullRom(const RawKey* keys, int32_t n, Vec3* tangents) {
   tangents[n - 1] = chord(keys[n - 2], keys[n - 1]);
 }
 
+// The lecture's first way: the difference to the next key (the last key: the last segment's).
+void nextDifference(const RawKey* keys, int32_t n, Vec3* tangents) {
+  for (int32_t i = 0; i < n - 1; ++i) tangents[i] = chord(keys[i], keys[i + 1]);
+  tangents[n - 1] = chord(keys[n - 2], keys[n - 1]);
+}
+
+// The lecture's sample code: getColumn(2) of the key's rotation, negated, unit length, per unit s.
+void sampleCodeAxis(const Quat* rotations, int32_t n, Vec3* tangents) {
+  for (int32_t i = 0; i < n; ++i) tangents[i] = -1.0 * forwardAxis(rotations[i]);
+}
+
 // The model flies where it faces, at the speed of the segment leaving the key (the last key: arriving).
 void forwardAxis(const RawKey* keys, const Quat* rotations, int32_t n, Vec3* tangents) {
-  for (int32_t i = 0; i < n; ++i) {
-    const int32_t from = i < n - 1 ? i : n - 2;
-    const double speed = length(chord(keys[from], keys[from + 1]));
-    tangents[i] = speed * forwardAxis(rotations[i]);
-  }
+  nextDifference(keys, n, tangents);
+  for (int32_t i = 0; i < n; ++i) tangents[i] = length(tangents[i]) * forwardAxis(rotations[i]);
 }
 
 }  // namespace
 
 void hermiteTangents(const RawKey* keys, const Quat* rotations, int32_t keyCount, TangentMode mode, Vec3* tangents) {
   if (keyCount < 2) return;
-  if (mode == TangentMode::ForwardAxis) forwardAxis(keys, rotations, keyCount, tangents);
-  else catmullRom(keys, keyCount, tangents);
+  switch (mode) {
+    case TangentMode::ForwardAxis: forwardAxis(keys, rotations, keyCount, tangents); break;
+    case TangentMode::NextDifference: nextDifference(keys, keyCount, tangents); break;
+    case TangentMode::SampleCodeAxis: sampleCodeAxis(rotations, keyCount, tangents); break;
+    case TangentMode::CatmullRom:
+    case TangentMode::Count: catmullRom(keys, keyCount, tangents); break;
+  }
 }
 
 }  // namespace kf

@@ -1,4 +1,4 @@
-import { EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, resolvedMethods } from '../../core/types';
+import { EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, TANGENT_MODES, resolvedMethods } from '../../core/types';
 import type { DocumentStore } from '../../state/document/DocumentStore';
 import type { EditorState } from '../../state/EditorState';
 import type { KeyCommands } from '../../state/document/KeyCommands';
@@ -64,11 +64,9 @@ export function editorActions(d: ActionDeps): Actions<EditorActionId> {
       return { perform: () => store.apply({ type: 'setOrientationMethod', method }), label };
     }),
     toggleTangents: act('toggleTangents', () =>
-      store.apply({ type: 'setTangentMode', mode: track().tangents === 'forward-axis' ? 'catmull-rom' : 'forward-axis' })),
-    cycleEulerOrder: act('cycleEulerOrder', () => {
-      const i = EULER_ORDERS.indexOf(resolvedMethods(track()).eulerOrder);
-      store.apply({ type: 'setEulerOrder', order: EULER_ORDERS[(i + 1) % EULER_ORDERS.length] });
-    }),
+      store.apply({ type: 'setTangentMode', mode: nextInCycle(TANGENT_MODES, resolvedMethods(track()).tangents) })),
+    cycleEulerOrder: act('cycleEulerOrder', () =>
+      store.apply({ type: 'setEulerOrder', order: nextInCycle(EULER_ORDERS, resolvedMethods(track()).eulerOrder) })),
     playPause: act('playPause', () => {
       const { start, end } = d.span();
       if (playback.playing) playback.pause();
@@ -111,4 +109,9 @@ export function editorActions(d: ActionDeps): Actions<EditorActionId> {
     defaultModel: { perform: d.showDefaultModel, label: (l) => l.t('menu.defaultModel'), menuLabel: 'menu.defaultModel' },
     help: { ...act('help', () => d.help.toggle(), { icon: 'help', label: 'tool.help' }), inHelp: true },
   };
+}
+
+/** The value after `current` in `values`, wrapping around. */
+function nextInCycle<T>(values: readonly T[], current: T): T {
+  return values[(values.indexOf(current) + 1) % values.length];
 }

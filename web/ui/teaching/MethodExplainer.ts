@@ -19,6 +19,8 @@ const POSITION_TEX: Readonly<Record<PositionMethod, string>> = {
 const TANGENT_TEX: Readonly<Record<TangentMode, string>> = {
   'catmull-rom': String.raw`\mathbf v_i = \frac{\mathbf p_{i+1}-\mathbf p_{i-1}}{t_{i+1}-t_{i-1}}`,
   'forward-axis': String.raw`\mathbf v_i = R_i\begin{pmatrix}0\\0\\1\end{pmatrix}\frac{\lvert\mathbf p_{i+1}-\mathbf p_i\rvert}{t_{i+1}-t_i}`,
+  'next-difference': String.raw`\mathbf v_i = \frac{\mathbf p_{i+1}-\mathbf p_i}{t_{i+1}-t_i}\quad(\mathbf v_{n-1} = \mathbf v_{n-2})`,
+  'sample-code-axis': String.raw`\mathbf v_i = -R_i\begin{pmatrix}0\\0\\1\end{pmatrix}\ \text{per unit } s:\ \mathbf p(s) = H_0\,\mathbf p_i + H_1\,\mathbf p_{i+1} + h_0\,\mathbf v_i + h_1\,\mathbf v_{i+1}`,
 };
 
 function orientationTex(method: OrientationMethod, order: EulerOrder): string {
