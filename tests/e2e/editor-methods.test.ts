@@ -18,6 +18,11 @@ const ORIENTATIONS: readonly { method: OrientationMethod; label: string; key: st
   { method: 'euler', label: 'Euler angles', key: '8' },
   { method: 'slerp', label: 'Quaternion slerp', key: '9' },
 ];
+/** What key 6 chooses after the key front, with its menu text: the lecture's 方法1 and 方法2. */
+const TANGENTS_AFTER_FORWARD_AXIS = [
+  ['next-difference', 'Method 1: difference to the next key'],
+  ['sample-code-axis', 'Method 2: key direction (sample code, −Z)'],
+] as const;
 /** A time between keys 2 and 3, where every method gives its own pose. */
 const FIXED_TIME = 2.4;
 
@@ -94,7 +99,7 @@ describe('interpolation methods', () => {
     await app.finish();
   });
 
-  it('6 switches the Hermite tangents and 0 the Euler order, and the pose follows', async () => {
+  it('6 cycles the four Hermite tangent modes and 0 the Euler order, and the pose follows', async () => {
     const { app, time } = await openAtFixedTime();
     const hermite = await poseWith(app, 'hermite', 'slerp', time);
     await app.press('6');
@@ -103,6 +108,23 @@ describe('interpolation methods', () => {
     expect(maxDifference(translation(forwardAxis), translation(hermite)), 'key-front tangents vs Catmull-Rom').toBeGreaterThan(1e-3);
     expect(await app.menuSelect('Hermite tangents').inputValue()).toBe('Key front (+Z)');
     await expectBadge(app, 0, 'Hermite · Key front (+Z)');
+
+    // 6 goes on through the lecture's two ways and back to Catmull-Rom.
+    const poses = [hermite, forwardAxis];
+    for (const [mode, label] of TANGENTS_AFTER_FORWARD_AXIS) {
+      await app.press('6');
+      await app.waitFor((h, m) => h.document().track.tangents === m, mode);
+      poses.push(await poseWith(app, 'hermite', 'slerp', time));
+      expect(await app.menuSelect('Hermite tangents').inputValue()).toBe(label);
+      await expectBadge(app, 0, `Hermite · ${label}`);
+    }
+    expectAllDifferent(poses.map(translation), ['catmull-rom', 'forward-axis', 'next-difference', 'sample-code-axis'], 1e-3);
+    await app.press('6');
+    await app.waitFor((h) => h.document().track.tangents === 'catmull-rom');
+    expect(maxDifference(await poseWith(app, 'hermite', 'slerp', time), hermite), 'the cycle comes back to Catmull-Rom').toBeLessThan(1e-12);
+    await app.chooseInMenu('Hermite tangents', TANGENTS_AFTER_FORWARD_AXIS[1][1]);
+    await app.waitFor((h) => h.document().track.tangents === 'sample-code-axis');
+    expect(maxDifference(await poseWith(app, 'hermite', 'slerp', time), poses[3]), 'the menu chooses the same mode as the key').toBeLessThan(1e-12);
 
     await app.chooseInMenu('Orientation', 'Euler angles');
     const xyz = await poseWith(app, 'hermite', 'euler', time);
