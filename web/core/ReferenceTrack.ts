@@ -200,14 +200,7 @@ export class ReferenceTrack {
 
   /** The lecture's first way: the difference to the next key over its duration (the last key: the last segment's). */
   private nextDifferenceTangents(): vec3[] {
-    const p = this.positions;
-    const t = this.times;
-    const last = p.length - 1;
-    return p.map((_, i) => {
-      if (last === 0) return v3();
-      const a = i < last ? i : i - 1;
-      return vec3.scale(v3(), vec3.sub(v3(), p[a + 1], p[a]), 1 / (t[a + 1] - t[a]));
-    });
+    return this.chordTangents((i, last) => Math.min(i, last - 1), (i, last) => Math.min(i, last - 1) + 1);
   }
 
   /** The lecture's sample code: column 2 of the key's rotation matrix, negated (unit length, per unit s). */
@@ -216,13 +209,18 @@ export class ReferenceTrack {
   }
 
   private catmullRomTangents(): vec3[] {
+    return this.chordTangents((i) => Math.max(i - 1, 0), (i, last) => Math.min(i + 1, last));
+  }
+
+  /** Each key's chord velocity (p_b − p_a)/(t_b − t_a) between the keys `from` and `to` pick for it (0 for one key). */
+  private chordTangents(from: (i: number, last: number) => number, to: (i: number, last: number) => number): vec3[] {
     const p = this.positions;
     const t = this.times;
     const last = p.length - 1;
     return p.map((_, i) => {
       if (last === 0) return v3();
-      const a = Math.max(i - 1, 0);
-      const b = Math.min(i + 1, last);
+      const a = from(i, last);
+      const b = to(i, last);
       return vec3.scale(v3(), vec3.sub(v3(), p[b], p[a]), 1 / (t[b] - t[a]));
     });
   }
@@ -234,7 +232,6 @@ export class ReferenceTrack {
       return vec3.scale(forward, forward, vec3.length(chord));
     });
   }
-
 }
 
 const AXES = { X: [1, 0, 0], Y: [0, 1, 0], Z: [0, 0, 1] } as const;
