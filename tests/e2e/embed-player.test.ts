@@ -102,6 +102,10 @@ describe('embedded player', () => {
     expect(after).toEqual(await read(frame, 'sampleCore(2.5)'));
     expectState(await ask(page, { type: 'keyframe-studio', action: 'setMethods', tangents: 'forward-axis', eulerOrder: 'XYZ' }), { tangents: 'forward-axis', eulerOrder: 'XYZ' });
     expectState(await ask(page, { type: 'keyframe-studio', action: 'getState', id: 'x' }), { id: 'x', position: 'linear', time: 2.5 });
+    for (const tangents of ['next-difference', 'sample-code-axis'] as const) {
+      expectState(await ask(page, { type: 'keyframe-studio', action: 'setMethods', position: 'hermite', tangents }), { position: 'hermite', tangents });
+      expect(await read(frame, 'animatedMatrix()'), `the lecture's ${tangents} tangents, as the core poses them`).toEqual(await read(frame, 'sampleCore(2.5)'));
+    }
 
     // Junk: none of these is answered or changes anything.
     const { id: _, ...state } = await ask(page, { type: 'keyframe-studio', action: 'getState', id: 'before' });
