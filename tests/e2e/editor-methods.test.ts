@@ -20,8 +20,8 @@ const ORIENTATIONS: readonly { method: OrientationMethod; label: string; key: st
 ];
 /** What key 6 chooses after the key front, with its menu text: the lecture's 方法1 and 方法2. */
 const TANGENTS_AFTER_FORWARD_AXIS = [
-  ['next-difference', 'Method 1: difference to the next key'],
-  ['sample-code-axis', 'Method 2: key direction (sample code, −Z)'],
+  ['next-difference', 'To the next key'],
+  ['sample-code-axis', 'Key axis (−Z)'],
 ] as const;
 /** A time between keys 2 and 3, where every method gives its own pose. */
 const FIXED_TIME = 2.4;
@@ -117,6 +117,7 @@ describe('interpolation methods', () => {
       poses.push(await poseWith(app, 'hermite', 'slerp', time));
       expect(await app.menuSelect('Hermite tangents').inputValue()).toBe(label);
       await expectBadge(app, 0, `Hermite · ${label}`);
+      await expectBadgeClearOfToolbars(app);
     }
     expectAllDifferent(poses.map(translation), ['catmull-rom', 'forward-axis', 'next-difference', 'sample-code-axis'], 1e-3);
     await app.press('6');
@@ -141,6 +142,17 @@ describe('interpolation methods', () => {
     await app.finish();
   });
 });
+
+/** The method badge (once its width settles) overlaps no toolbar group: a long method name would cover their buttons. */
+async function expectBadgeClearOfToolbars(app: App): Promise<void> {
+  await app.page.waitForFunction(() => {
+    const badge = document.querySelector('.method-badge')!.getBoundingClientRect();
+    return [...document.querySelectorAll('.tool-group')].every((g) => {
+      const r = g.getBoundingClientRect();
+      return r.right <= badge.left || r.left >= badge.right || r.bottom <= badge.top || r.top >= badge.bottom;
+    });
+  }, null, { timeout: 5000 });
+}
 
 /** The method badge at the top shows `text` for the position (part 0) or the orientation (part 1), alone or followed by its detail. */
 async function expectBadge(app: App, part: 0 | 1, text: string): Promise<void> {
