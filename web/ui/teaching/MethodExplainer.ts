@@ -20,7 +20,7 @@ const TANGENT_TEX: Readonly<Record<TangentMode, string>> = {
   'catmull-rom': String.raw`\mathbf v_i = \frac{\mathbf p_{i+1}-\mathbf p_{i-1}}{t_{i+1}-t_{i-1}}`,
   'forward-axis': String.raw`\mathbf v_i = R_i\begin{pmatrix}0\\0\\1\end{pmatrix}\frac{\lvert\mathbf p_{i+1}-\mathbf p_i\rvert}{t_{i+1}-t_i}`,
   'next-difference': String.raw`\mathbf v_i = \frac{\mathbf p_{i+1}-\mathbf p_i}{t_{i+1}-t_i}\quad(\mathbf v_{n-1} = \mathbf v_{n-2})`,
-  'sample-code-axis': String.raw`\mathbf v_i = -R_i\begin{pmatrix}0\\0\\1\end{pmatrix}\ \text{per unit } s:\ \mathbf p(s) = H_0\,\mathbf p_i + H_1\,\mathbf p_{i+1} + h_0\,\mathbf v_i + h_1\,\mathbf v_{i+1}`,
+  'sample-code-axis': String.raw`\begin{aligned}\mathbf v_i &= -R_i\begin{pmatrix}0\\0\\1\end{pmatrix}\\ \mathbf p(s) &= H_0\,\mathbf p_i + H_1\,\mathbf p_{i+1} + h_0\,\mathbf v_i + h_1\,\mathbf v_{i+1}\end{aligned}`,
 };
 
 function orientationTex(method: OrientationMethod, order: EulerOrder): string {
@@ -55,8 +55,7 @@ export class MethodExplainer {
   private shown = '';
 
   constructor(parent: HTMLElement, private readonly localizer: Localizer) {
-    // KaTeX's fonts block text until they arrive: ask for the two every formula uses before the panel is first opened.
-    for (const font of ['1em KaTeX_Main', 'italic 1em KaTeX_Math', 'bold 1em KaTeX_Main']) void document.fonts?.load(font).catch(() => {});
+    // No font is asked for here: KaTeX's fonts come when a formula is first shown, not with the views.
     this.root.append(this.positionName, this.positionText, this.positionFormula, this.tangentFormula, this.orientationName, this.orientationText, this.orientationFormula);
     parent.append(this.root);
   }
