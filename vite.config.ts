@@ -4,7 +4,8 @@ export default defineConfig({
   // Relative base: the built site works from any sub-folder of a web server.
   base: './',
   publicDir: 'public',
-  build: { outDir: 'dist', target: 'es2022', chunkSizeWarningLimit: 1500 },
+  // The manifest lists each page's chunks: tests/e2e/bundle-budget.test.ts sums what a first load fetches.
+  build: { outDir: 'dist', target: 'es2022', chunkSizeWarningLimit: 1500, manifest: true },
   test: {
     projects: [
       {

@@ -4,9 +4,6 @@ import { loadCore, type Core } from './core/index';
 import { checkCapabilities } from './app/capabilities';
 import { installTestHook } from './app/TestHook';
 import { pageMode } from './pageMode';
-import { CrowdPage } from './ui/crowd/CrowdPage';
-import { EditorApp } from './ui/editor/EditorApp';
-import { EmbedPlayer } from './ui/embed/EmbedPlayer';
 import { detectLanguage, Localizer, type StringId } from './ui/strings';
 import { showUnsupportedPage } from './ui/UnsupportedPage';
 
@@ -33,6 +30,10 @@ async function start(): Promise<void> {
     hook.reject(new Error('WebGL 2 or WebAssembly is missing'));
     return;
   }
+  // Each page's code is its own chunk, fetched beside the core: the player and the crowd do not carry the editor.
+  const mode = pageMode(location.search);
+  const page = mode.kind === 'embed' ? import('./ui/embed/EmbedPlayer') : mode.kind === 'crowd' ? import('./ui/crowd/CrowdPage') : import('./ui/editor/EditorApp');
+  page.catch(() => {}); // a failed core says so first; the page's failure is reported below
   let core: Core;
   try {
     core = await loadCore();
@@ -41,13 +42,18 @@ async function start(): Promise<void> {
     return;
   }
   const parts = { core, app, viewport: document.getElementById('viewport')!, overlay: document.getElementById('overlay')!, hook };
-  const mode = pageMode(location.search);
   if (mode.kind === 'embed') {
+    const { EmbedPlayer } = await import('./ui/embed/EmbedPlayer');
     new EmbedPlayer({ ...parts, options: mode.options }); // sets its own language (the host may fix it)
     return;
   }
   const localizer = new Localizer(detectLanguage(navigator.language));
   document.documentElement.lang = localizer.language;
-  if (mode.kind === 'crowd') new CrowdPage(parts, mode.count, localizer);
-  else new EditorApp({ ...parts, localizer, crowdInvalid: mode.crowdInvalid });
+  if (mode.kind === 'crowd') {
+    const { CrowdPage } = await import('./ui/crowd/CrowdPage');
+    new CrowdPage(parts, mode.count, localizer);
+  } else {
+    const { EditorApp } = await import('./ui/editor/EditorApp');
+    new EditorApp({ ...parts, localizer, crowdInvalid: mode.crowdInvalid });
+  }
 }

@@ -155,6 +155,7 @@ describe('where messages go', () => {
     it(`at ${width}×${height} with the settings and every teaching panel open (C, P, B) nothing covers them`, async () => {
       await checkStack(width, height, async (app) => {
         for (const key of ['c', 'p', 'b']) await app.press(key);
+        await app.waitFor((h) => !h.teachingLoading());
         await app.frame();
         const open = await app.page.locator('.lil-gui.menu').evaluate((menu) => !menu.classList.contains('lil-closed'));
         expect(open, 'the settings are open').toBe(true);

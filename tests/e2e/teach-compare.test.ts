@@ -15,10 +15,7 @@ describe('compare mode', () => {
     const { page, errors } = await openStill(browser());
     await clickTime(page, 2.4);
     const before = await page.screenshot();
-    const off = await teaching(page);
-    expect(off.fields.compare).toBe(false);
-    expect(off.trajectories.every((t) => !t.visible)).toBe(true);
-    expect(off.mainTrajectoryVisible).toBe(true);
+    expect(await read(page, (h) => h.teaching()), 'the views\' code is not fetched before C').toBeNull();
 
     await page.keyboard.press('c');
     const on = await teaching(page);

@@ -22,7 +22,9 @@ export function read<T, A = undefined>(page: Page, read: (hook: Hook, arg: A) =>
   return readHook(page, read, (arg ?? null) as A);
 }
 
+/** What the teaching views show, once their code (fetched on first use) is in and drawn. */
 export async function teaching(page: Page): Promise<TeachingSnapshot> {
+  await page.waitForFunction(() => !window.__keyframeStudio!.teachingLoading());
   await frames(page);
   const snapshot = await read(page, (h) => h.teaching());
   if (!snapshot) throw new Error('the teaching views do not run on this page');

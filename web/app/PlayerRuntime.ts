@@ -18,7 +18,7 @@ export interface PlayerRuntimeParts {
 /** The hook readers that depend on the page's own widgets. */
 export type PageReaders = Pick<HookReaders,
   'savedDocument' | 'selectedKey' | 'language' | 'gizmoHandleScreenPosition' | 'playheadScreenPosition'
-  | 'timelineTimeToScreenX' | 'timelineKeyScreenPosition' | 'teaching'>;
+  | 'timelineTimeToScreenX' | 'timelineKeyScreenPosition' | 'teaching' | 'teachingLoading'>;
 
 /**
  * What the editor and the embedded player share: the store, the playhead, the 3D scene posed from the

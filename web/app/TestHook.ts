@@ -29,7 +29,9 @@ export interface ScreenPoint {
  * - `timelineTimeToScreenX(t)`: the x of time t on the timeline (its y: `playheadScreenPosition().y`).
  * - `timelineKeyScreenPosition(i)`: key i's marker on the timeline, or null.
  * - `teaching()`: what the teaching views show (compare paths and ghosts, plot series and continuity
- *   badges, the construction and basis weights); see TeachingSnapshot in web/ui/teaching/TeachingViews.ts.
+ *   badges, the construction and basis weights); see TeachingSnapshot in web/ui/teaching/TeachingViews.ts. Null
+ *   until the views are first opened (their code loads then) and on the pages without them.
+ * - `teachingLoading()`: true while the teaching views' code is being fetched (wait for false, then read).
  */
 export interface KeyframeStudioHook {
   readonly ready: boolean;
@@ -51,15 +53,19 @@ export interface KeyframeStudioHook {
   playheadScreenPosition(): ScreenPoint;
   timelineTimeToScreenX(time: number): number;
   timelineKeyScreenPosition(index: number): ScreenPoint | null;
-  /** Null where the teaching views do not run (the embedded player). */
+  /** Null where the teaching views do not run (the embedded player) or were not opened yet. */
   teaching(): TeachingSnapshot | null;
+  teachingLoading(): boolean;
 }
 
 /** The name of the performance mark set when the first frame is drawn (time since navigation start). */
 export const FIRST_FRAME_MARK = 'keyframe-studio:first-frame';
 
 /** The readers behind the hook, given by the app once it runs. */
-export type HookReaders = Omit<KeyframeStudioHook, 'ready' | 'whenReady' | 'isReady' | 'teaching'> & { teaching?: () => TeachingSnapshot };
+export type HookReaders = Omit<KeyframeStudioHook, 'ready' | 'whenReady' | 'isReady' | 'teaching' | 'teachingLoading'> & {
+  teaching?: () => TeachingSnapshot | null;
+  teachingLoading?: () => boolean;
+};
 
 declare global {
   interface Window {
@@ -108,6 +114,7 @@ export function installTestHook(): { connect(readers: HookReaders): void; resolv
       if (!readers) throw new Error('Keyframe Studio is not ready yet: wait for __keyframeStudio.ready');
       return readers.teaching?.() ?? null;
     },
+    teachingLoading: () => readers?.teachingLoading?.() ?? false,
   });
   Object.defineProperty(window, '__keyframeStudio', { value: hook, writable: false, enumerable: false, configurable: false });
   return {

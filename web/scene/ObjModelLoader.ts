@@ -2,16 +2,8 @@ import { DoubleSide, LoadingManager, Mesh, type Group, type Material } from 'thr
 import { MTLLoader } from 'three/examples/jsm/loaders/MTLLoader.js';
 import { OBJLoader } from 'three/examples/jsm/loaders/OBJLoader.js';
 import { fitModel } from './fitModel';
+import { ModelLoadError } from './ModelLoadError';
 
-export type ModelLoadReason = 'noObj' | 'empty' | 'binary' | 'noVertices' | 'tooLarge' | 'broken';
-
-/** A model file that could not be used; `reason` and `params` name a message in web/ui/strings.ts. */
-export class ModelLoadError extends Error {
-  constructor(readonly reason: ModelLoadReason, readonly params: Record<string, string>) {
-    super(`model not loaded: ${reason}`);
-    this.name = 'ModelLoadError';
-  }
-}
 
 export interface LoadedModel {
   readonly model: Group;

@@ -1,7 +1,7 @@
 import { TrackError } from '../core/TrackError';
 import { LARGEST_COORDINATE, LARGEST_KEY_TIME, SMALLEST_KEY_GAP } from '../core/trackLimits';
 import { EditRefused } from '../state/document/EditRefused';
-import { ModelLoadError } from '../scene/ObjModelLoader';
+import { ModelLoadError } from '../scene/ModelLoadError';
 import { isStringId, type Localizer } from './strings';
 
 /** The words for a refused edit: our own reasons, the core's TrackError codes, or anything else. */

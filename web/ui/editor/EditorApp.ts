@@ -1,5 +1,4 @@
 import type { Core } from '../../core/Core';
-import { ObjModelLoader } from '../../scene/ObjModelLoader';
 import { fromSavedDocument } from '../../state/persistence/documentIo';
 import { EditorState } from '../../state/EditorState';
 import { KeyCommands } from '../../state/document/KeyCommands';
@@ -23,13 +22,14 @@ import { ModelFileInput } from './ModelFileInput';
 import { KeyboardShortcuts } from './KeyboardShortcuts';
 import type { Localizer } from '../strings';
 import { TeachingMenu } from '../teaching/TeachingMenu';
-import { TeachingViews } from '../teaching/TeachingViews';
+import { TeachingLoader } from '../teaching/TeachingLoader';
 import { Timeline } from '../Timeline';
 import { Toast } from '../Toast';
 import { Toolbar } from './Toolbar';
 import { createDocumentModel } from '../../app/DocumentModel';
 import { PlayerRuntime } from '../../app/PlayerRuntime';
 import type { installTestHook } from '../../app/TestHook';
+import type { ObjModelLoader } from '../../scene/ObjModelLoader';
 
 export interface EditorAppParts {
   readonly core: Core;
@@ -40,6 +40,11 @@ export interface EditorAppParts {
   readonly localizer: Localizer;
   /** `?crowd=` with a count the crowd page cannot show: the editor opens with a message. */
   readonly crowdInvalid: boolean;
+}
+
+/** A failure's text for a message. */
+function errorDetail(error: unknown): string {
+  return error instanceof Error ? error.message : String(error);
 }
 
 /** The editor: wires the document store, the 3D scene and the UI together. */
@@ -82,8 +87,10 @@ export class EditorApp {
     const registry = new ActionRegistry();
     const help = new HelpOverlay(app, localizer, registry);
     // The teaching views: compare every method, plot the motion, show how the curve is built; the examples.
-    const teaching = new TeachingViews({
+    // Their code comes on first use (TeachingLoader).
+    const teaching = new TeachingLoader({
       core, store, scene, overlay, localizer,
+      loadFailed: (error) => toast.show(localizer.t('teach.loadFailed', { detail: errorDetail(error) }), 'error'),
       seek: (time) => {
         playback.pause();
         playback.seek(time);
@@ -104,11 +111,20 @@ export class EditorApp {
     });
     registry.register(documents.actions);
 
-    // Models from files.
-    const loader = new ObjModelLoader();
+    // Models from files; the OBJ and MTL readers come on first use.
+    let loader: Promise<ObjModelLoader> | null = null;
     const importModel = async (files: File[]): Promise<void> => {
+      loader ??= import('../../scene/ObjModelLoader').then(({ ObjModelLoader }) => new ObjModelLoader());
+      let objLoader: ObjModelLoader;
       try {
-        const loaded = await loader.load(files);
+        objLoader = await loader;
+      } catch (error) {
+        loader = null; // try again next time
+        toast.show(localizer.t('model.loaderFailed', { detail: errorDetail(error) }), 'error');
+        return;
+      }
+      try {
+        const loaded = await objLoader.load(files);
         scene.setModel(loaded.model);
         documents.session.modelShown(null);
         toast.show(localizer.t('model.loaded', { name: loaded.name }), 'info');
@@ -187,6 +203,7 @@ export class EditorApp {
       timelineTimeToScreenX: (t) => timeline.timeToScreenX(t),
       timelineKeyScreenPosition: (i) => timeline.keyScreenPosition(i),
       teaching: () => teaching.snapshot(),
+      teachingLoading: () => teaching.loading,
     }));
     // A newcomer sees motion at once; info messages shown while loading start their time with the first frame.
     runtime.run(() => {

@@ -9,7 +9,7 @@ import { MethodTracks, shownMethods } from '../../scene/MethodTracks';
 import type { StudioScene } from '../../scene/StudioScene';
 import type { DocumentStore } from '../../state/document/DocumentStore';
 import { presetById, PRESETS, type Preset, type PresetId } from '../../state/presets';
-import { TeachState, type TeachFields } from '../../state/TeachState';
+import type { TeachState, TeachFields } from '../../state/TeachState';
 import { BasisPlot } from './BasisPlot';
 import { ComparePanel } from './ComparePanel';
 import { button, element } from '../dom';
@@ -25,6 +25,8 @@ export interface TeachingDeps {
   /** Where the panels go (the UI overlay over the 3D view). */
   readonly overlay: HTMLElement;
   readonly localizer: Localizer;
+  /** The views' switches (kept by whoever loads the views, so a switch made before they are loaded counts). */
+  readonly state: TeachState;
   /** Puts the playhead at `time` (a click or drag on a plot). */
   seek(time: number): void;
   /** A preset's document is in the store: frame it, play it, say what it shows. */
@@ -55,7 +57,7 @@ export interface TeachingSnapshot {
  * frame (so a drag stays cheap); all poses and derivatives come from the WASM core.
  */
 export class TeachingViews {
-  readonly state = new TeachState();
+  readonly state: TeachState;
   private readonly tracks: MethodTracks;
   private readonly paths = new CompareTrajectories();
   private readonly ghosts: CompareGhosts;
@@ -89,6 +91,7 @@ export class TeachingViews {
 
   constructor(private readonly deps: TeachingDeps) {
     const { scene, overlay, localizer } = deps;
+    this.state = deps.state;
     this.tracks = new MethodTracks(deps.core);
     this.ghosts = new CompareGhosts((kind, method) => localizer.t(kind === 'position' ? `position.${method as Track['position']}` : `orientation.${method as Track['orientation']}`));
     scene.stage.scene.add(this.paths.root, this.ghosts.root, this.construction.root);
@@ -139,18 +142,6 @@ export class TeachingViews {
       this.shownFields = null; // redraw the labels that are painted (plot badges, basis chips)
     });
     this.state.subscribe(() => scene.stage.invalidate());
-  }
-
-  toggleCompare(): void {
-    this.state.toggle('compare');
-  }
-
-  togglePlots(): void {
-    this.state.toggle('plots');
-  }
-
-  toggleConstruction(): void {
-    this.state.toggle('construction');
   }
 
   /** Opens example `id` as one edit (one undoable step), with the teaching views that show its point. */

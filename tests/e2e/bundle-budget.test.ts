@@ -1,0 +1,108 @@
+// What each page fetches at start, on the built site: the gzipped JavaScript of its first load (from Vite's
+// manifest: the entry, the page's own chunk and their static imports), and in a real browser the requests of an
+// editor load: the teaching views' code (KaTeX, uPlot) comes with the first C, a KaTeX font with the first formula.
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { gzipSync } from 'node:zlib';
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import { openApp, readHook, useBrowser } from './browser';
+
+const browser = useBrowser();
+const dist = process.env.KF_DIST ?? join(process.cwd(), 'dist');
+
+interface Chunk {
+  readonly file: string;
+  readonly imports?: readonly string[];
+  readonly dynamicImports?: readonly string[];
+}
+const manifest = JSON.parse(readFileSync(join(dist, '.vite', 'manifest.json'), 'utf8')) as Record<string, Chunk>;
+
+/** The files of `keys` and of everything they import statically. */
+function staticClosure(keys: readonly string[], seen = new Set<string>()): Set<string> {
+  for (const key of keys) {
+    if (seen.has(key)) continue;
+    seen.add(key);
+    staticClosure(manifest[key].imports ?? [], seen);
+  }
+  return seen;
+}
+
+/** The JS a first load of the page whose module is `page` fetches, file by file. */
+function firstLoad(page: string): string[] {
+  return [...staticClosure(['index.html', page])].map((key) => manifest[key].file);
+}
+
+const gzippedKb = (files: readonly string[]) => files.reduce((sum, f) => sum + gzipSync(readFileSync(join(dist, f)), { level: 9 }).length, 0) / 1024;
+
+const PAGES = {
+  editor: 'web/ui/editor/EditorApp.ts',
+  embed: 'web/ui/embed/EmbedPlayer.ts',
+  crowd: 'web/ui/crowd/CrowdPage.ts',
+} as const;
+
+// The goals are 225, 180 and 170 KB. The player is not there yet: three.js's core is one shared chunk of
+// ~147 KB, and the player still carries the scene's editing parts (gizmo, picker). These are ceilings: a change
+// that makes a first load heavier fails here.
+const CEILING_KB = { editor: 226, embed: 205, crowd: 170 };
+
+const TEACHING = 'web/ui/teaching/TeachingViews.ts';
+
+describe('bundle budget', () => {
+  it('each page\'s first load stays under its ceiling, and none carries the teaching views, the OBJ loader or another page', () => {
+    for (const [name, page] of Object.entries(PAGES) as [keyof typeof PAGES, string][]) {
+      const files = firstLoad(page);
+      const kb = gzippedKb(files);
+      console.log(`${name}: ${kb.toFixed(1)} KB gzipped JS at start (${files.join(', ')})`);
+      expect(kb, `${name}'s first load (KB gzipped)`).toBeLessThanOrEqual(CEILING_KB[name]);
+      for (const lazy of [TEACHING, 'web/scene/ObjModelLoader.ts', ...Object.values(PAGES).filter((p) => p !== page)]) {
+        expect(files, `${name} does not load ${lazy} at start`).not.toContain(manifest[lazy].file);
+      }
+    }
+  });
+
+  it('the teaching views and KaTeX\'s fonts are fetched only when asked for: the code with the first C, a font with the first formula (B)', async () => {
+    const requests: string[] = [];
+    const record = async (page: Page) => void page.on('request', (r) => requests.push(new URL(r.url()).pathname));
+    const { page, errors } = await openApp(browser(), '', { reducedMotion: 'reduce', beforeLoad: record });
+    const teachingJs = manifest[TEACHING].file;
+    const katexFont = (path: string) => /KaTeX_[^/]*\.(woff2?|ttf)$/.test(path);
+    const fetched = (file: string) => requests.some((r) => r.endsWith(`/${file}`));
+    const settled = () => page.waitForFunction(() => !window.__keyframeStudio!.teachingLoading());
+
+    // Every page's JS at start is the manifest's figure: nothing more is fetched on the way to the first frame.
+    const startJs = requests.filter((r) => r.endsWith('.js')).map((r) => r.slice(r.indexOf('assets/')));
+    expect(new Set(startJs)).toEqual(new Set(firstLoad(PAGES.editor)));
+    expect(fetched(teachingJs)).toBe(false);
+    expect(requests.filter(katexFont)).toEqual([]);
+    expect(await readHook(page, (h) => h.teaching())).toBeNull();
+
+    await page.keyboard.press('c');
+    await settled();
+    expect(fetched(teachingJs), 'C fetches the teaching views').toBe(true);
+    expect((await readHook(page, (h) => h.teaching()))?.fields.compare).toBe(true);
+    await page.locator('.compare-panel').waitFor({ state: 'visible' });
+    expect(requests.filter(katexFont), 'compare mode shows no formula: no font yet').toEqual([]);
+
+    await page.keyboard.press('b');
+    await page.locator('.explain-panel .katex').first().waitFor({ state: 'visible' });
+    await page.waitForFunction(() => document.fonts.status === 'loaded');
+    expect(requests.filter(katexFont).length, 'the formula fetches its fonts').toBeGreaterThan(0);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('a failed fetch of the teaching views says so, switches them off, and the next C tries again', async () => {
+    let block = true;
+    const route = async (page: Page) => void await page.route(/TeachingViews-[^/]*\.js$/, (r) => (block ? r.abort('internetdisconnected') : r.continue()));
+    const { page } = await openApp(browser(), '', { reducedMotion: 'reduce', beforeLoad: route });
+    await page.keyboard.press('c');
+    await page.locator('.toast.error').getByText(/The teaching views could not be loaded/).waitFor({ state: 'visible' });
+    expect(await page.locator('.teach-loading').isVisible()).toBe(false);
+    expect(await readHook(page, (h) => h.teaching())).toBeNull();
+    block = false;
+    await page.keyboard.press('c');
+    await page.waitForFunction(() => window.__keyframeStudio!.teaching()?.fields.compare === true);
+    await page.context().close();
+  });
+});

@@ -1,0 +1,83 @@
+import type { PresetId } from '../../state/presets';
+import { TeachState, type TeachFields } from '../../state/TeachState';
+import { element } from '../dom';
+import type { TeachingDeps, TeachingSnapshot, TeachingViews } from './TeachingViews';
+
+export interface TeachingLoaderDeps extends Omit<TeachingDeps, 'state'> {
+  /** The views' code could not be fetched (offline, a new version on the server): tell the user. */
+  loadFailed(error: unknown): void;
+}
+
+const VIEWS_OFF: Partial<TeachFields> = { compare: false, plots: false, construction: false };
+
+/**
+ * The teaching views, fetched on first use: their code (KaTeX, uPlot, the panels, KaTeX's fonts) is most of the
+ * app, and a page that never shows them must not pay for it. The switches live here from the start, so a key
+ * pressed while the code is on its way counts; a "loading" line shows meanwhile. If the fetch fails the views
+ * are switched off again and the next switch tries again.
+ */
+export class TeachingLoader {
+  readonly state = new TeachState();
+  private views: TeachingViews | null = null;
+  private pending: Promise<TeachingViews | null> | null = null;
+  private readonly status = element('p', 'teach-loading');
+
+  constructor(private readonly deps: TeachingLoaderDeps) {
+    this.status.setAttribute('role', 'status');
+    this.status.hidden = true;
+    deps.overlay.append(this.status);
+    deps.localizer.bind(() => (this.status.textContent = deps.localizer.t('teach.loading')));
+    this.state.subscribe((fields) => {
+      if (fields.compare || fields.plots || fields.construction) void this.load();
+    });
+  }
+
+  /** True while the views' code is being fetched. */
+  get loading(): boolean {
+    return this.pending !== null && this.views === null;
+  }
+
+  toggleCompare(): void {
+    this.state.toggle('compare');
+  }
+
+  togglePlots(): void {
+    this.state.toggle('plots');
+  }
+
+  toggleConstruction(): void {
+    this.state.toggle('construction');
+  }
+
+  openPreset(id: PresetId): void {
+    void this.load().then((views) => views?.openPreset(id));
+  }
+
+  frame(time: number): void {
+    this.views?.frame(time);
+  }
+
+  /** What the views show, or null before they were first opened. */
+  snapshot(): TeachingSnapshot | null {
+    return this.views?.snapshot() ?? null;
+  }
+
+  private load(): Promise<TeachingViews | null> {
+    if (this.pending) return this.pending;
+    this.status.hidden = false;
+    this.pending = import('./TeachingViews').then(
+      ({ TeachingViews }) => {
+        this.views = new TeachingViews({ ...this.deps, state: this.state });
+        this.deps.scene.stage.invalidate(); // draw them now, even when the playhead stands still
+        return this.views;
+      },
+      (error: unknown) => {
+        this.pending = null;
+        this.state.set(VIEWS_OFF);
+        this.deps.loadFailed(error);
+        return null;
+      },
+    ).finally(() => (this.status.hidden = true));
+    return this.pending;
+  }
+}
