@@ -1,7 +1,8 @@
 // What opens next is what was shown last: after a refused link the app shows the user's own work (and
 // says so), and the next visit without a link, a reload or another tab resumes that work, not the
 // shared document shown before the bad link. Every order of good links, bad links, plain visits and
-// "Back to my work" is checked, with a reload after each step.
+// "Back to my work" is checked, with a reload after the last step (after every step in the first order;
+// tests/unit/autosave-slots.test.ts reloads after every step of each order, without a browser).
 import { describe, expect, inject, it } from 'vitest';
 import { encodeToHash } from '../../web/state/persistence/DocumentCodec';
 import { App } from './appDriver';
@@ -55,7 +56,7 @@ async function makeOwnWork(app: App): Promise<string> {
   return new URL(await app.page.evaluate(() => location.href)).hash;
 }
 
-async function run(steps: readonly Step[], ownWork = true, screenshot?: string): Promise<void> {
+async function run(steps: readonly Step[], ownWork = true, screenshot?: string, reloadEach = false): Promise<void> {
   const app = await App.open(browser());
   const ownLink = ownWork ? await makeOwnWork(app) : '';
   const names: string[] = [];
@@ -64,7 +65,9 @@ async function run(steps: readonly Step[], ownWork = true, screenshot?: string):
     const what = names.join(' → ');
     await take(app, step, ownLink);
     await expectShown(app, what, step);
-    if (screenshot && step === steps[steps.length - 1]) await app.screenshot(screenshot);
+    const last = step === steps[steps.length - 1];
+    if (screenshot && last) await app.screenshot(screenshot);
+    if (!last && !reloadEach) continue;
     await app.page.reload();
     await app.page.waitForFunction(READY, null, { timeout: 30_000 });
     await expectShown(app, `${what} → reload`, step);
@@ -82,7 +85,7 @@ async function run(steps: readonly Step[], ownWork = true, screenshot?: string):
 
 describe('the next visit opens what was shown last', () => {
   it('good link → bad link → plain visit: the user\'s own work, as the message said', async () => {
-    await run([['good', 'shared', true], ['bad', 'mine', false], ['plain', 'mine', false]], true, 'share-8-plain-visit-after-bad-link');
+    await run([['good', 'shared', true], ['bad', 'mine', false], ['plain', 'mine', false]], true, 'share-8-plain-visit-after-bad-link', true);
   }, SLOW);
 
   it('a link to the user\'s own work after a shared one: the own work stays', async () => {
@@ -107,6 +110,6 @@ describe('the next visit opens what was shown last', () => {
   }, SLOW);
 
   it('with nothing saved, a bad link shows the default scene, and a reload of it is no shared document', async () => {
-    await run([['bad', 'default', false], ['plain', 'default', false], ['good', 'shared', false], ['bad', 'shared', false]], false);
+    await run([['bad', 'default', false], ['plain', 'default', false], ['good', 'shared', false], ['bad', 'shared', false]], false, undefined, true);
   }, SLOW);
 });
