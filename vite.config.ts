@@ -10,7 +10,8 @@ export default defineConfig({
     projects: [
       {
         extends: true,
-        test: { name: 'unit', include: ['tests/unit/**/*.test.ts'], environment: 'node', globalSetup: ['tests/unit/globalSetup.ts'], setupFiles: ['tests/support/fastCheckSeed.ts'] },
+        // The property tests run thousands of cases: a loaded 2-core machine can take longer than vitest's 5 s.
+        test: { name: 'unit', include: ['tests/unit/**/*.test.ts'], environment: 'node', testTimeout: 30_000, globalSetup: ['tests/unit/globalSetup.ts'], setupFiles: ['tests/support/fastCheckSeed.ts'] },
       },
       {
         extends: true,
