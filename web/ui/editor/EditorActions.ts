@@ -26,7 +26,7 @@ export interface ActionDeps {
   readonly frameAll: () => void;
   /** Tells the user that snapping was turned on or off. */
   readonly snapChanged: (on: boolean) => void;
-  /** The teaching views' switches (web/ui/teaching/TeachingViews.ts). */
+  /** The teaching views' switches (web/ui/teaching/TeachingLoader.ts: they work before the views' code has arrived). */
   readonly teaching: { toggleCompare(): void; togglePlots(): void; toggleConstruction(): void };
 }
 
