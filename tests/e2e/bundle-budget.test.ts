@@ -41,10 +41,10 @@ const PAGES = {
   crowd: 'web/ui/crowd/CrowdPage.ts',
 } as const;
 
-// The goals are 225, 180 and 170 KB. The player is not there yet: three.js's core is one shared chunk of
-// ~147 KB, and the player still carries the scene's editing parts (gizmo, picker). These are ceilings: a change
-// that makes a first load heavier fails here.
-const CEILING_KB = { editor: 226, embed: 205, crowd: 170 };
+// The goals are 225, 180 and 170 KB. The player is not there yet (~191): three.js's core is one shared chunk of
+// ~147 KB, and the entry holds the whole strings table. These are ceilings: a change that makes a first load
+// heavier fails here.
+const CEILING_KB = { editor: 225, embed: 191, crowd: 170 };
 
 const TEACHING = 'web/ui/teaching/TeachingViews.ts';
 
@@ -59,6 +59,13 @@ describe('bundle budget', () => {
         expect(files, `${name} does not load ${lazy} at start`).not.toContain(manifest[lazy].file);
       }
     }
+  });
+
+  it('only the editor loads the key gizmo (three\'s TransformControls): the player and the crowd page never edit keys', () => {
+    const hasGizmo = (page: string) => firstLoad(page).some((f) => readFileSync(join(dist, f), 'utf8').includes('isTransformControlsGizmo'));
+    expect(hasGizmo(PAGES.editor)).toBe(true);
+    expect(hasGizmo(PAGES.embed)).toBe(false);
+    expect(hasGizmo(PAGES.crowd)).toBe(false);
   });
 
   it('the teaching views and KaTeX\'s fonts are fetched only when asked for: the code with the first C, a font with the first formula (B)', async () => {

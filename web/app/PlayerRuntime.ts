@@ -1,6 +1,6 @@
 import type { KeyLabeler } from '../scene/KeyMarkers';
 import { readCamera } from '../scene/stageCamera';
-import { StudioScene, type StudioSceneHandlers } from '../scene/StudioScene';
+import { StudioScene } from '../scene/StudioScene';
 import { copyDocument } from '../state/document/StudioDocument';
 import { Emitter } from '../state/Emitter';
 import { Playback } from '../state/Playback';
@@ -11,8 +11,6 @@ export interface PlayerRuntimeParts {
   readonly viewport: HTMLElement;
   readonly store: DocumentModel;
   readonly labeler: KeyLabeler;
-  /** What clicks and gizmo drags in the scene do (the embedded player: nothing). */
-  readonly handlers: StudioSceneHandlers;
 }
 
 /** The hook readers that depend on the page's own widgets. */
@@ -36,7 +34,7 @@ export class PlayerRuntime {
   constructor(p: PlayerRuntimeParts) {
     this.store = p.store;
     this.playback = new Playback(p.store.document.track.keys[0].time);
-    this.scene = new StudioScene(p.viewport, p.labeler, p.handlers);
+    this.scene = new StudioScene(p.viewport, p.labeler);
     this.playback.onSeeked(() => this.pose());
   }
 

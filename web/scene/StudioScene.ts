@@ -5,46 +5,44 @@ import type { EditorFields } from '../state/EditorState';
 import type { StudioDocument } from '../state/document/StudioDocument';
 import { AnimatedObject } from './AnimatedObject';
 import { MODEL_SIZE, restingHeight } from './fitModel';
-import { KeyGizmo, type GizmoHandlers } from './KeyGizmo';
 import { KeyMarkers, type KeyLabeler } from './KeyMarkers';
-import { KeyPicker, type PickHandlers } from './KeyPicker';
 import { Stage } from './Stage';
 import { Trajectory } from './Trajectory';
 
-export type StudioSceneHandlers = GizmoHandlers & PickHandlers;
-
-/** The 3D side of the editor: the stage with the animated object, the keys, the trajectory and the gizmo. */
+/**
+ * What the editor and the player draw: the stage with the animated object, the keys and the trajectory.
+ * The editor composes its gizmo and picker onto it (KeyTools).
+ */
 export class StudioScene {
   readonly stage: Stage;
   readonly animated = new AnimatedObject();
   readonly markers: KeyMarkers;
   readonly trajectory = new Trajectory();
-  readonly gizmo: KeyGizmo;
-  readonly picker: KeyPicker;
   private model: Object3D | null = null;
   /** How high a key's origin sits when the model rests on the floor (a click on the floor adds a key there). */
-  private modelRestingHeight = MODEL_SIZE / 2;
+  private restingHeight = MODEL_SIZE / 2;
   private shownTrack: Track | null = null;
   /** The shown track compiled in the core (given with the document), which poses the object. */
   private compiled: CompiledTrack | null = null;
   private readonly box = new Box3();
   private readonly point = new Vector3();
 
-  constructor(container: HTMLElement, labeler: KeyLabeler, handlers: StudioSceneHandlers) {
+  constructor(container: HTMLElement, labeler: KeyLabeler) {
     this.stage = new Stage(container);
     this.markers = new KeyMarkers(labeler);
     this.stage.scene.add(this.animated.root, this.markers.root, this.trajectory.root);
     this.stage.onResize((w, h) => this.trajectory.setResolution(w, h));
     this.stage.onBeforeDraw(() => this.markers.sortFrom(this.stage.camera.position));
-    // The gizmo listens to the canvas before the picker, so the picker can tell a gizmo press.
-    this.gizmo = new KeyGizmo(this.stage, handlers);
-    this.picker = new KeyPicker(this.stage, this.markers, () => this.gizmo.busy, () => this.modelRestingHeight, handlers);
-    this.gizmo.controls.addEventListener('change', () => this.stage.invalidate());
+  }
+
+  /** How high a key's origin sits when the model rests on the floor. */
+  get modelRestingHeight(): number {
+    return this.restingHeight;
   }
 
   /** Uses `model` (already fitted to the standard size) for the animated object and the key copies. */
   setModel(model: Object3D): void {
-    this.modelRestingHeight = restingHeight(model); // measured before it is posed anywhere
+    this.restingHeight = restingHeight(model); // measured before it is posed anywhere
     const old = this.model;
     this.model = model;
     this.animated.setModel(model);
@@ -65,10 +63,6 @@ export class StudioScene {
       this.shownTrack = track;
     }
     this.trajectory.setVisible(view.showTrajectory);
-    this.gizmo.setMode(editor.gizmoMode);
-    this.gizmo.setSpace(editor.gizmoSpace);
-    this.gizmo.setSnap(editor.snap);
-    this.gizmo.attach(selected, selected !== null ? track.keys[selected] : null);
     this.stage.invalidate();
   }
 

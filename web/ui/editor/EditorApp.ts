@@ -8,6 +8,7 @@ import { readStartDocument } from '../../state/persistence/startDocument';
 import { defaultDocument } from '../../state/document/StudioDocument';
 import { UndoHistory } from '../../state/document/UndoHistory';
 import { createBuiltinModel } from '../../scene/builtinModels';
+import { KeyTools } from '../../scene/KeyTools';
 import { formatSeconds } from '../dom';
 import { editRefusalMessage } from '../documentMessages';
 import { DEFAULT_MODEL } from '../document/DocumentSession';
@@ -70,16 +71,17 @@ export class EditorApp {
     const runtime = new PlayerRuntime({
       viewport, store,
       labeler: (i, t) => localizer.t('key.label', { n: i + 1, t: formatSeconds(t) }),
-      handlers: {
-        onMove: (index, position) => store.preview({ type: 'moveKey', index, position }),
-        onRotate: (index, rotation) => store.preview({ type: 'rotateKey', index, rotation }),
-        onRelease: () => store.commit(),
-        onKey: (index) => keys.select(index),
-        onGround: (x, z, restingHeight) => keys.addAt(x, z, restingHeight),
-        onNothing: () => {},
-      },
     });
     const { playback, scene } = runtime;
+    // What clicks and gizmo drags in the scene do.
+    const tools = new KeyTools(scene, {
+      onMove: (index, position) => store.preview({ type: 'moveKey', index, position }),
+      onRotate: (index, rotation) => store.preview({ type: 'rotateKey', index, rotation }),
+      onRelease: () => store.commit(),
+      onKey: (index) => keys.select(index),
+      onGround: (x, z, restingHeight) => keys.addAt(x, z, restingHeight),
+      onNothing: () => {},
+    });
     const defaultModel = () => createBuiltinModel(DEFAULT_MODEL)!;
     scene.setModel(defaultModel());
 
@@ -183,6 +185,7 @@ export class EditorApp {
       keys.keepSelectionValid();
       const doc = store.document;
       scene.show(doc, store.compiled, editor.value);
+      tools.show(doc.track, editor.value);
       runtime.pose();
       timeline.setKeys(doc.track.keys, editor.selected);
       timeline.setSnap(editor.value.snap);
@@ -198,7 +201,7 @@ export class EditorApp {
       savedDocument: () => documents.session.current,
       selectedKey: () => editor.selected,
       language: () => localizer.language,
-      gizmoHandleScreenPosition: (axis) => scene.gizmo.translateHandleScreenPosition(axis),
+      gizmoHandleScreenPosition: (axis) => tools.gizmo.translateHandleScreenPosition(axis),
       playheadScreenPosition: () => timeline.playheadScreenPosition(),
       timelineTimeToScreenX: (t) => timeline.timeToScreenX(t),
       timelineKeyScreenPosition: (i) => timeline.keyScreenPosition(i),

@@ -54,7 +54,6 @@ export class EmbedPlayer {
       viewport: p.viewport,
       store: createDocumentModel(p.core, link.ok ? fromSavedDocument(link.document) : defaultDocument()),
       labeler: (i, t) => localizer.t('key.label', { n: i + 1, t: formatSeconds(t) }),
-      handlers: { onMove: noop, onRotate: noop, onRelease: noop, onKey: noop, onGround: noop, onNothing: noop },
     });
     this.scene.setModel(createBuiltinModel(link.ok ? link.document.model?.name ?? 'airplane' : 'airplane') ?? createBuiltinModel('airplane')!);
     // The wheel scrolls the course page, not the camera.
