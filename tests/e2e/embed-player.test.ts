@@ -80,7 +80,8 @@ describe('embedded player', () => {
     const expectState = (answer: PlayerEvent, state: Partial<PlayerEvent>) => expect(answer).toMatchObject({ type: 'keyframe-studio', event: 'state', version: 1, ...state });
 
     expectState(await ask(page, { type: 'keyframe-studio', action: 'play' }), { playing: true });
-    await page.waitForTimeout(300);
+    // Played: the playhead moves on (however slowly a loaded machine draws its frames).
+    await expect.poll(async () => (await ask(page, { type: 'keyframe-studio', action: 'getState' })).time, { timeout: 10_000 }).toBeGreaterThan(1);
     const paused = await ask(page, { type: 'keyframe-studio', action: 'pause' });
     expectState(paused, { playing: false });
     expect(paused.time, 'it played').toBeGreaterThan(1);
