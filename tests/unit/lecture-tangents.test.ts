@@ -53,6 +53,8 @@ function negatedColumn2(k: Key): Vec3 {
 
 const scaled = (a: ArrayLike<number>, k: number): Vec3 => [a[0] * k, a[1] * k, a[2] * k];
 const size = (a: ArrayLike<number>) => Math.hypot(a[0], a[1], a[2]);
+/** The velocity of the straight line from key `a` to key `b`: (p_b - p_a) / (t_b - t_a). */
+const chordVelocity = (a: Key, b: Key): Vec3 => scaled([0, 1, 2].map((c) => b.position[c] - a.position[c]), 1 / (b.time - a.time));
 
 describe.each(samplers)('$name', (sampler) => {
   it('next-difference passes through every key, and at key i < n-1 its velocity is (p_{i+1} - p_i) / d_i', () => {
@@ -60,14 +62,12 @@ describe.each(samplers)('$name', (sampler) => {
       const f = sampler.prepare(hermite(keys, 'next-difference'));
       for (const k of keys) expect(maxDiff(f.position(k.time), k.position)).toBeLessThan(1e-8);
       for (let i = 0; i < keys.length - 1; i++) {
-        const d = keys[i + 1].time - keys[i].time;
-        const expected = scaled([0, 1, 2].map((c) => keys[i + 1].position[c] - keys[i].position[c]), 1 / d);
+        const expected = chordVelocity(keys[i], keys[i + 1]);
         expect(maxDiff(f.velocity(keys[i].time, 'right'), expected)).toBeLessThan(1e-7 * (1 + size(expected)));
       }
       // The last key takes the last segment's difference.
       const n = keys.length;
-      const d = keys[n - 1].time - keys[n - 2].time;
-      const last = scaled([0, 1, 2].map((c) => keys[n - 1].position[c] - keys[n - 2].position[c]), 1 / d);
+      const last = chordVelocity(keys[n - 2], keys[n - 1]);
       expect(maxDiff(f.velocity(keys[n - 1].time, 'left'), last)).toBeLessThan(1e-7 * (1 + size(last)));
       f.dispose();
     }), { numRuns: RUNS });
