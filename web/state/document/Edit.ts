@@ -13,6 +13,8 @@ export type Edit =
   | { readonly type: 'rotateKey'; readonly index: number; readonly rotation: Quat }
   /** `clamp`: keep the key between its neighbours (dragging); otherwise a colliding time is refused (typing). */
   | { readonly type: 'retimeKey'; readonly index: number; readonly time: number; readonly clamp: boolean }
+  /** Every key's time at once (`times[i]` for key i, one per key); times that do not increase are refused. */
+  | { readonly type: 'setKeyTimes'; readonly times: readonly number[] }
   | { readonly type: 'setPositionMethod'; readonly method: PositionMethod }
   | { readonly type: 'setOrientationMethod'; readonly method: OrientationMethod }
   | { readonly type: 'setTangentMode'; readonly mode: TangentMode }

@@ -1,6 +1,7 @@
 import type { DocumentStore } from './DocumentStore';
 import type { EditorState } from '../EditorState';
 import { placeKeyAhead, placeKeyAt, placeKeyNearby, type KeyPlacement } from './keyPlacement';
+import { TIME_STEP } from './StudioDocument';
 
 /** Key edits that also move the selection (the new key becomes selected, a deleted one lets go). */
 export class KeyCommands {
@@ -30,6 +31,11 @@ export class KeyCommands {
     if (i === null || !this.store.apply({ type: 'deleteKey', index: i })) return false;
     this.editor.set({ selected: null });
     return true;
+  }
+
+  /** Every key at the lecture's sample program's times, t = 1, 2, …, n, as one edit. */
+  retimeToLecture(): boolean {
+    return this.store.apply({ type: 'setKeyTimes', times: this.keys.map((_, i) => (i + 1) * TIME_STEP) });
   }
 
   select(index: number | null): void {

@@ -30,6 +30,10 @@ export function applyEdit(doc: StudioDocument, edit: Edit): StudioDocument {
       checkIndex(doc, edit.index);
       checkNumbers([edit.time]);
       return withKey(doc, edit.index, { time: retime(doc.track.keys, edit.index, edit.time, edit.clamp) });
+    case 'setKeyTimes':
+      if (edit.times.length !== doc.track.keys.length) throw new EditRefused('noSuchKey', { key: Math.min(edit.times.length, doc.track.keys.length) + 1 });
+      checkNumbers(edit.times);
+      return withKeys(doc, doc.track.keys.map((k, i) => ({ ...k, time: edit.times[i] })));
     case 'setPositionMethod':
       return withTrack(doc, { position: edit.method });
     case 'setOrientationMethod':
