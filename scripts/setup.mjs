@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // Makes a fresh clone runnable: installs what is missing, then builds the WASM core.
 //   node scripts/setup.mjs            npm packages, emscripten, the .wasm files (for `npm start`)
-//   node scripts/setup.mjs --browser  also Chromium (for the browser tests in `npm test`)
+//   node scripts/setup.mjs --browser  also Chromium and g++ (for the browser and C++ export tests in `npm test`)
 // Only Node's own modules are used here: this runs before node_modules exists.
 import { execFileSync, spawnSync } from 'node:child_process';
 import { existsSync, statSync } from 'node:fs';
@@ -67,6 +67,13 @@ function ensureChromium() {
   if (!existsSync(CHROMIUM)) fail(`${CHROMIUM} is still missing after installing chromium`);
 }
 
+/** g++, which compiles the C++ the app exports for the lecture's sample program (tests/unit/cpp-export.test.ts). */
+function ensureCompiler() {
+  if (has('g++')) return;
+  aptInstall('g++', 'g++, which compiles the exported C++ in the tests');
+  if (!has('g++')) fail('g++ is still missing after installing g++');
+}
+
 /** A Japanese font, so the browser tests' screenshots show the Japanese UI as a person sees it. */
 function ensureJapaneseFont() {
   const fonts = spawnSync('fc-list', [':lang=ja'], { encoding: 'utf8' });
@@ -79,6 +86,7 @@ ensureEmscripten();
 if (wantBrowser) {
   ensureChromium();
   ensureJapaneseFont();
+  ensureCompiler();
 }
 const { buildWasm } = await import('./build-wasm.mjs');
 buildWasm({ log: say });
