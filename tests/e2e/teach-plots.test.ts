@@ -3,6 +3,7 @@
 // (during the drag too); a click on a plot seeks; B shows the construction, the formula and the basis weights.
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
+import { weightText } from '../../web/scene/weightText';
 import { useBrowser } from './browser';
 import { frames, openStill, plotInk, read, teaching } from './teach-helpers';
 
@@ -112,7 +113,7 @@ describe('how the curve is built', () => {
     expect(bezier.u).toBeCloseTo(0.5, 6);
     // Bernstein weights at u = 1/2: 1/8, 3/8, 3/8, 1/8.
     bezier.weights.forEach((w, k) => expect(w).toBeCloseTo([0.125, 0.375, 0.375, 0.125][k], 9));
-    expect(bezier.basis.weights).toEqual(bezier.weights.map((w, k) => `key ${k + 1}  ${w.toFixed(2)}`));
+    expect(bezier.basis.weights).toEqual(bezier.weights.map((w, k) => `key ${k + 1}  ${weightText(w)}`));
     // The construction's end point is the core's position now.
     const pose = await read(page, (h, t) => h.sampleCore(t), await read(page, (h) => h.time()));
     const result = bezier.points.find((p) => p.role === 'result')!;

@@ -4,6 +4,7 @@ import { bernsteinBasis, bsplineBasis, hermiteBasis } from '../core/basis';
 import { bezierGroup, bezierGroupParameter, type BezierGroup } from '../core/bezierGroups';
 import type { ReferenceTrack } from '../core/ReferenceTrack';
 import { FatPolyline } from './FatPolyline';
+import { weightText } from './weightText';
 
 /** What a construction point is: a control point (with its weight), a de Casteljau point, a solved B-spline point, the result. */
 export type PointRole = 'control' | 'casteljau' | 'solved' | 'result';
@@ -43,9 +44,9 @@ type Point = { readonly [index: number]: number };
  */
 export class ConstructionOverlay {
   readonly root = new Group();
-  private readonly polygon = new FatPolyline({ color: 0xf4f7fb, width: 2.5, opacity: 0.9, dash: { size: 0.16, gap: 0.1 } });
-  private readonly levels = CASTELJAU_COLORS.map((color) => new FatPolyline({ color, width: 2.5 }));
-  private readonly solvedPolygon = new FatPolyline({ color: 0xcc79a7, width: 1.5, opacity: 0.75, dash: { size: 0.1, gap: 0.1 } });
+  private readonly polygon = new FatPolyline({ color: 0xf4f7fb, width: 3, opacity: 0.9, dash: { size: 0.16, gap: 0.1 } });
+  private readonly levels = CASTELJAU_COLORS.map((color) => new FatPolyline({ color, width: 3.5 }));
+  private readonly solvedPolygon = new FatPolyline({ color: 0xcc79a7, width: 2.5, opacity: 0.75, dash: { size: 0.1, gap: 0.1 } });
   private readonly links: FatPolyline[] = [];
   /** Every line but the links (which grow on demand). */
   private readonly lines: FatPolyline[];
@@ -72,7 +73,7 @@ export class ConstructionOverlay {
     const headGeometry = new ConeGeometry(ARROW_HEAD * 0.55, ARROW_HEAD * 1.6, 14).translate(0, -ARROW_HEAD * 0.8, 0);
     const headMaterial = new MeshBasicMaterial({ color: 0xff7ab8, toneMapped: false });
     for (let k = 0; k < 2; k++) {
-      const shaft = new FatPolyline({ color: 0xff7ab8, width: 4 });
+      const shaft = new FatPolyline({ color: 0xff7ab8, width: 4.5 });
       const head = new Mesh(headGeometry, headMaterial);
       this.arrows.push({ shaft, head });
       this.root.add(shaft.line, head);
@@ -224,7 +225,7 @@ export class ConstructionOverlay {
 
   private link(from: Point, to: Point): void {
     if (this.links.length <= this.usedLinks) {
-      const line = new FatPolyline({ color: 0xcc79a7, width: 2, dash: { size: 0.06, gap: 0.08 } });
+      const line = new FatPolyline({ color: 0xcc79a7, width: 2.5, dash: { size: 0.06, gap: 0.08 } });
       line.setResolution(...this.resolution);
       drawOnTop(line);
       this.links.push(line);
@@ -291,9 +292,4 @@ const ON_TOP = 10;
 function drawOnTop(line: FatPolyline): void {
   line.material.depthTest = false;
   line.line.renderOrder = ON_TOP;
-}
-
-/** A weight as shown next to its point. */
-function weightText(w: number): string {
-  return w.toFixed(2);
 }

@@ -1,6 +1,6 @@
-// How each method looks wherever methods are compared (paths, ghosts, legend, plots): a colour from the
-// Okabe–Ito palette (told apart with any colour vision) plus a dash pattern and a marker shape, so that
-// no method is recognised by its colour alone.
+// How each method looks wherever methods are compared (paths, ghosts, legend, plots): a colour told apart with
+// normal vision and with protanopia or deuteranopia (tests/unit/method-colours.test.ts: lightness does the work
+// that red–green cannot), plus a dash pattern and a marker shape, so that no method is recognised by colour alone.
 import type { OrientationMethod, PositionMethod } from '../core/types';
 
 export type MarkerShape = 'circle' | 'square' | 'triangle' | 'diamond' | 'star' | 'cross' | 'ring' | 'hexagon';
@@ -22,11 +22,11 @@ function style(color: number, dash: MethodStyle['dash'], plotDash: number[], sha
 }
 
 export const POSITION_STYLES: Readonly<Record<PositionMethod, MethodStyle>> = {
-  linear: style(0xe69f00, null, [], 'square'), // orange
-  hermite: style(0x56b4e9, { size: 0.5, gap: 0.18 }, [10, 4], 'circle'), // sky blue
-  bezier: style(0x009e73, { size: 0.22, gap: 0.16 }, [5, 4], 'triangle'), // bluish green
+  linear: style(0xd55e00, null, [], 'square'), // vermillion (dark for a dichromat, against the light yellow)
+  hermite: style(0x5fc0f0, { size: 0.5, gap: 0.18 }, [10, 4], 'circle'), // sky blue
+  bezier: style(0x7766ff, { size: 0.22, gap: 0.16 }, [5, 4], 'triangle'), // violet
   bspline: style(0xf0e442, { size: 0.08, gap: 0.14 }, [2, 4], 'diamond'), // yellow
-  'bspline-interpolating': style(0xcc79a7, { size: 0.6, gap: 0.14 }, [12, 3, 2, 3], 'star'), // reddish purple
+  'bspline-interpolating': style(0x26b890, { size: 0.6, gap: 0.14 }, [12, 3, 2, 3], 'star'), // green
 };
 
 export const ORIENTATION_STYLES: Readonly<Record<OrientationMethod, MethodStyle>> = {
@@ -34,3 +34,11 @@ export const ORIENTATION_STYLES: Readonly<Record<OrientationMethod, MethodStyle>
   euler: style(0xd55e00, null, [8, 4], 'ring'), // vermillion: the one that misbehaves
   slerp: style(0x3d9bdb, null, [], 'hexagon'), // Okabe–Ito blue (0072b2), lightened to read on the dark stage
 };
+
+/**
+ * The basis plot's four weights (key 1–4, or control point, or tangent): a palette of their own, unlike any
+ * method's colour (so that "key 1" is never read as "linear"), light to dark so the order reads without hue too.
+ */
+export const BASIS_STYLES: readonly { readonly color: number; readonly css: string; readonly dash: readonly number[] }[] = [
+  0xf4f7fb, 0xff9eb8, 0xc2a070, 0x7f8cff,
+].map((color, k) => ({ color, css: `#${color.toString(16).padStart(6, '0')}`, dash: [[], [8, 4], [3, 3], [12, 3, 2, 3]][k] }));

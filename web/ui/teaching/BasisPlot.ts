@@ -5,15 +5,10 @@ import type { PositionMethod } from '../../core/types';
 import type { ConstructionState } from '../../scene/ConstructionOverlay';
 import { element } from '../dom';
 import { PLOT_AXIS } from './MotionPlot';
+import { BASIS_STYLES as WEIGHT_STYLES } from '../../scene/methodStyles';
+import { weightText } from '../../scene/weightText';
 import type { Localizer } from '../strings';
 
-/** The four weights' colours and dashes (Okabe–Ito, as the method styles). */
-const WEIGHT_STYLES = [
-  { css: '#e69f00', dash: [] },
-  { css: '#56b4e9', dash: [8, 4] },
-  { css: '#009e73', dash: [3, 3] },
-  { css: '#cc79a7', dash: [12, 3, 2, 3] },
-] as const;
 const SAMPLES = 101;
 const WIDTH = 330;
 const HEIGHT = 112;
@@ -128,7 +123,7 @@ export class BasisPlot {
           : method === 'bspline-interpolating' ? t('basis.control', { n: index + 1 })
             : t('basis.key', { n: index + 1 });
       el.style.setProperty('--weight-color', WEIGHT_STYLES[k].css);
-      const text = `${name}  ${this.values[k].toFixed(2)}`;
+      const text = `${name}  ${weightText(this.values[k])}`;
       if (el.textContent !== text) el.textContent = text;
     }
   }
