@@ -2,6 +2,7 @@ import type { GltfAsset, GltfJson } from './glbContainer';
 import type { GltfMotion, SamplerArrays } from './gltfMotion';
 
 const FLOAT = 5126;
+const COMPONENTS = { SCALAR: 1, VEC3: 3, VEC4: 4 } as const;
 
 /**
  * `asset` with one animation added: `motion`'s translation and rotation drive node `node`, whose own
@@ -9,51 +10,42 @@ const FLOAT = 5126;
  */
 export function withMotion(asset: GltfAsset, node: number, motion: GltfMotion, name: string): GltfAsset {
   const json: GltfJson = structuredClone(asset.json);
-  const parts: Uint8Array[] = [asset.bin];
+  const { translation, rotation } = motion;
+  const data = [translation.input, translation.output, rotation.input, rotation.output];
+  const types = ['SCALAR', 'VEC3', 'SCALAR', 'VEC4'] as const;
+  // Each array starts on a 4-byte boundary after the model's data.
   let length = asset.bin.length;
-  const add = (data: Float32Array, type: 'SCALAR' | 'VEC3' | 'VEC4', withRange: boolean): number => {
-    const pad = (4 - (length % 4)) % 4;
-    if (pad) parts.push(new Uint8Array(pad));
-    length += pad;
-    const bytes = new Uint8Array(data.buffer, data.byteOffset, data.byteLength);
-    const views = (json.bufferViews ??= []);
-    views.push({ buffer: 0, byteOffset: length, byteLength: bytes.length });
-    parts.push(bytes);
-    length += bytes.length;
-    const accessors = (json.accessors ??= []);
-    const components = type === 'SCALAR' ? 1 : type === 'VEC3' ? 3 : 4;
-    accessors.push({
-      bufferView: views.length - 1, componentType: FLOAT, count: data.length / components, type,
-      ...(withRange && { min: [data[0]], max: [data[data.length - 1]] }),
-    });
-    return accessors.length - 1;
-  };
-  const sampler = (s: SamplerArrays, type: 'VEC3' | 'VEC4') => ({
-    input: add(s.input, 'SCALAR', true), output: add(s.output, type, false), interpolation: s.interpolation,
+  const offsets = data.map((array) => {
+    const at = Math.ceil(length / 4) * 4;
+    length = at + array.byteLength;
+    return at;
   });
-  const samplers = [sampler(motion.translation, 'VEC3'), sampler(motion.rotation, 'VEC4')];
+  const bin = new Uint8Array(length);
+  bin.set(asset.bin);
+  const views = (json.bufferViews ??= []);
+  const accessors = (json.accessors ??= []);
+  const first = accessors.length;
+  data.forEach((array, k) => {
+    bin.set(new Uint8Array(array.buffer, array.byteOffset, array.byteLength), offsets[k]);
+    views.push({ buffer: 0, byteOffset: offsets[k], byteLength: array.byteLength });
+    const isInput = types[k] === 'SCALAR';
+    accessors.push({
+      bufferView: views.length - 1, componentType: FLOAT, count: array.length / COMPONENTS[types[k]], type: types[k],
+      // glTF wants the range of every animation input.
+      ...(isInput && { min: [array[0]], max: [array[array.length - 1]] }),
+    });
+  });
+  const sampler = (s: SamplerArrays, at: number) => ({ input: first + at, output: first + at + 1, interpolation: s.interpolation });
   (json.animations ??= []).push({
     name,
     channels: [{ sampler: 0, target: { node, path: 'translation' } }, { sampler: 1, target: { node, path: 'rotation' } }],
-    samplers,
+    samplers: [sampler(translation, 0), sampler(rotation, 2)],
   });
   const target = json.nodes![node];
   delete target.matrix;
-  const t = motion.translation;
-  const first = t.interpolation === 'CUBICSPLINE' ? 3 : 0;
-  target.translation = Array.from(t.output.subarray(first, first + 3));
-  target.rotation = Array.from(motion.rotation.output.subarray(0, 4));
-  const bin = concat(parts, length);
+  const value = translation.interpolation === 'CUBICSPLINE' ? 3 : 0;
+  target.translation = Array.from(translation.output.subarray(value, value + 3));
+  target.rotation = Array.from(rotation.output.subarray(0, 4));
   json.buffers = [{ ...(json.buffers?.[0] ?? {}), byteLength: bin.length }];
   return { json, bin };
-}
-
-function concat(parts: readonly Uint8Array[], length: number): Uint8Array {
-  const out = new Uint8Array(length);
-  let at = 0;
-  for (const p of parts) {
-    out.set(p, at);
-    at += p.length;
-  }
-  return out;
 }
