@@ -85,7 +85,7 @@ describe('keys the smallest gap apart', () => {
   it('says so in Japanese for a Japanese browser', async () => {
     const app = await App.open(browser(), { locale: 'ja-JP', suffix: TOO_CLOSE });
     expect(await toastText(app, 'error', '共有リンクを開けませんでした')).toBe(
-      '共有リンクを開けませんでした: track.keys[1].time: キー2の時刻はキー1より0.000001秒以上後にしてください。 既定のシーンを表示しています。',
+      '共有リンクを開けませんでした: track.keys[1].time: キー2の時刻はキー1より 0.000001 秒以上後にしてください。 既定のシーンを表示しています。',
     );
     expect(finite(await app.read((h) => h.animatedMatrix()))).toBe(true);
     await app.finish();

@@ -152,7 +152,7 @@ describe('views made from the registry', () => {
     ]);
     for (const b of buttons) expect(b.icon, b.id).toBe(registry.get(b.id).icon);
     expect(toolWords(registry, 'addKey', english)).toEqual({ label: 'Add key', tooltip: 'Add key (I)' });
-    expect(toolWords(registry, 'toggleSpace', english)).toEqual({ label: 'World', tooltip: 'World (Q)' });
+    expect(toolWords(registry, 'toggleSpace', english)).toEqual({ label: 'World space', tooltip: 'World space (Q)' });
     expect(toolWords(registry, 'redo', english)).toEqual({ label: 'Redo', tooltip: 'Redo (Ctrl+Shift+Z / Ctrl+Y)' });
     expect(toolWords(registry, 'share', english)).toEqual({ label: 'Share', tooltip: 'Share' });
     expect(['undo', 'redo', 'duplicateKey', 'deleteKey'].map((id) => registry.get(id as ActionId).enabled?.())).toEqual([false, true, false, false]);

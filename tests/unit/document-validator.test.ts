@@ -111,7 +111,7 @@ describe('the words for a refusal', () => {
     const r = decodeHash(TOO_CLOSE_LINK);
     if (r.ok || r.empty) throw new Error('not refused');
     expect(reasonText(new Localizer('en'), r.error)).toBe('key 2’s time must be at least 0.000001 s after key 1’s');
-    expect(reasonText(new Localizer('ja'), r.error)).toBe('キー2の時刻はキー1より0.000001秒以上後にしてください。');
+    expect(reasonText(new Localizer('ja'), r.error)).toBe('キー2の時刻はキー1より 0.000001 秒以上後にしてください。');
     expect(r.error.message).toBe("track.keys[1].time: key 2's time must be at least 0.000001 s after key 1's");
   });
 });

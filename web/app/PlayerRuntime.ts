@@ -50,6 +50,11 @@ export class PlayerRuntime {
     this.playback.play(this.startTime, this.endTime);
   }
 
+  /** Plays, unless the system asks for less motion: then the viewer starts it. */
+  playUnlessStill(): void {
+    if (!window.matchMedia('(prefers-reduced-motion: reduce)').matches) this.play();
+  }
+
   playPause(): void {
     if (this.playback.playing) this.playback.pause();
     else this.play();
@@ -80,7 +85,7 @@ export class PlayerRuntime {
    * the object, draw if anything changed. `ready` runs once, after the first drawn frame.
    */
   run(ready: () => void): void {
-    if (!window.matchMedia('(prefers-reduced-motion: reduce)').matches) this.play();
+    this.playUnlessStill();
     let last = performance.now();
     let first = true;
     this.scene.stage.renderer.setAnimationLoop((now: number) => {

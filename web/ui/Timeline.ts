@@ -1,6 +1,6 @@
 import type { Key } from '../core/types';
 import { MIN_KEY_GAP } from '../state/document/StudioDocument';
-import { button, element, followPointer, formatSeconds } from './dom';
+import { button, element, followPointer, formatSeconds, timeText } from './dom';
 import { icon } from './icons';
 import type { Localizer } from './strings';
 
@@ -24,11 +24,19 @@ const PADDING = 18;
 /** A marker press that moves less than this is a click (select), more a drag (retime). */
 const DRAG_THRESHOLD = 3;
 const TIME_SNAP = 0.1;
+/** The slider's keyboard steps in seconds: an arrow key, Page Up / Page Down. */
+const ARROW_STEP = 0.1;
+const PAGE_STEP = 1;
 /** Ruler spacing in CSS pixels: labelled ticks at least this far apart, small ticks at least that far. */
 const MIN_LABEL_SPACING = 44;
 const MIN_TICK_SPACING = 9;
 /** Small ticks as a fraction of the labelled step, finest first. */
 const MINOR_FRACTIONS = [0.1, 0.2, 0.5, 1];
+
+/** `t` rounded to a millionth of a second: slider steps add up without drift (1.1 + 1 is 2.1). */
+function roundTime(t: number): number {
+  return Math.round(t * 1e6) / 1e6;
+}
 
 /** The smallest of 1, 2, 5 × 10^k (seconds) that is at least `min` (and at least 1 s). */
 function niceStep(min: number): number {
@@ -79,7 +87,10 @@ export class Timeline {
     this.fieldLabel.htmlFor = this.field.id;
     this.startButton.append(icon('toStart'));
     this.endButton.append(icon('toEnd'));
-    this.track.append(this.ruler, this.span, this.lane, this.playhead);
+    // The playhead's line runs under the key markers, so it never hides a key's number.
+    this.track.append(this.ruler, this.span, this.playhead, this.lane);
+    this.track.tabIndex = 0;
+    this.track.setAttribute('role', 'slider');
     this.playhead.append(element('div', 'tl-playhead-handle'));
     const transport = element('div', 'tl-transport');
     transport.append(this.startButton, this.playButton, this.endButton, this.readout);
@@ -90,6 +101,7 @@ export class Timeline {
     parent.append(this.root);
 
     this.listenScrub();
+    this.listenSliderKeys();
     this.listenField();
     new ResizeObserver(() => this.layout()).observe(this.track);
     localizer.bind(() => this.relabel());
@@ -123,7 +135,10 @@ export class Timeline {
     if (time === this.shownTime) return;
     this.shownTime = time;
     this.playhead.style.transform = `translateX(${this.timeToX(time)}px)`;
-    this.readout.textContent = this.localizer.t('timeline.time', { t: formatSeconds(time) });
+    const text = timeText(this.localizer, time);
+    this.readout.textContent = text;
+    this.track.setAttribute('aria-valuenow', String(roundTime(time)));
+    this.track.setAttribute('aria-valuetext', text);
   }
 
   /** Viewport x (CSS pixels) of `time` on the track. */
@@ -172,7 +187,12 @@ export class Timeline {
       if (!key) return;
       m.style.left = `${this.timeToX(key.time, width)}px`;
       m.classList.toggle('selected', i === this.selected);
+      const name = this.localizer.t('timeline.keyName', { n: i + 1, time: timeText(this.localizer, key.time) });
+      if (m.getAttribute('aria-label') !== name) m.setAttribute('aria-label', name);
+      m.setAttribute('aria-pressed', String(i === this.selected));
     });
+    this.track.setAttribute('aria-valuemin', String(roundTime(this.firstTime)));
+    this.track.setAttribute('aria-valuemax', String(roundTime(this.lastTime)));
     const first = this.timeToX(this.keys[0]?.time ?? 0, width);
     const last = this.timeToX(this.keys[this.keys.length - 1]?.time ?? 0, width);
     this.span.style.left = `${first}px`;
@@ -200,12 +220,35 @@ export class Timeline {
     this.ruler.replaceChildren(...ticks);
   }
 
+  private get firstTime(): number {
+    return this.keys[0]?.time ?? 0;
+  }
+
+  private get lastTime(): number {
+    return this.keys[this.keys.length - 1]?.time ?? 0;
+  }
+
+  /** A marker is a button: Enter or Space (or a screen reader's click) selects its key and puts the playhead there. */
   private addMarker(index: number): HTMLElement {
-    const m = element('div', 'tl-key');
+    const m = element('button', 'tl-key');
+    m.type = 'button';
     m.append(element('span', 'tl-key-number', String(index + 1)));
     m.addEventListener('pointerdown', (e) => this.onMarkerDown(e, index));
+    m.addEventListener('click', (e) => e.detail === 0 && this.activateMarker(index));
+    m.addEventListener('keydown', (e) => {
+      if (e.key !== ' ') return;
+      e.preventDefault(); // Space selects here; it does not play
+      this.activateMarker(index);
+    });
     this.lane.append(m);
     return m;
+  }
+
+  private activateMarker(index: number): void {
+    const key = this.keys[index];
+    if (!key) return;
+    this.handlers.selectKey(index);
+    this.handlers.seek(key.time);
   }
 
   private onMarkerDown(e: PointerEvent, index: number): void {
@@ -247,6 +290,21 @@ export class Timeline {
     });
   }
 
+  /** The track as a slider: arrows step 0.1 s, Page Up / Page Down 1 s, Home and End go to the first and last key. */
+  private listenSliderKeys(): void {
+    this.track.addEventListener('keydown', (e) => {
+      if (e.target !== this.track || e.ctrlKey || e.metaKey || e.altKey) return;
+      const steps: Record<string, number> = { ArrowRight: ARROW_STEP, ArrowUp: ARROW_STEP, ArrowLeft: -ARROW_STEP, ArrowDown: -ARROW_STEP, PageUp: PAGE_STEP, PageDown: -PAGE_STEP };
+      let time: number;
+      if (e.key === 'Home') time = this.firstTime;
+      else if (e.key === 'End') time = this.lastTime;
+      else if (e.key in steps) time = Math.min(this.lastTime, Math.max(this.firstTime, roundTime(this.time + steps[e.key])));
+      else return;
+      e.preventDefault(); // the slider's key, not the editor's shortcut
+      this.handlers.seek(time);
+    });
+  }
+
   private listenField(): void {
     const submit = (): void => {
       if (this.selected === null) return;
@@ -283,11 +341,11 @@ export class Timeline {
     this.startButton.title = this.localizer.t('timeline.start') + ' (Home)';
     this.endButton.title = this.localizer.t('timeline.end') + ' (End)';
     this.root.setAttribute('aria-label', this.localizer.t('timeline.label'));
+    this.track.setAttribute('aria-label', this.localizer.t('timeline.playhead'));
     this.fieldUnit.textContent = this.localizer.t('timeline.seconds');
     this.relabelPlay();
     this.relabelField();
-    this.shownTime = NaN;
-    this.setTime(this.time, this.playing);
+    this.layout(); // the markers' names and the readout
   }
 
   private relabelPlay(): void {

@@ -46,6 +46,7 @@ export class Toast {
 
   constructor(parent: HTMLElement, private readonly localizer: Localizer) {
     this.list.setAttribute('role', 'status');
+    this.list.setAttribute('aria-live', 'polite');
     this.more.hidden = true;
     this.region.append(this.more, this.list);
     parent.append(this.region);

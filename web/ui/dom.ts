@@ -1,4 +1,5 @@
 import { icon, type IconName } from './icons';
+import type { Localizer } from './strings';
 
 /** Creates an element with a class and optional text (text only ever goes in through textContent). */
 export function element<K extends keyof HTMLElementTagNameMap>(tag: K, className = '', text = ''): HTMLElementTagNameMap[K] {
@@ -35,6 +36,16 @@ export function iconButton(className: string, iconName: IconName, onClick: () =>
 /** Formats seconds for display: two decimals. */
 export function formatSeconds(t: number): string {
   return t.toFixed(2);
+}
+
+/** A time as the UI shows it, number and unit: "1.00 秒", "1.00 s". */
+export function timeText(l: Localizer, t: number): string {
+  return l.t('timeline.time', { t: formatSeconds(t) });
+}
+
+/** A key's label in the 3D view: its number and time. */
+export function keyLabelText(l: Localizer, index: number, time: number): string {
+  return l.t('key.label', { n: index + 1, time: timeText(l, time) });
 }
 
 /**

@@ -15,7 +15,8 @@ export class CopyField {
   private readonly status = element('p', 'kf-copy-status');
   private statusId: StringId | null = null;
 
-  constructor(private readonly localizer: Localizer, multiline: boolean) {
+  /** `label`: the field's name for a screen reader (what the text is), unless a visible label names it. */
+  constructor(private readonly localizer: Localizer, multiline: boolean, private readonly label?: StringId) {
     this.field = multiline ? element('textarea', 'kf-copy-field') : element('input', 'kf-copy-field');
     this.field.readOnly = true;
     this.field.spellcheck = false;
@@ -59,6 +60,7 @@ export class CopyField {
 
   private relabel(): void {
     this.copyButton.textContent = this.localizer.t('copy.button');
+    if (this.label) this.field.setAttribute('aria-label', this.localizer.t(this.label));
     this.setStatus(this.statusId);
   }
 }

@@ -41,7 +41,7 @@ export class EmbedDialog {
 
   constructor(parent: HTMLElement, private readonly localizer: Localizer) {
     this.dialog = new Dialog(parent, localizer, 'embed.title', 'embed-dialog');
-    this.snippet = new CopyField(localizer, true);
+    this.snippet = new CopyField(localizer, true, 'embed.snippetLabel');
     for (const [input, size] of [[this.width, DEFAULT_EMBED_SIZE.width], [this.height, DEFAULT_EMBED_SIZE.height]] as const) {
       input.type = 'number';
       input.min = String(MIN_SIZE);

@@ -23,7 +23,7 @@ export class ShareDialog {
 
   constructor(parent: HTMLElement, private readonly localizer: Localizer) {
     this.dialog = new Dialog(parent, localizer, 'share.title', 'share-dialog');
-    this.link = new CopyField(localizer, false);
+    this.link = new CopyField(localizer, false, 'share.linkLabel');
     this.link.field.setAttribute('aria-label', localizer.t('share.title'));
     this.dialog.body.append(this.intro, this.link.root, this.details);
     localizer.bind(() => this.render());

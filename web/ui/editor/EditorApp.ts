@@ -9,7 +9,8 @@ import { defaultDocument } from '../../state/document/StudioDocument';
 import { UndoHistory } from '../../state/document/UndoHistory';
 import { createBuiltinModel } from '../../scene/builtinModels';
 import { KeyTools } from '../../scene/KeyTools';
-import { formatSeconds } from '../dom';
+import { keyLabelText } from '../dom';
+import { describeStage } from '../methodWords';
 import { editRefusalMessage } from '../documentMessages';
 import { DEFAULT_MODEL } from '../document/DocumentSession';
 import { DocumentUi } from '../document/DocumentUi';
@@ -70,7 +71,7 @@ export class EditorApp {
     // The playhead and the 3D scene.
     const runtime = new PlayerRuntime({
       viewport, store,
-      labeler: (i, t) => localizer.t('key.label', { n: i + 1, t: formatSeconds(t) }),
+      labeler: (i, t) => keyLabelText(localizer, i, t),
     });
     const { playback, scene } = runtime;
     // What clicks and gizmo drags in the scene do.
@@ -101,7 +102,7 @@ export class EditorApp {
         keys.select(null);
         scene.frameAll(store.document.track.keys);
         playback.seek(runtime.startTime);
-        runtime.play();
+        runtime.playUnlessStill();
       },
     });
     const teachingMenu = new TeachingMenu(localizer, { set: (patch) => teaching.state.set(patch), openPreset: (id) => teaching.openPreset(id) });
@@ -192,10 +193,14 @@ export class EditorApp {
       menu.setDocument(doc);
       toolbar.refresh();
       badge.setTrack(doc.track);
+      describeStage(scene.stage.renderer.domElement, localizer, doc.track);
     };
     store.subscribe(show);
     editor.subscribe(show);
-    localizer.bind(() => scene.markers.relabel());
+    localizer.bind(() => {
+      scene.markers.relabel();
+      describeStage(scene.stage.renderer.domElement, localizer, store.document.track);
+    });
     show();
     hook.connect(runtime.readers({
       savedDocument: () => documents.session.current,

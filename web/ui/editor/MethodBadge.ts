@@ -1,5 +1,6 @@
-import { resolvedMethods, type Track } from '../../core/types';
+import type { Track } from '../../core/types';
 import { element } from '../dom';
+import { methodWords } from '../methodWords';
 import type { Localizer } from '../strings';
 
 /** The current methods in large type at the top centre (readable from the back of a lecture hall); flashes on change. */
@@ -34,11 +35,7 @@ export class MethodBadge {
     const t = this.localizer.t.bind(this.localizer);
     this.positionName.textContent = t('badge.position');
     this.orientationName.textContent = t('badge.orientation');
-    const m = resolvedMethods(track);
-    let position = t(`position.${m.position}`);
-    if (m.position === 'hermite') position += ` · ${t(`tangents.${m.tangents}`)}`;
-    let orientation = t(`orientation.${m.orientation}`);
-    if (m.orientation === 'euler') orientation += ` · ${m.eulerOrder}`;
+    const { position, orientation } = methodWords(this.localizer, track);
     this.position.textContent = position;
     this.orientation.textContent = orientation;
     const key = `${track.position}|${track.tangents}|${track.orientation}|${track.eulerOrder}`;
