@@ -1,8 +1,9 @@
-import { Group, type Object3D, type Raycaster, type Vector3 } from 'three';
+import { Group, type Camera, type Object3D, type Raycaster, type Vector3 } from 'three';
 import { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import type { Key } from '../core/types';
 import { GhostInstances } from './GhostInstances';
 import { GhostMaterials } from './GhostMaterials';
+import { KeyLabelLayout } from './KeyLabelLayout';
 import { MODEL_SIZE } from './fitModel';
 
 /** Writes a key's label text (the UI owns the words). */
@@ -11,7 +12,7 @@ export type KeyLabeler = (index: number, time: number) => string;
 const NORMAL = { opacity: 0.38, emissive: null };
 const SELECTED = { opacity: 0.62, emissive: 0x1d4f7a };
 /** A label hangs this high above its key, upright. */
-const LABEL_HEIGHT = MODEL_SIZE * 0.45;
+export const LABEL_HEIGHT = MODEL_SIZE * 0.45;
 
 /** The keys as see-through copies of the model at their poses, each labelled with its number and time. */
 export class KeyMarkers {
@@ -19,6 +20,9 @@ export class KeyMarkers {
   private readonly ghostRoot = new Group();
   private readonly labelRoot = new Group();
   private readonly labels: CSS2DObject[] = [];
+  /** Each label's full text (the layout may show the key number alone, or hide the label, where labels would overlap). */
+  private readonly texts: string[] = [];
+  private readonly layout = new KeyLabelLayout();
   private normalLook = new GhostMaterials(NORMAL);
   private selectedLook = new GhostMaterials(SELECTED);
   /** Every key but the selected one, and the selected one in its own look. */
@@ -58,15 +62,29 @@ export class KeyMarkers {
     });
     this.poseGhosts();
     this.relabel();
+    this.layout.invalidate();
   }
 
   /** Rewrites the labels (after an edit or a language change); an unchanged text is left alone. */
   relabel(): void {
+    this.texts.length = this.keys.length;
     this.keys.forEach((key, i) => {
-      const element = this.labels[i].element;
       const text = this.labeler(i, key.time);
-      if (element.textContent !== text) element.textContent = text;
+      if (this.texts[i] === text) return;
+      this.texts[i] = text;
+      this.labels[i].element.textContent = text;
+      this.labels[i].visible = true;
+      this.layout.invalidate();
     });
+  }
+
+  /** Keeps the labels from overlapping as seen by `camera` in a view of width × height (call before drawing). */
+  declutter(camera: Camera, width: number, height: number): void {
+    if (!this.root.visible || !this.labelRoot.visible) {
+      this.layout.invalidate();
+      return;
+    }
+    this.layout.apply(this.labels, this.texts, camera, width, height, this.selectedIndex);
   }
 
   setVisible(keys: boolean, labels: boolean): void {

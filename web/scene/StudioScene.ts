@@ -32,7 +32,10 @@ export class StudioScene {
     this.markers = new KeyMarkers(labeler);
     this.stage.scene.add(this.animated.root, this.markers.root, this.trajectory.root);
     this.stage.onResize((w, h) => this.trajectory.setResolution(w, h));
-    this.stage.onBeforeDraw(() => this.markers.sortFrom(this.stage.camera.position));
+    this.stage.onBeforeDraw(() => {
+      this.markers.sortFrom(this.stage.camera.position);
+      this.markers.declutter(this.stage.camera, this.stage.width, this.stage.height);
+    });
   }
 
   /** How high a key's origin sits when the model rests on the floor. */
