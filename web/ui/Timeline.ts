@@ -89,8 +89,9 @@ export class Timeline {
     this.endButton.append(icon('toEnd'));
     // The playhead's line runs under the key markers, so it never hides a key's number.
     this.track.append(this.ruler, this.span, this.playhead, this.lane);
-    this.track.tabIndex = 0;
-    this.track.setAttribute('role', 'slider');
+    // The ruler is the slider (the markers beside it are buttons of their own: no control inside another).
+    this.ruler.tabIndex = 0;
+    this.ruler.setAttribute('role', 'slider');
     this.playhead.append(element('div', 'tl-playhead-handle'));
     const transport = element('div', 'tl-transport');
     transport.append(this.startButton, this.playButton, this.endButton, this.readout);
@@ -137,8 +138,8 @@ export class Timeline {
     this.playhead.style.transform = `translateX(${this.timeToX(time)}px)`;
     const text = timeText(this.localizer, time);
     this.readout.textContent = text;
-    this.track.setAttribute('aria-valuenow', String(roundTime(time)));
-    this.track.setAttribute('aria-valuetext', text);
+    this.ruler.setAttribute('aria-valuenow', String(roundTime(time)));
+    this.ruler.setAttribute('aria-valuetext', text);
   }
 
   /** Viewport x (CSS pixels) of `time` on the track. */
@@ -191,8 +192,8 @@ export class Timeline {
       if (m.getAttribute('aria-label') !== name) m.setAttribute('aria-label', name);
       m.setAttribute('aria-pressed', String(i === this.selected));
     });
-    this.track.setAttribute('aria-valuemin', String(roundTime(this.firstTime)));
-    this.track.setAttribute('aria-valuemax', String(roundTime(this.lastTime)));
+    this.ruler.setAttribute('aria-valuemin', String(roundTime(this.firstTime)));
+    this.ruler.setAttribute('aria-valuemax', String(roundTime(this.lastTime)));
     const first = this.timeToX(this.keys[0]?.time ?? 0, width);
     const last = this.timeToX(this.keys[this.keys.length - 1]?.time ?? 0, width);
     this.span.style.left = `${first}px`;
@@ -290,10 +291,10 @@ export class Timeline {
     });
   }
 
-  /** The track as a slider: arrows step 0.1 s, Page Up / Page Down 1 s, Home and End go to the first and last key. */
+  /** The ruler as a slider: arrows step 0.1 s, Page Up / Page Down 1 s, Home and End go to the first and last key. */
   private listenSliderKeys(): void {
-    this.track.addEventListener('keydown', (e) => {
-      if (e.target !== this.track || e.ctrlKey || e.metaKey || e.altKey) return;
+    this.ruler.addEventListener('keydown', (e) => {
+      if (e.ctrlKey || e.metaKey || e.altKey) return;
       const steps: Record<string, number> = { ArrowRight: ARROW_STEP, ArrowUp: ARROW_STEP, ArrowLeft: -ARROW_STEP, ArrowDown: -ARROW_STEP, PageUp: PAGE_STEP, PageDown: -PAGE_STEP };
       let time: number;
       if (e.key === 'Home') time = this.firstTime;
@@ -341,7 +342,7 @@ export class Timeline {
     this.startButton.title = this.localizer.t('timeline.start') + ' (Home)';
     this.endButton.title = this.localizer.t('timeline.end') + ' (End)';
     this.root.setAttribute('aria-label', this.localizer.t('timeline.label'));
-    this.track.setAttribute('aria-label', this.localizer.t('timeline.playhead'));
+    this.ruler.setAttribute('aria-label', this.localizer.t('timeline.playhead'));
     this.fieldUnit.textContent = this.localizer.t('timeline.seconds');
     this.relabelPlay();
     this.relabelField();

@@ -56,6 +56,8 @@ export class MethodExplainer {
 
   constructor(parent: HTMLElement, private readonly localizer: Localizer) {
     // No font is asked for here: KaTeX's fonts come when a formula is first shown, not with the views.
+    // A wide formula scrolls sideways: it takes the focus, so the keyboard can scroll it too.
+    for (const f of [this.positionFormula, this.tangentFormula, this.orientationFormula]) f.tabIndex = 0;
     this.root.append(this.positionName, this.positionText, this.positionFormula, this.tangentFormula, this.orientationName, this.orientationText, this.orientationFormula);
     parent.append(this.root);
   }
