@@ -16,7 +16,7 @@ export interface PlayerRuntimeParts {
 /** The hook readers that depend on the page's own widgets. */
 export type PageReaders = Pick<HookReaders,
   'savedDocument' | 'selectedKey' | 'language' | 'gizmoHandleScreenPosition' | 'playheadScreenPosition'
-  | 'timelineTimeToScreenX' | 'timelineKeyScreenPosition' | 'teaching' | 'teachingLoading'>;
+  | 'timelineTimeToScreenX' | 'timelineKeyScreenPosition' | 'teaching' | 'teachingLoading' | 'homework' | 'inspector' | 'homeworkLoading'>;
 
 /**
  * What the editor and the embedded player share: the store, the playhead, the 3D scene posed from the

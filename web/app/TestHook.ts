@@ -32,6 +32,9 @@ export interface ScreenPoint {
  *   badges, the construction and basis weights); see TeachingSnapshot in web/ui/teaching/TeachingViews.ts. Null
  *   until the views are first opened (their code loads then) and on the pages without them.
  * - `teachingLoading()`: true while the teaching views' code is being fetched (wait for false, then read).
+ * - `homework()`: the check of a program's output (HomeworkSnapshot), or null before an output was read.
+ * - `inspector()`: what the UpdateModelMat inspector shows (InspectorSnapshot), or null before it was first opened.
+ * - `homeworkLoading()`: true while the report tools' code is being fetched.
  */
 export interface KeyframeStudioHook {
   readonly ready: boolean;
@@ -56,15 +59,52 @@ export interface KeyframeStudioHook {
   /** Null where the teaching views do not run (the embedded player) or were not opened yet. */
   teaching(): TeachingSnapshot | null;
   teachingLoading(): boolean;
+  homework(): HomeworkSnapshot | null;
+  inspector(): InspectorSnapshot | null;
+  homeworkLoading(): boolean;
+}
+
+/** The report check of a program's output (the diagnosis codes best first; firstDeviationTime null when it matches). */
+export interface HomeworkSnapshot {
+  readonly lines: number;
+  readonly maxPositionError: number;
+  readonly maxAngleErrorDeg: number;
+  readonly firstDeviationTime: number | null;
+  readonly diagnosis: readonly string[];
+  readonly wrongSegments: readonly number[];
+  /** The student's path and ghost in the 3D view. */
+  readonly student: { readonly visible: boolean; readonly pathPoints: number; readonly ghostMatrix: number[] };
+}
+
+/** What the UpdateModelMat inspector shows at the playhead (the trace of web/homework/updateModelMatTrace.ts). */
+export interface InspectorSnapshot {
+  readonly visible: boolean;
+  readonly time: number;
+  readonly segNo: number;
+  readonly s: number;
+  readonly bezierSegNo: number;
+  readonly bezierS: number;
+  readonly pointIndex: number[];
+  readonly weights: number[];
+  readonly p: number[];
+  readonly q: number[];
+  readonly dot: number;
+  readonly theta: number;
+  readonly mat: number[];
+  /** What its Copy button puts on the clipboard. */
+  readonly copyText: string;
 }
 
 /** The name of the performance mark set when the first frame is drawn (time since navigation start). */
 export const FIRST_FRAME_MARK = 'keyframe-studio:first-frame';
 
 /** The readers behind the hook, given by the app once it runs. */
-export type HookReaders = Omit<KeyframeStudioHook, 'ready' | 'whenReady' | 'isReady' | 'teaching' | 'teachingLoading'> & {
+export type HookReaders = Omit<KeyframeStudioHook, 'ready' | 'whenReady' | 'isReady' | 'teaching' | 'teachingLoading' | 'homework' | 'inspector' | 'homeworkLoading'> & {
   teaching?: () => TeachingSnapshot | null;
   teachingLoading?: () => boolean;
+  homework?: () => HomeworkSnapshot | null;
+  inspector?: () => InspectorSnapshot | null;
+  homeworkLoading?: () => boolean;
 };
 
 declare global {
@@ -115,6 +155,9 @@ export function installTestHook(): { connect(readers: HookReaders): void; resolv
       return readers.teaching?.() ?? null;
     },
     teachingLoading: () => readers?.teachingLoading?.() ?? false,
+    homework: () => readers?.homework?.() ?? null,
+    inspector: () => readers?.inspector?.() ?? null,
+    homeworkLoading: () => readers?.homeworkLoading?.() ?? false,
   });
   Object.defineProperty(window, '__keyframeStudio', { value: hook, writable: false, enumerable: false, configurable: false });
   return {

@@ -13,7 +13,12 @@ const REVOKE_AFTER_MS = 60_000;
 
 /** Offers `doc` as a .json download (a blob URL: nothing leaves the machine). */
 export function downloadDocument(doc: SavedDocument, name = DOCUMENT_FILE_NAME): void {
-  const url = URL.createObjectURL(new Blob([serializeDocument(doc)], { type: 'application/json' }));
+  downloadBlob(new Blob([serializeDocument(doc)], { type: 'application/json' }), name);
+}
+
+/** Offers `blob` as a download named `name`, through a blob URL. */
+export function downloadBlob(blob: Blob, name: string): void {
+  const url = URL.createObjectURL(blob);
   const link = element('a');
   link.href = url;
   link.download = name;
