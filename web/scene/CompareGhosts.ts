@@ -1,11 +1,12 @@
-import { Color, Group, Vector3, type Object3D } from 'three';
+import { Color, Group, Vector3, type Mesh, type Object3D } from 'three';
 import { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import type { CompiledTrack } from '../core/Core';
 import { ORIENTATION_METHODS, POSITION_METHODS, type OrientationMethod, type PositionMethod } from '../core/types';
 import { MODEL_SIZE } from './fitModel';
 import { GhostMaterials } from './GhostMaterials';
+import { markerSolid, methodMarker } from './methodMarkers';
 import type { MethodTracks } from './MethodTracks';
-import { ORIENTATION_STYLES, POSITION_STYLES, type MethodStyle } from './methodStyles';
+import { ORIENTATION_STYLES, POSITION_STYLES, type MarkerSolid, type MethodStyle } from './methodStyles';
 
 export type CompareKind = 'position' | 'orientation';
 /** Writes a ghost's tag (the UI owns the words). */
@@ -16,8 +17,12 @@ interface Ghost {
   readonly method: PositionMethod | OrientationMethod;
   /** Posed by the core's matrix (plus the line-up offset for orientation ghosts). */
   readonly root: Group;
-  readonly tag: CSS2DObject;
+  /** An orientation ghost's name tag (a position ghost's shape says which it is, as in the legend). */
+  readonly tag: CSS2DObject | null;
   readonly materials: GhostMaterials;
+  /** A position ghost's marker: a small solid in the method's shape and colour. */
+  readonly marker: Mesh | null;
+  /** An orientation ghost's copy of the model. */
   model: Object3D | null;
   /** Whether it wears the solid look (the current method's: it is the object itself). */
   solid: boolean;
@@ -25,7 +30,7 @@ interface Ghost {
 
 /** Space between the orientation ghosts side by side, and how far the line-up rises above position ghosts. */
 const LINEUP_SPACING = MODEL_SIZE * 1.45;
-const LINEUP_LIFT = MODEL_SIZE * 1.1;
+const LINEUP_LIFT = MODEL_SIZE * 0.7;
 const TAG_HEIGHT = MODEL_SIZE * 0.55;
 
 /** A dimmed copy of a colour for the ghost's glow, so the tint reads without washing out the model's own colours. */
@@ -33,11 +38,14 @@ function glow(color: number): number {
   return new Color(color).multiplyScalar(0.45).getHex();
 }
 
+/** The current position method's marker is drawn this much larger (the object follows its path). */
+const CURRENT_MARKER_SCALE = 1.45;
+
 /**
- * A see-through copy of the model per method at the current time, tinted and tagged in the method's colour
- * and shape: per position method on its own path (so timing differences show while scrubbing), and per
- * orientation method in a line-up across the view (offset along the camera's right, so they never overlap).
- * Every pose is the core's.
+ * Where each method has the object at the current time: per position method a small solid on its own path, in
+ * the method's colour and legend shape (five copies of the model at one spot would hide each other), and per
+ * orientation method a see-through copy of the model, tinted and tagged, in a line-up across the view (offset along
+ * the camera's right, so they never overlap). Every pose is the core's.
  */
 export class CompareGhosts {
   readonly root = new Group();
@@ -56,10 +64,11 @@ export class CompareGhosts {
     this.relabel();
   }
 
-  /** Uses a copy of `model` for every ghost. */
+  /** Uses a copy of `model` for every orientation ghost. */
   setModel(model: Object3D): void {
     this.source = model;
     for (const g of this.ghosts) {
+      if (g.marker) continue;
       g.materials.dispose();
       this.dress(g, g.solid);
     }
@@ -68,6 +77,7 @@ export class CompareGhosts {
   /** Rewrites the tags (after a language change). */
   relabel(): void {
     for (const g of this.ghosts) {
+      if (!g.tag) continue;
       const name = this.namer(g.kind, g.method);
       g.tag.element.querySelector('.compare-tag-name')!.textContent = name;
       g.tag.element.title = name;
@@ -85,11 +95,11 @@ export class CompareGhosts {
     for (const g of this.ghosts) {
       const shown = g.kind === 'position' ? shownPositions.includes(g.method as PositionMethod) : shownOrientations.includes(g.method as OrientationMethod);
       g.root.visible = shown;
-      g.tag.visible = shown;
+      if (g.tag) g.tag.visible = shown;
       const isCurrent = g.method === (g.kind === 'position' ? current.position : current.orientation);
       if (isCurrent !== g.solid) {
         this.dress(g, isCurrent);
-        g.tag.element.classList.toggle('current', isCurrent);
+        g.tag?.element.classList.toggle('current', isCurrent);
       }
     }
     for (const method of shownPositions) this.place(this.positionGhosts.get(method)!, tracks.position(method), time, 0, 0);
@@ -109,9 +119,12 @@ export class CompareGhosts {
     this.root.visible = visible;
   }
 
-  /** Every ghost: which method, whether shown, its matrix (for the test hook). */
-  describe(): { kind: CompareKind; method: string; visible: boolean; matrix: number[] }[] {
-    return this.ghosts.map((g) => ({ kind: g.kind, method: g.method, visible: this.root.visible && g.root.visible, matrix: Array.from(g.root.matrix.elements) }));
+  /** Every ghost: which method, whether shown, its matrix, and what it is drawn as (for the test hook). */
+  describe(): { kind: CompareKind; method: string; visible: boolean; matrix: number[]; look: MarkerSolid | 'model' }[] {
+    return this.ghosts.map((g) => ({
+      kind: g.kind, method: g.method, visible: this.root.visible && g.root.visible, matrix: Array.from(g.root.matrix.elements),
+      look: g.marker ? markerSolid(POSITION_STYLES[g.method as PositionMethod]) : 'model',
+    }));
   }
 
   /** Writes the core's pose into the ghost; a line-up ghost moves to base + offset along the camera's right. */
@@ -124,12 +137,19 @@ export class CompareGhosts {
       e[14] = this.base.z + this.right.z * offset;
     }
     g.root.matrixWorldNeedsUpdate = true;
-    g.tag.position.set(e[12], e[13] + TAG_HEIGHT, e[14]);
+    g.tag?.position.set(e[12], e[13] + TAG_HEIGHT, e[14]);
   }
 
-  /** Gives the ghost a fresh copy of the model: solid for the current method (it is the object), else see-through and tinted. */
+  /**
+   * Marks the current method: a position ghost's marker grows; an orientation ghost gets a fresh copy of the model,
+   * solid for the current method (it is the object), else see-through and tinted.
+   */
   private dress(g: Ghost, solid: boolean): void {
     g.solid = solid;
+    if (g.marker) {
+      g.marker.scale.setScalar(solid ? CURRENT_MARKER_SCALE : 1);
+      return;
+    }
     if (g.model) g.root.remove(g.model);
     g.model = null;
     if (!this.source) return;
@@ -141,6 +161,15 @@ export class CompareGhosts {
     const root = new Group();
     root.name = `compare-ghost-${kind}-${method}`;
     root.matrixAutoUpdate = false;
+    const materials = new GhostMaterials({ opacity: 0.55, emissive: glow(style.color) });
+    if (kind === 'position') {
+      const marker = methodMarker(style);
+      root.add(marker);
+      this.root.add(root);
+      const ghost: Ghost = { kind, method, root, tag: null, materials, marker, model: null, solid: false };
+      this.ghosts.push(ghost);
+      return ghost;
+    }
     const element = document.createElement('div');
     element.className = `compare-tag ${kind}`;
     element.style.setProperty('--method-color', style.css);
@@ -149,12 +178,10 @@ export class CompareGhosts {
     const name = document.createElement('span');
     name.className = 'compare-tag-name';
     element.append(shape, name);
-    // Position ghosts crowd along the paths: their tags are the shape alone (the legend names it).
-    if (kind === 'position') name.hidden = true;
     const tag = new CSS2DObject(element);
     tag.center.set(0.5, 1);
     this.root.add(root, tag);
-    const ghost: Ghost = { kind, method, root, tag, materials: new GhostMaterials({ opacity: 0.55, emissive: glow(style.color) }), model: null, solid: false };
+    const ghost: Ghost = { kind, method, root, tag, materials, marker: null, model: null, solid: false };
     this.ghosts.push(ghost);
     return ghost;
   }

@@ -16,7 +16,7 @@ export class CompareTrajectories {
     for (const method of POSITION_METHODS) {
       const { color, dash } = POSITION_STYLES[method];
       // The current method's path is drawn a little wider (setCurrent), the others under it.
-      const line = new FatPolyline({ color, width: 3, ...(dash ? { dash } : {}) });
+      const line = new FatPolyline({ color, width: 4, ...(dash ? { dash } : {}) });
       line.line.name = `compare-path-${method}`;
       this.lines.set(method, line);
       this.root.add(line.line);
@@ -34,7 +34,7 @@ export class CompareTrajectories {
   /** Draws `method`'s path wider than the rest (the object follows it). */
   setCurrent(current: PositionMethod): void {
     for (const [method, line] of this.lines) {
-      line.material.linewidth = method === current ? 5 : 3;
+      line.material.linewidth = method === current ? 6.5 : 4;
       line.line.renderOrder = method === current ? 1 : 0;
     }
   }

@@ -44,6 +44,15 @@ export class Trajectory {
     this.root.visible = visible;
   }
 
+  /** Shows or hides the orientation triads alone (they clash with the teaching views' lines and markers). */
+  setTriadsVisible(visible: boolean): void {
+    this.triads.visible = visible;
+  }
+
+  get triadsVisible(): boolean {
+    return this.root.visible && this.triads.visible;
+  }
+
   setResolution(width: number, height: number): void {
     this.curve.setResolution(width, height);
     this.polygon.setResolution(width, height);

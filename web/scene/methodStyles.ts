@@ -14,8 +14,13 @@ export interface MethodStyle {
   readonly dash: { readonly size: number; readonly gap: number } | null;
   /** Dash pattern in CSS pixels on a plot (and the legend swatch); empty for solid. */
   readonly plotDash: readonly number[];
+  /** The legend's and tags' shape; a position method's ghost is the same shape in 3D (MARKER_SOLIDS). */
   readonly shape: MarkerShape;
 }
+
+/** The 3D marker of each 2D shape a position method has: circle → sphere, square → cube, and so on. */
+export const MARKER_SOLIDS = { circle: 'sphere', square: 'cube', triangle: 'cone', diamond: 'octahedron', ring: 'torus' } as const;
+export type MarkerSolid = (typeof MARKER_SOLIDS)[keyof typeof MARKER_SOLIDS];
 
 function style(color: number, dash: MethodStyle['dash'], plotDash: number[], shape: MarkerShape): MethodStyle {
   return { color, css: `#${color.toString(16).padStart(6, '0')}`, dash, plotDash, shape };
@@ -26,12 +31,12 @@ export const POSITION_STYLES: Readonly<Record<PositionMethod, MethodStyle>> = {
   hermite: style(0x5fc0f0, { size: 0.5, gap: 0.18 }, [10, 4], 'circle'), // sky blue
   bezier: style(0x7766ff, { size: 0.22, gap: 0.16 }, [5, 4], 'triangle'), // violet
   bspline: style(0xf0e442, { size: 0.08, gap: 0.14 }, [2, 4], 'diamond'), // yellow
-  'bspline-interpolating': style(0x26b890, { size: 0.6, gap: 0.14 }, [12, 3, 2, 3], 'star'), // green
+  'bspline-interpolating': style(0x26b890, { size: 0.6, gap: 0.14 }, [12, 3, 2, 3], 'ring'), // green
 };
 
 export const ORIENTATION_STYLES: Readonly<Record<OrientationMethod, MethodStyle>> = {
   none: style(0xbbbbbb, null, [2, 3], 'cross'), // grey: nothing is interpolated
-  euler: style(0xd55e00, null, [8, 4], 'ring'), // vermillion: the one that misbehaves
+  euler: style(0xd55e00, null, [8, 4], 'star'), // vermillion: the one that misbehaves
   slerp: style(0x3d9bdb, null, [], 'hexagon'), // Okabe–Ito blue (0072b2), lightened to read on the dark stage
 };
 

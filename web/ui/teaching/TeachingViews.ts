@@ -38,6 +38,8 @@ export interface TeachingSnapshot {
   readonly fields: TeachFields;
   readonly mainTrajectoryVisible: boolean;
   readonly animatedObjectVisible: boolean;
+  /** The path's orientation triads (hidden while comparing or showing the construction). */
+  readonly orientationTicksVisible: boolean;
   readonly trajectories: ReturnType<CompareTrajectories['describe']>;
   readonly ghosts: ReturnType<CompareGhosts['describe']>;
   readonly plots: { readonly visible: boolean } & ReturnType<MotionPlots['describe']>;
@@ -200,7 +202,8 @@ export class TeachingViews {
     // In compare mode the current method's path stands in for the trajectory and its ghost for the object.
     const { position, orientation } = doc.track;
     const pathStandsIn = fields.compare && this.shownPositions.includes(position);
-    const ghostStandsIn = fields.compare && (pathStandsIn || this.shownOrientations.includes(orientation));
+    // Position ghosts are small markers: only an orientation ghost (a copy of the model) can be the object.
+    const ghostStandsIn = fields.compare && this.shownOrientations.includes(orientation);
     this.setVisible(scene.trajectory.root, doc.view.showTrajectory && !pathStandsIn);
     this.setVisible(scene.animated.root, !ghostStandsIn);
     if (!changed && time === this.shownTime) return;
@@ -217,6 +220,7 @@ export class TeachingViews {
       fields: this.state.value,
       mainTrajectoryVisible: this.deps.scene.trajectory.root.visible,
       animatedObjectVisible: this.deps.scene.animated.root.visible,
+      orientationTicksVisible: this.deps.scene.trajectory.triadsVisible,
       trajectories: this.paths.describe(),
       ghosts: this.ghosts.describe(),
       plots: { visible: this.plots.visible, ...this.plots.describe() },
@@ -240,6 +244,8 @@ export class TeachingViews {
     this.tracks.use(track);
     this.paths.setVisible(fields.compare);
     this.ghosts.setVisible(fields.compare);
+    // The triads clash with the compared paths and the construction's lines.
+    this.deps.scene.trajectory.setTriadsVisible(!fields.compare && !fields.construction);
     if (fields.compare) {
       this.paths.update(this.tracks, this.shownPositions);
       this.paths.setCurrent(track.position);

@@ -1,0 +1,89 @@
+// The teaching views read at a glance (1280 × 800): key labels never overlap, however close the keys; compare
+// mode marks each position method by a small shape, not a copy of the model; the plots have an x/y/z legend,
+// k1, k2… over the top and badges that say what jumps; the q and −q example shows naive slerp beside
+// shortest-arc slerp with the dot product.
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import type { Key } from '../../web/core/types';
+import { toSavedDocument } from '../../web/state/persistence/documentIo';
+import { defaultDocument, quatFromYawPitchRoll } from '../../web/state/document/StudioDocument';
+import { encodeToHash } from '../../web/state/persistence/DocumentCodec';
+import { openApp, useBrowser } from './browser';
+import { frames, openStill, read, teaching } from './teach-helpers';
+
+const browser = useBrowser();
+
+/** The address's hash of `count` keys a second apart on a small spiral: their labels would pile up on one another. */
+function crowdedHash(count: number): string {
+  const base = defaultDocument();
+  const keys: Key[] = Array.from({ length: count }, (_, i) => ({
+    time: i + 1,
+    position: [0.9 * Math.cos(i * 0.9), 1.2 + 0.04 * i, 0.9 * Math.sin(i * 0.9)],
+    rotation: quatFromYawPitchRoll(i * 20, 0),
+  }));
+  const doc = toSavedDocument({ track: { ...base.track, keys }, view: base.view }, { camera: { position: [3.5, 4, 6.5], target: [0, 2, 0] }, model: { kind: 'builtin', name: 'airplane' } });
+  return encodeToHash(doc);
+}
+
+type Box = { x: number; y: number; width: number; height: number; text: string };
+
+/** The key labels shown now, as boxes on screen. */
+function shownLabels(page: Page): Promise<Box[]> {
+  return page.evaluate(() => [...document.querySelectorAll<HTMLElement>('.key-label')].filter((e) => e.isConnected && getComputedStyle(e).display !== 'none').map((e) => {
+    const r = e.getBoundingClientRect();
+    return { x: r.x, y: r.y, width: r.width, height: r.height, text: e.textContent ?? '' };
+  }));
+}
+
+function overlapping(boxes: readonly Box[]): string[] {
+  const found: string[] = [];
+  for (let i = 0; i < boxes.length; i++) {
+    for (let j = i + 1; j < boxes.length; j++) {
+      const [a, b] = [boxes[i], boxes[j]];
+      if (a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height) found.push(`${a.text} / ${b.text}`);
+    }
+  }
+  return found;
+}
+
+describe('readable teaching views', () => {
+  it('key labels never overlap, however close the keys, from any view; the crowded ones give way', async () => {
+    const { page, errors } = await openApp(browser(), crowdedHash(30), { reducedMotion: 'reduce' });
+    await frames(page);
+    const first = await shownLabels(page);
+    expect(overlapping(first)).toEqual([]);
+    expect(first.length).toBeGreaterThanOrEqual(4);
+    expect(first.length, 'some labels gave way').toBeLessThan(30);
+    // Orbit the camera: the labels are laid out again.
+    await page.mouse.move(900, 640);
+    await page.mouse.down();
+    await page.mouse.move(760, 560, { steps: 8 });
+    await page.mouse.up();
+    for (let k = 0; k < 4; k++) await frames(page);
+    const turned = await shownLabels(page);
+    expect(overlapping(turned)).toEqual([]);
+    expect(turned.map((b) => b.text)).not.toEqual(first.map((b) => b.text));
+    await page.screenshot({ path: '/tmp/teach-readable-labels.png' });
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('compare mode marks each position method by a small solid of its own shape; the orientation ticks hide meanwhile', async () => {
+    const { page, errors } = await openStill(browser());
+    expect((await read(page, (h) => h.teaching()))).toBeNull();
+    await page.keyboard.press('c');
+    const on = await teaching(page);
+    const positions = on.ghosts.filter((g) => g.kind === 'position' && g.visible);
+    expect(positions.map((g) => g.look)).toEqual(['cube', 'sphere', 'cone', 'octahedron', 'torus']);
+    expect(on.ghosts.filter((g) => g.kind === 'orientation').every((g) => g.look === 'model')).toBe(true);
+    expect(on.orientationTicksVisible).toBe(false);
+    expect(await page.locator('.compare-tag.position').count(), 'no tag crowds the markers').toBe(0);
+    await page.screenshot({ path: '/tmp/teach-readable-compare.png' });
+    await page.keyboard.press('c');
+    expect((await teaching(page)).orientationTicksVisible).toBe(true);
+    await page.keyboard.press('b');
+    expect((await teaching(page)).orientationTicksVisible).toBe(false);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+});
