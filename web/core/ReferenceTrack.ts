@@ -237,7 +237,7 @@ export class ReferenceTrack {
 const AXES = { X: [1, 0, 0], Y: [0, 1, 0], Z: [0, 0, 1] } as const;
 
 /** out = Σ_k w[k] · points[first + k] for k < count. */
-function weightedSum(out: vec3, points: readonly vec3[], first: number, w: ArrayLike<number>, count: number): vec3 {
+export function weightedSum(out: vec3, points: readonly vec3[], first: number, w: ArrayLike<number>, count: number): vec3 {
   vec3.zero(out);
   for (let k = 0; k < count; k++) vec3.scaleAndAdd(out, out, points[first + k], w[k]);
   return out;
@@ -272,7 +272,11 @@ function sinc(x: number): number {
  * quaternions need no special case.
  */
 export function slerpShortest(out: quat, a: quat, bIn: quat, s: number): quat {
-  const b = quat.dot(a, bIn) < 0 ? vec4.negate(v4(), bIn) : bIn;
+  return slerpArc(out, a, quat.dot(a, bIn) < 0 ? vec4.negate(v4(), bIn) : bIn, s);
+}
+
+/** Spherical linear interpolation from a to b along the great arc between them as given (the long way when a·b < 0). */
+export function slerpArc(out: quat, a: quat, b: quat, s: number): quat {
   const diff = vec4.distance(b, a);
   const sum = vec4.length(vec4.add(v4(), b, a));
   const theta = 2 * Math.atan2(diff, sum);
