@@ -1,3 +1,4 @@
+import { VitePWA } from 'vite-plugin-pwa';
 import { defineConfig } from 'vitest/config';
 
 export default defineConfig({
@@ -6,6 +7,18 @@ export default defineConfig({
   publicDir: 'public',
   // The manifest lists each page's chunks: tests/e2e/bundle-budget.test.ts sums what a first load fetches.
   build: { outDir: 'dist', target: 'es2022', chunkSizeWarningLimit: 1500, manifest: true },
+  plugins: [
+    // The offline worker (web/sw/sw.ts → sw.js): precaches the built site; web/ui/offline/ registers it after the
+    // first frame. KaTeX's fonts as woff2 only: every browser with service workers reads woff2 (and asks for it first).
+    VitePWA({
+      strategies: 'injectManifest',
+      srcDir: 'web/sw',
+      filename: 'sw.ts',
+      injectRegister: false,
+      manifest: false,
+      injectManifest: { globPatterns: ['**/*.{html,js,css,wasm,woff2}'], rollupFormat: 'iife' },
+    }),
+  ],
   test: {
     projects: [
       {

@@ -45,6 +45,7 @@ async function start(): Promise<void> {
   if (mode.kind === 'embed') {
     const { EmbedPlayer } = await import('./ui/embed/EmbedPlayer');
     new EmbedPlayer({ ...parts, options: mode.options }); // sets its own language (the host may fix it)
+    registerOfflineAfterFirstFrame(null);
     return;
   }
   const localizer = new Localizer(detectLanguage(navigator.language));
@@ -56,4 +57,19 @@ async function start(): Promise<void> {
     const { EditorApp } = await import('./ui/editor/EditorApp');
     new EditorApp({ ...parts, localizer, crowdInvalid: mode.crowdInvalid });
   }
+  registerOfflineAfterFirstFrame(localizer);
+}
+
+/**
+ * The offline worker (and the update prompt, for `localizer`'s page) in a chunk of their own, once the first
+ * frame is drawn and the page has loaded: a first visit fetches nothing more before it can be used.
+ */
+function registerOfflineAfterFirstFrame(localizer: Localizer | null): void {
+  if (!import.meta.env.PROD || !('serviceWorker' in navigator)) return;
+  const loaded = new Promise((resolve) => (document.readyState === 'complete' ? resolve(null) : addEventListener('load', resolve, { once: true })));
+  window.__keyframeStudio!.whenReady.then(async () => {
+    await loaded;
+    const { registerOfflineWorker } = await import('./ui/offline/offlineWorker');
+    await registerOfflineWorker(localizer);
+  }, () => {}).catch((error: unknown) => console.warn('Keyframe Studio works online only here: the offline worker did not register', error));
 }

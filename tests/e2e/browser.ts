@@ -52,6 +52,7 @@ export interface OpenOptions {
   waitForReady?: boolean;
   /** Called with the new page before it loads the app (e.g. to start a DevTools session). */
   beforeLoad?: (page: Page) => Promise<void>;
+  serviceWorkers?: 'allow' | 'block';
 }
 
 /** How openPage makes the page's context. */
@@ -60,6 +61,8 @@ export interface PageOptions {
   height?: number;
   locale?: string;
   reducedMotion?: 'reduce' | 'no-preference';
+  /** 'block' unless told: the app's offline worker only where a test is about it (tests/e2e/offline-*.test.ts). */
+  serviceWorkers?: 'allow' | 'block';
 }
 
 /** A new page in its own context (1280 × 800, en-US unless told), collecting console errors and uncaught exceptions. */
@@ -68,6 +71,7 @@ export async function openPage(browser: Browser, options: PageOptions = {}): Pro
     viewport: { width: options.width ?? 1280, height: options.height ?? 800 },
     locale: options.locale ?? 'en-US',
     reducedMotion: options.reducedMotion ?? 'no-preference',
+    serviceWorkers: options.serviceWorkers ?? 'block',
   });
   const page = await context.newPage();
   const errors: string[] = [];

@@ -49,13 +49,13 @@ const CEILING_KB = { editor: 225, embed: 191, crowd: 170 };
 const TEACHING = 'web/ui/teaching/TeachingViews.ts';
 
 describe('bundle budget', () => {
-  it('each page\'s first load stays under its ceiling, and none carries the teaching views, the OBJ loader or another page', () => {
+  it('each page\'s first load stays under its ceiling, and none carries the teaching views, the OBJ loader, the offline worker\'s registration or another page', () => {
     for (const [name, page] of Object.entries(PAGES) as [keyof typeof PAGES, string][]) {
       const files = firstLoad(page);
       const kb = gzippedKb(files);
       console.log(`${name}: ${kb.toFixed(1)} KB gzipped JS at start (${files.join(', ')})`);
       expect(kb, `${name}'s first load (KB gzipped)`).toBeLessThanOrEqual(CEILING_KB[name]);
-      for (const lazy of [TEACHING, 'web/scene/ObjModelLoader.ts', ...Object.values(PAGES).filter((p) => p !== page)]) {
+      for (const lazy of [TEACHING, 'web/scene/ObjModelLoader.ts', 'web/ui/offline/offlineWorker.ts', ...Object.values(PAGES).filter((p) => p !== page)]) {
         expect(files, `${name} does not load ${lazy} at start`).not.toContain(manifest[lazy].file);
       }
     }
@@ -77,8 +77,10 @@ describe('bundle budget', () => {
     const fetched = (file: string) => requests.some((r) => r.endsWith(`/${file}`));
     const settled = () => page.waitForFunction(() => !window.__keyframeStudio!.teachingLoading());
 
-    // Every page's JS at start is the manifest's figure: nothing more is fetched on the way to the first frame.
-    const startJs = requests.filter((r) => r.endsWith('.js')).map((r) => r.slice(r.indexOf('assets/')));
+    // Every page's JS at start is the manifest's figure: nothing more is fetched on the way to the first frame
+    // (the offline worker's registration comes after it, in a chunk of its own).
+    const offline = manifest['web/ui/offline/offlineWorker.ts'].file;
+    const startJs = requests.filter((r) => r.endsWith('.js') && !r.endsWith(offline)).map((r) => r.slice(r.indexOf('assets/')));
     expect(new Set(startJs)).toEqual(new Set(firstLoad(PAGES.editor)));
     expect(fetched(teachingJs)).toBe(false);
     expect(requests.filter(katexFont)).toEqual([]);

@@ -351,6 +351,10 @@ const STRINGS = {
   'embed.openEditor': { ja: 'エディタで開く ↗', en: 'Open in the editor ↗' },
   'embed.refused': { ja: 'このアニメーションを読み込めませんでした: {reason}', en: 'This animation could not be loaded: {reason}.' },
   'embed.missing': { ja: 'アニメーションが指定されていません (リンクに文書がありません)。', en: 'No animation was given to this player (its link holds no document).' },
+  'update.ready': { ja: '新しいバージョンがあります。再読み込みすると切り替わります。', en: 'A new version of Keyframe Studio is ready. Reload to use it.' },
+  'update.reload': { ja: '再読み込み', en: 'Reload' },
+  'update.later': { ja: 'あとで', en: 'Later' },
+  'update.label': { ja: '更新のお知らせ', en: 'Update' },
 
   'banner.shared': { ja: '共有リンクの文書を表示中 — あなたの作業は保存されています', en: 'Showing a shared document — your own work is kept' },
   'banner.back': { ja: '自分の作業に戻る', en: 'Back to my work' },
