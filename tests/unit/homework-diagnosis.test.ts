@@ -10,6 +10,7 @@ import { diagnoseHomework } from '../../web/homework/diagnoseHomework';
 import type { DiagnosisCode, HomeworkReport } from '../../web/homework/homeworkTypes';
 import { MAX_OUTPUT_LINES } from '../../web/homework/homeworkTypes';
 import { parseHomeworkOutput } from '../../web/homework/outputParser';
+import { isStringId, translate } from '../../web/ui/strings';
 import { studentOutput, studentOutputAt, type StudentProgram } from '../support/studentProgram';
 
 const DEG = Math.PI / 180;
@@ -144,6 +145,16 @@ describe('each mistake is named by its code, first, and not as match', () => {
     expect(report.wrongSegments).toEqual([0, 1, 2, 3, 4]);
     expect(report.maxPositionError).toBeGreaterThan(1e-3);
   });
+});
+
+it('every code has its words in Japanese and English', () => {
+  for (const code of ['match', 'unknown', ...CASES.map((c) => c.code)]) {
+    const id = `homework.diagnosis.${code.split(':')[0]}`;
+    expect(isStringId(id), id).toBe(true);
+    if (!isStringId(id)) continue;
+    expect(translate('ja', id, { name: 'X' })).toMatch(/[ぁ-ん]/);
+    expect(translate('en', id, { name: 'X' })).toMatch(/^[A-Z]/);
+  }
 });
 
 describe('a matrix layout mistake with one method mistake is found as the pair, the layout first', () => {

@@ -1,6 +1,7 @@
 // Reading a student's UpdateModelMat output (`t m0 … m15` per line): what is accepted, and every refusal's code and line.
 import { describe, expect, it } from 'vitest';
-import { HomeworkParseError, MAX_OUTPUT_LINES, type HomeworkParseErrorCode } from '../../web/homework/homeworkTypes';
+import { HOMEWORK_PARSE_ERROR_CODES, HomeworkParseError, MAX_OUTPUT_LINES, type HomeworkParseErrorCode } from '../../web/homework/homeworkTypes';
+import { isStringId, translate } from '../../web/ui/strings';
 import { looksLikeHomeworkOutput, parseHomeworkOutput } from '../../web/homework/outputParser';
 
 /** One sample line: time t, an identity rotation, translation (t, 2t, 0). */
@@ -108,6 +109,18 @@ describe('parseHomeworkOutput refuses, with a code and the line', () => {
     expect(err(`${line(1)} 1 2\n`).detail).toBe('19');
     expect(err('1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 abc\n').detail).toBe('abc');
   });
+});
+
+it('every refusal has its words in Japanese and English, with the line', () => {
+  for (const code of HOMEWORK_PARSE_ERROR_CODES) {
+    const id = `homework.parse.${code}`;
+    expect(isStringId(id), id).toBe(true);
+    if (!isStringId(id)) continue;
+    const ja = translate('ja', id, { line: 12, detail: 'x' });
+    expect(ja).toMatch(/[ぁ-ん]/);
+    if (code !== 'empty' && code !== 'tooLarge') expect(ja).toContain('12 行目');
+    expect(translate('en', id, { line: 12, detail: 'x' })).toMatch(/^[A-Z]/);
+  }
 });
 
 describe('looksLikeHomeworkOutput', () => {
