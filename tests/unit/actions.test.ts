@@ -7,7 +7,7 @@ import { editorActions, type ActionDeps } from '../../web/ui/editor/EditorAction
 import { documentActions, type DocumentActionDeps } from '../../web/ui/document/documentActions';
 import { helpKeyRows } from '../../web/ui/editor/HelpOverlay';
 import { fieldKeeps } from '../../web/ui/editor/KeyboardShortcuts';
-import { MENU_ACTIONS, menuEntryName } from '../../web/ui/editor/Menu';
+import { HOMEWORK_MENU_ACTIONS, MENU_ACTIONS, menuEntryName } from '../../web/ui/editor/Menu';
 import { TOOLBAR, toolButtons, toolWords } from '../../web/ui/editor/Toolbar';
 import { DEFAULT_EDITOR_FIELDS } from '../../web/state/EditorState';
 import { Localizer } from '../../web/ui/strings';
@@ -19,7 +19,7 @@ function appRegistry(): { registry: ActionRegistry; performed: string[] } {
   const editorDeps = {
     store: { document: { track: { keys: [{}, {}], eulerOrder: 'XYZ' }, view: {} }, apply: (e: { type: string }) => performed.push(e.type) },
     editor: { value: DEFAULT_EDITOR_FIELDS, selected: null, set: () => performed.push('editor.set') },
-    keys: record, playback: record, teaching: record,
+    keys: record, playback: record, teaching: record, keyTools: record,
     help: { isOpen: false, toggle: () => performed.push('help.toggle'), close: () => performed.push('help.close') },
     span: () => ({ start: 0, end: 1 }),
     openModelPicker: () => performed.push('openModelPicker'),
@@ -136,7 +136,9 @@ describe('views made from the registry', () => {
       ['Esc', 'Deselect / close the help'], ['W', 'Gizmo: move'], ['E', 'Gizmo: rotate'], ['Q', 'Gizmo: local ↔ world axes'],
       ['S', 'Snapping on/off (0.25 / 15° / 0.1 s)'], ['T', 'Show/hide the trajectory'], ['K', 'Show/hide the keys'], ['L', 'Show/hide the labels'],
       ['C', 'Compare every method side by side (paths, ghosts, legend)'], ['P', 'Motion plots (position, speed, acceleration, angular speed)'],
-      ['B', 'How the curve is built (control points, de Casteljau, basis, formula)'], ['F', 'Frame all keys'], ['O', 'Load an OBJ model'],
+      ['B', 'How the curve is built (control points, de Casteljau, basis, formula)'],
+      ['R', 'Keys at t = 1, 2, …, n s (as in the sample program)'], ['N', 'Number fields for the selected key (time, position, rotation)'],
+      ['F', 'Frame all keys'], ['O', 'Load an OBJ model'],
       ['? / H', 'Show/hide this help'], ['Ctrl+Z', 'Undo'], ['Ctrl+Shift+Z / Ctrl+Y', 'Redo'], ['Ctrl+S', 'Save to a file (.json)'], ['Ctrl+O', 'Open a file (.json)'],
     ]);
   });
@@ -165,5 +167,12 @@ describe('views made from the registry', () => {
     expect(MENU_ACTIONS.map((id) => menuEntryName(registry, id, english))).toEqual(['Load an OBJ file…', 'Back to the airplane']);
     for (const id of MENU_ACTIONS) registry.perform(id);
     expect(performed).toEqual(['openModelPicker', 'showDefaultModel']);
+  });
+
+  it('the report folder lists the lecture\'s key tools and performs them', () => {
+    const { registry, performed } = appRegistry();
+    expect(HOMEWORK_MENU_ACTIONS.map((id) => menuEntryName(registry, id, english))).toEqual(['Keys at t = 1, 2, …, n', 'Type a key’s numbers…', 'Keys for the C++ program…']);
+    for (const id of HOMEWORK_MENU_ACTIONS) registry.perform(id);
+    expect(performed).toEqual(['lectureTimes', 'toggleFields', 'openCppExport']);
   });
 });

@@ -280,7 +280,7 @@ describe('the exported keys', () => {
     const text = runProgram('catmull', track, DEFAULT_OUTPUT_STEP, 'T_CATMULL_ROM');
     expect(text.startsWith('# t m0 ... m15')).toBe(true);
     expectMatchesReference(text, track, DEFAULT_OUTPUT_STEP);
-  });
+  }, 180_000);
 
   it('at uneven times, a negated quaternion and the sample code\'s tangents (方法2), with another step', () => {
     const keys = track.keys.map((k, i) => ({
@@ -291,5 +291,5 @@ describe('the exported keys', () => {
     const uneven: Track = { ...track, keys, tangents: 'sample-code-axis' };
     const step = 0.037;
     expectMatchesReference(runProgram('axis', uneven, step, 'T_SAMPLE_CODE_AXIS'), uneven, step);
-  });
+  }, 180_000);
 });

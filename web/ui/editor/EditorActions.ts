@@ -28,6 +28,8 @@ export interface ActionDeps {
   readonly snapChanged: (on: boolean) => void;
   /** The teaching views' switches (web/ui/teaching/TeachingLoader.ts: they work before the views' code has arrived). */
   readonly teaching: { toggleCompare(): void; togglePlots(): void; toggleConstruction(): void };
+  /** The lecture's key tools: keys at t = 1 … n, the selected key's number fields, the keys for the C++ program. */
+  readonly keyTools: { lectureTimes(): void; toggleFields(): void; readonly fieldsOpen: boolean; openCppExport(): void };
 }
 
 /** The actions with a help text of their own, `action.<id>` in the strings. */
@@ -104,6 +106,9 @@ export function editorActions(d: ActionDeps): Actions<EditorActionId> {
     toggleCompare: act('toggleCompare', () => d.teaching.toggleCompare()),
     togglePlots: act('togglePlots', () => d.teaching.togglePlots()),
     toggleConstruction: act('toggleConstruction', () => d.teaching.toggleConstruction()),
+    lectureTimes: { ...act('lectureTimes', () => d.keyTools.lectureTimes()), menuLabel: 'menu.lectureTimes' },
+    toggleKeyFields: { ...act('toggleKeyFields', () => d.keyTools.toggleFields()), menuLabel: 'menu.keyFields', active: () => d.keyTools.fieldsOpen },
+    exportCpp: { ...act('exportCpp', () => d.keyTools.openCppExport()), menuLabel: 'menu.exportCpp' },
     frameAll: act('frameAll', d.frameAll),
     loadModel: { ...act('loadModel', d.openModelPicker, { icon: 'upload', label: 'tool.loadModel' }), menuLabel: 'menu.loadModel' },
     defaultModel: { perform: d.showDefaultModel, label: (l) => l.t('menu.defaultModel'), menuLabel: 'menu.defaultModel' },

@@ -22,6 +22,7 @@ import { MethodBadge } from './MethodBadge';
 import { modelErrorMessage } from '../messages';
 import { ModelFileInput } from './ModelFileInput';
 import { KeyboardShortcuts } from './KeyboardShortcuts';
+import { LectureKeyTools } from './LectureKeyTools';
 import type { Localizer } from '../strings';
 import { TeachingMenu } from '../teaching/TeachingMenu';
 import { TeachingLoader } from '../teaching/TeachingLoader';
@@ -139,8 +140,12 @@ export class EditorApp {
     // Dropped files: a .json document opens, model files load (web/ui/document/DocumentFileIo.ts sorts them).
     const fileInput = new ModelFileInput(app, localizer, (files) => void documents.session.openFiles(files, (models) => void importModel(models)));
 
+    // The lecture's key tools: the keys at t = 1 … n, the selected key's numbers, the keys for the C++ program.
+    const lecture = new LectureKeyTools({
+      store, keys, localizer, app, overlay, selected: () => editor.selected, notify: (text, kind) => toast.show(text, kind),
+    });
     registry.register(editorActions({
-      store, editor, keys, playback, help, teaching,
+      store, editor, keys, playback, help, teaching, keyTools: lecture,
       span: () => ({ start: runtime.startTime, end: runtime.endTime }),
       openModelPicker: () => fileInput.open(),
       frameAll: () => scene.frameAll(store.document.track.keys),
@@ -151,7 +156,7 @@ export class EditorApp {
         toast.show(localizer.t('model.default'), 'info');
       },
     }));
-    new KeyboardShortcuts(registry, () => (help.isOpen ? 'help' : documents.dialogOpen ? 'dialog' : null));
+    new KeyboardShortcuts(registry, () => (help.isOpen ? 'help' : documents.dialogOpen || lecture.dialogOpen ? 'dialog' : null));
     const toolbar = new Toolbar(overlay, localizer, registry);
     history.subscribe(() => toolbar.refresh());
     const badge = new MethodBadge(overlay, localizer);
@@ -187,6 +192,7 @@ export class EditorApp {
       const doc = store.document;
       scene.show(doc, store.compiled, editor.value);
       tools.show(doc.track, editor.value);
+      lecture.show(doc.track, editor.selected);
       runtime.pose();
       timeline.setKeys(doc.track.keys, editor.selected);
       timeline.setSnap(editor.value.snap);

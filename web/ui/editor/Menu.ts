@@ -18,6 +18,8 @@ export interface MenuHandlers {
 
 /** The actions the "Model" folder lists as buttons (named by their `menuLabel`). */
 export const MENU_ACTIONS: readonly ActionId[] = ['loadModel', 'defaultModel'];
+/** The actions the "Report" folder lists (the lecture's homework). */
+export const HOMEWORK_MENU_ACTIONS: readonly ActionId[] = ['lectureTimes', 'toggleKeyFields', 'exportCpp'];
 
 /** A menu entry's name: the action's `menuLabel`. */
 export function menuEntryName(registry: ActionRegistry, id: ActionId, l: Localizer): string {
@@ -46,7 +48,7 @@ export class Menu {
     loop: true,
     language: 'en' as Language,
   };
-  private readonly buttons = Object.fromEntries(MENU_ACTIONS.map((id) => [id, () => this.registry.perform(id)]));
+  private readonly buttons = Object.fromEntries([...MENU_ACTIONS, ...HOMEWORK_MENU_ACTIONS].map((id) => [id, () => this.registry.perform(id)]));
   private tangentsControl: Controller | null = null;
   private eulerControl: Controller | null = null;
   private closedFolders = new Set<number>();
@@ -113,6 +115,12 @@ export class Menu {
 
     const model = gui.addFolder(t('menu.model'));
     for (const id of MENU_ACTIONS) model.add(this.buttons, id).name(menuEntryName(this.registry, id, this.localizer));
+
+    const homework = gui.addFolder(t('menu.homework'));
+    // Blurred after a click: lil-gui keeps every key from the app while one of its controls has the focus (Ctrl+Z after a retime).
+    for (const id of HOMEWORK_MENU_ACTIONS) {
+      homework.add(this.buttons, id).name(menuEntryName(this.registry, id, this.localizer)).onChange(() => (document.activeElement as HTMLElement | null)?.blur?.());
+    }
 
     this.handlers.extend?.(gui);
 

@@ -13,6 +13,7 @@ export type EditorActionId =
   | 'translate' | 'rotate' | 'toggleSpace' | 'toggleSnap'
   | 'toggleTrajectory' | 'toggleKeys' | 'toggleLabels'
   | 'toggleCompare' | 'togglePlots' | 'toggleConstruction'
+  | 'lectureTimes' | 'toggleKeyFields' | 'exportCpp'
   | 'frameAll' | 'loadModel' | 'defaultModel' | 'help';
 
 /** Everything a key, a toolbar button, a menu entry or a help row can trigger. */
@@ -76,6 +77,9 @@ export const BINDINGS = {
   toggleCompare: [letter('c')],
   togglePlots: [letter('p')],
   toggleConstruction: [letter('b')],
+  lectureTimes: [letter('r')],
+  toggleKeyFields: [letter('n')],
+  exportCpp: [],
   frameAll: [letter('f')],
   loadModel: [letter('o')],
   defaultModel: [],
