@@ -88,8 +88,8 @@ export interface HomeworkReport {
   readonly diagnosis: readonly DiagnosisCode[];
   /** The same, grouped: every explanation that fits, best first ([{ codes: ['unknown'] }] when none does). */
   readonly explanations: readonly Explanation[];
-  /** Per line, relative to sceneSize, against the current methods. */
+  /** Per line, relative to sceneSize, against the current methods (at least how far the projective row is from 0 0 0 1). */
   readonly positionError: Float64Array;
-  /** Per line, in degrees, against the current methods. */
+  /** Per line, in degrees, against the current methods (at least how far the 3x3 is from a rotation, read as radians). */
   readonly angleErrorDeg: Float64Array;
 }
