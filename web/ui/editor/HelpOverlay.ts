@@ -1,11 +1,8 @@
 import type { ActionRegistry } from './ActionRegistry';
-import { ACTION_IDS, BINDINGS, shortcutText } from './actionTable';
 import { button, element } from '../dom';
 import type { Localizer, StringId } from '../strings';
+import { helpKeyRow, helpSections, keyedActions } from './helpTasks';
 
-const MOUSE_ACTIONS: readonly StringId[] = [
-  'mouse.clickGround', 'mouse.clickKey', 'mouse.dragGizmo', 'mouse.orbit', 'mouse.scrub', 'mouse.retime', 'mouse.drop',
-];
 /** Each legend line with the swatch drawn before it (CSS shapes matching the scene's markers). */
 const LEGEND: readonly { swatch: string; id: StringId }[] = [
   { swatch: 'curve', id: 'legend.curve' },
@@ -17,13 +14,10 @@ const LEGEND: readonly { swatch: string; id: StringId }[] = [
 
 /** The help's key rows, [keys, what they do], one per action with keys, in the table's order. */
 export function helpKeyRows(registry: ActionRegistry, l: Localizer): [string, string][] {
-  return ACTION_IDS.filter((id) => BINDINGS[id].length > 0).map((id) => {
-    const action = registry.get(id);
-    return [shortcutText(id), (action.description ?? action.label)(l)];
-  });
+  return keyedActions().map((id) => helpKeyRow(registry, l, id));
 }
 
-/** The overlay that lists every mouse and keyboard action (from the action table itself). */
+/** The overlay that shows how to work, task by task: mouse and touch first, then the keys (from the action table itself). */
 export class HelpOverlay {
   private readonly root = element('div', 'help-overlay');
   private readonly panel = element('div', 'help-panel');
@@ -69,28 +63,25 @@ export class HelpOverlay {
     close.textContent = t('help.close');
     header.append(title, close);
 
-    const keyRows = helpKeyRows(this.registry, this.localizer);
-    const half = Math.ceil(keyRows.length / 2);
-    const keyboard = element('section', 'help-section help-wide');
-    const keyColumns = element('div', 'help-columns');
-    keyColumns.append(this.list(keyRows.slice(0, half)), this.list(keyRows.slice(half)));
-    keyboard.append(element('h3', '', t('help.keyboard')), keyColumns);
-    const lower = element('div', 'help-columns');
-    lower.append(
-      this.section(t('help.mouse'), MOUSE_ACTIONS.map((id) => t(id))),
-      this.legend(t('help.legend')),
-    );
-    this.panel.replaceChildren(header, element('p', 'help-intro', t('help.intro')), keyboard, lower);
+    const tasks = element('div', 'help-tasks');
+    for (const { title: heading, gestures, keys } of helpSections(this.registry, this.localizer)) {
+      const section = element('section', 'help-section');
+      section.append(element('h3', '', heading));
+      if (gestures.length) section.append(this.gestures(gestures));
+      if (keys.length) section.append(this.list(keys));
+      tasks.append(section);
+    }
+    tasks.append(this.legend(t('help.legend')));
+    this.panel.replaceChildren(header, element('p', 'help-intro', t('help.intro')), tasks);
     this.rendered = true;
   }
 
-  /** A titled list of plain sentences. */
-  private section(heading: string, lines: string[]): HTMLElement {
-    const section = element('section', 'help-section');
-    const list = element('dl', 'help-list plain');
-    for (const line of lines) list.append(element('dd', '', line));
-    section.append(element('h3', '', heading), list);
-    return section;
+  /** Mouse and touch: the gesture, then what it does. */
+  private gestures(rows: readonly (readonly [string, string])[]): HTMLElement {
+    const list = element('dl', 'help-list help-gestures');
+    list.setAttribute('aria-label', this.localizer.t('help.pointer'));
+    for (const [what, does] of rows) list.append(element('dt', '', what), element('dd', '', does));
+    return list;
   }
 
   private legend(heading: string): HTMLElement {
@@ -106,8 +97,9 @@ export class HelpOverlay {
   }
 
   /** Keys and what they do. */
-  private list(rows: [string, string][]): HTMLElement {
+  private list(rows: readonly (readonly [string, string])[]): HTMLElement {
     const list = element('dl', 'help-list');
+    list.setAttribute('aria-label', this.localizer.t('help.keyboard'));
     for (const [keys, text] of rows) {
       const dt = element('dt');
       for (const k of keys.split(' / ')) dt.append(element('kbd', '', k));
