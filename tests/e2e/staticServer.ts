@@ -1,5 +1,6 @@
 import { createReadStream, existsSync, statSync } from 'node:fs';
 import { createServer, type Server } from 'node:http';
+import { createGzip } from 'node:zlib';
 import { extname, join, normalize, sep } from 'node:path';
 import type { AddressInfo } from 'node:net';
 
@@ -17,8 +18,11 @@ const TYPES: Record<string, string> = {
   '.ttf': 'font/ttf',
 };
 
-/** Serves `dir` read-only on 127.0.0.1 at an ephemeral port under each of `mounts` (e.g. '/', '/course/anim/'); other files under `extra` by path. */
-export async function startStaticServer(dir: string, mounts: string[], extra: Record<string, string> = {}): Promise<{ url: string; server: Server }> {
+/**
+ * Serves `dir` read-only on 127.0.0.1 at an ephemeral port under each of `mounts` (e.g. '/', '/course/anim/'); other
+ * files under `extra` by path. `gzip`: compressed for a client that accepts it, as a web server would (the load benchmark's slow network).
+ */
+export async function startStaticServer(dir: string, mounts: string[], extra: Record<string, string> = {}, options: { gzip?: boolean } = {}): Promise<{ url: string; server: Server }> {
   const server = createServer((req, res) => {
     const path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
     if (extra[path] !== undefined) {
@@ -32,7 +36,13 @@ export async function startStaticServer(dir: string, mounts: string[], extra: Re
     if (!file.startsWith(normalize(dir) + sep) && file !== normalize(dir)) return notFound(res);
     if (existsSync(file) && statSync(file).isDirectory()) file = join(file, 'index.html');
     if (!existsSync(file)) return notFound(res);
-    res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-store' });
+    const headers = { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-store' };
+    if (options.gzip && /\bgzip\b/.test(String(req.headers['accept-encoding']))) {
+      res.writeHead(200, { ...headers, 'content-encoding': 'gzip' });
+      createReadStream(file).pipe(createGzip({ level: 9 })).pipe(res);
+      return;
+    }
+    res.writeHead(200, headers);
     createReadStream(file).pipe(res);
   });
   await new Promise<void>((resolve) => server.listen(0, '127.0.0.1', resolve));

@@ -19,7 +19,7 @@ function appRegistry(): { registry: ActionRegistry; performed: string[] } {
   const editorDeps = {
     store: { document: { track: { keys: [{}, {}], eulerOrder: 'XYZ' }, view: {} }, apply: (e: { type: string }) => performed.push(e.type) },
     editor: { value: DEFAULT_EDITOR_FIELDS, selected: null, set: () => performed.push('editor.set') },
-    keys: record, playback: record, teaching: record, keyTools: record,
+    keys: record, playback: record, teaching: record, keyTools: record, homework: record,
     help: { isOpen: false, toggle: () => performed.push('help.toggle'), close: () => performed.push('help.close') },
     span: () => ({ start: 0, end: 1 }),
     openModelPicker: () => performed.push('openModelPicker'),

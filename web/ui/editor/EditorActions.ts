@@ -27,6 +27,8 @@ export interface ActionDeps {
   /** Tells the user that snapping was turned on or off. */
   readonly snapChanged: (on: boolean) => void;
   /** The teaching views' switches (web/ui/teaching/TeachingLoader.ts: they work before the views' code has arrived). */
+  /** The report tools' panels (web/ui/homework/HomeworkLoader.ts): the UpdateModelMat inspector, the check of a program's output. */
+  readonly homework: { toggleInspector(): void; toggleHomework(): void; readonly inspectorOpen: boolean; readonly homeworkOpen: boolean };
   readonly teaching: { toggleCompare(): void; togglePlots(): void; toggleConstruction(): void };
   /** The lecture's key tools: keys at t = 1 … n, the selected key's number fields, the keys for the C++ program. */
   readonly keyTools: { lectureTimes(): void; toggleFields(): void; readonly fieldsOpen: boolean; openCppExport(): void };
@@ -106,6 +108,8 @@ export function editorActions(d: ActionDeps): Actions<EditorActionId> {
     toggleCompare: act('toggleCompare', () => d.teaching.toggleCompare()),
     togglePlots: act('togglePlots', () => d.teaching.togglePlots()),
     toggleConstruction: act('toggleConstruction', () => d.teaching.toggleConstruction()),
+    toggleInspector: { ...act('toggleInspector', () => d.homework.toggleInspector()), menuLabel: 'menu.inspector', active: () => d.homework.inspectorOpen },
+    toggleHomework: { ...act('toggleHomework', () => d.homework.toggleHomework()), menuLabel: 'menu.checkOutput', active: () => d.homework.homeworkOpen },
     lectureTimes: { ...act('lectureTimes', () => d.keyTools.lectureTimes()), menuLabel: 'menu.lectureTimes' },
     toggleKeyFields: { ...act('toggleKeyFields', () => d.keyTools.toggleFields()), menuLabel: 'menu.keyFields', active: () => d.keyTools.fieldsOpen },
     exportCpp: { ...act('exportCpp', () => d.keyTools.openCppExport()), menuLabel: 'menu.exportCpp' },

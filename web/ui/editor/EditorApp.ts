@@ -26,6 +26,7 @@ import { LectureKeyTools } from './LectureKeyTools';
 import type { Localizer } from '../strings';
 import { TeachingMenu } from '../teaching/TeachingMenu';
 import { TeachingLoader } from '../teaching/TeachingLoader';
+import { HomeworkLoader } from '../homework/HomeworkLoader';
 import { Timeline } from '../Timeline';
 import { Toast } from '../Toast';
 import { Toolbar } from './Toolbar';
@@ -138,14 +139,27 @@ export class EditorApp {
       }
     };
     // Dropped files: a .json document opens, model files load (web/ui/document/DocumentFileIo.ts sorts them).
-    const fileInput = new ModelFileInput(app, localizer, (files) => void documents.session.openFiles(files, (models) => void importModel(models)));
+    // The report tools (the UpdateModelMat inspector, the check of a program's output), their code on first use;
+    // a program's output among dropped or picked files goes to the check before the document and model readers.
+    const homework = new HomeworkLoader({
+      store, scene, localizer, place: (column) => overlay.append(column), notify: (text, kind) => toast.show(text, kind),
+      seek: (time) => {
+        playback.pause();
+        playback.seek(time);
+      },
+    });
+    const openFiles = async (files: File[]): Promise<void> => {
+      const rest = await homework.claimOutputs(files);
+      if (rest.length > 0) await documents.session.openFiles(rest, (models) => void importModel(models));
+    };
+    const fileInput = new ModelFileInput(app, localizer, (files) => void openFiles(files));
 
     // The lecture's key tools: the keys at t = 1 … n, the selected key's numbers, the keys for the C++ program.
     const lecture = new LectureKeyTools({
       store, keys, localizer, app, overlay, selected: () => editor.selected, notify: (text, kind) => toast.show(text, kind),
     });
     registry.register(editorActions({
-      store, editor, keys, playback, help, teaching, keyTools: lecture,
+      store, editor, keys, playback, help, teaching, homework, keyTools: lecture,
       span: () => ({ start: runtime.startTime, end: runtime.endTime }),
       openModelPicker: () => fileInput.open(),
       frameAll: () => scene.frameAll(store.document.track.keys),
@@ -185,6 +199,7 @@ export class EditorApp {
     runtime.onFrame((time) => {
       timeline.setTime(time, playback.playing);
       teaching.frame(time);
+      homework.frame(time);
     });
 
     const show = (): void => {
@@ -218,6 +233,9 @@ export class EditorApp {
       timelineKeyScreenPosition: (i) => timeline.keyScreenPosition(i),
       teaching: () => teaching.snapshot(),
       teachingLoading: () => teaching.loading,
+      homework: () => homework.homeworkSnapshot(),
+      inspector: () => homework.inspectorSnapshot(),
+      homeworkLoading: () => homework.loading,
     }));
     // A newcomer sees motion at once; info messages shown while loading start their time with the first frame.
     runtime.run(() => {

@@ -19,7 +19,7 @@ export interface MenuHandlers {
 /** The actions the "Model" folder lists as buttons (named by their `menuLabel`). */
 export const MENU_ACTIONS: readonly ActionId[] = ['loadModel', 'defaultModel'];
 /** The actions the "Report" folder lists (the lecture's homework). */
-export const HOMEWORK_MENU_ACTIONS: readonly ActionId[] = ['lectureTimes', 'toggleKeyFields', 'exportCpp'];
+export const HOMEWORK_MENU_ACTIONS: readonly ActionId[] = ['lectureTimes', 'toggleKeyFields', 'exportCpp', 'toggleInspector', 'toggleHomework'];
 
 /** A menu entry's name: the action's `menuLabel`. */
 export function menuEntryName(registry: ActionRegistry, id: ActionId, l: Localizer): string {

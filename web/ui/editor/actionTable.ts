@@ -13,6 +13,7 @@ export type EditorActionId =
   | 'translate' | 'rotate' | 'toggleSpace' | 'toggleSnap'
   | 'toggleTrajectory' | 'toggleKeys' | 'toggleLabels'
   | 'toggleCompare' | 'togglePlots' | 'toggleConstruction'
+  | 'toggleInspector' | 'toggleHomework'
   | 'lectureTimes' | 'toggleKeyFields' | 'exportCpp'
   | 'frameAll' | 'loadModel' | 'defaultModel' | 'help';
 
@@ -77,6 +78,8 @@ export const BINDINGS = {
   toggleCompare: [letter('c')],
   togglePlots: [letter('p')],
   toggleConstruction: [letter('b')],
+  toggleInspector: [letter('u')],
+  toggleHomework: [letter('y')],
   lectureTimes: [letter('r')],
   toggleKeyFields: [letter('n')],
   exportCpp: [],

@@ -1,0 +1,165 @@
+import type { StudioScene } from '../../scene/StudioScene';
+import type { DocumentStore } from '../../state/document/DocumentStore';
+import { element } from '../dom';
+import type { Localizer } from '../strings';
+import type { HomeworkSnapshot, InspectorSnapshot } from '../../app/TestHook';
+import type { HomeworkPanel } from './HomeworkPanel';
+import type { InspectorPanel } from './InspectorPanel';
+
+export interface HomeworkDeps {
+  readonly store: DocumentStore;
+  readonly scene: StudioScene;
+  /** Puts the panels' column in the layout (beside the 3D view, with the other panels). */
+  place(column: HTMLElement): void;
+  readonly localizer: Localizer;
+  notify(text: string, kind: 'error' | 'info'): void;
+  /** Puts the playhead at `time` (a click on the error plot). */
+  seek(time: number): void;
+}
+
+/** Files that are a program's output by their name; a file without an extension is read to see. */
+const OUTPUT_NAME = /\.(txt|csv|dat|out)$/i;
+const NO_EXTENSION = /^[^.]+$/;
+const SNIFF_BYTES = 4096;
+
+/** A panel fetched on first use, and whether it is meant to be open. */
+interface Part<T> {
+  open: boolean;
+  panel: T | null;
+  pending: Promise<T | null> | null;
+}
+
+const part = <T>(): Part<T> => ({ open: false, panel: null, pending: null });
+
+/**
+ * The report tools (the lecture's homework): the UpdateModelMat inspector (U) and the check of a program's output (Y).
+ * Their code is fetched on first use, so the editor's first load does not grow; the switches and the routing of a
+ * dropped output live here from the start.
+ */
+export class HomeworkLoader {
+  private readonly column = element('div', 'homework-column');
+  private readonly inspector = part<InspectorPanel>();
+  private readonly check = part<HomeworkPanel>();
+
+  constructor(private readonly deps: HomeworkDeps) {
+    this.column.hidden = true;
+    deps.place(this.column);
+  }
+
+  get inspectorOpen(): boolean {
+    return this.inspector.open;
+  }
+
+  get homeworkOpen(): boolean {
+    return this.check.open;
+  }
+
+  /** True while a panel's code is on its way. */
+  get loading(): boolean {
+    return (this.inspector.open && !this.inspector.panel) || (this.check.open && !this.check.panel);
+  }
+
+  toggleInspector(): void {
+    this.inspector.open = !this.inspector.open;
+    this.showColumn();
+    void this.load(this.inspector, () => this.loadInspector()).then((p) => {
+      p?.setVisible(this.inspector.open);
+      this.showColumn();
+    });
+  }
+
+  toggleHomework(): void {
+    this.setHomeworkOpen(!this.check.open);
+  }
+
+  /** Brings the open panels up to the document and the playhead; once per frame. */
+  frame(time: number): void {
+    const track = this.deps.store.document.track;
+    this.inspector.panel?.update(track, time);
+    this.check.panel?.frame(track, time);
+  }
+
+  /**
+   * Takes the program outputs out of dropped or picked files (by name: .txt, .csv, .dat, .out; a file without an
+   * extension by its content) and opens the first in the check; the rest go on to the document and model readers.
+   */
+  async claimOutputs(files: readonly File[]): Promise<File[]> {
+    const isOutput = await Promise.all(files.map((f) => this.isOutput(f)));
+    const outputs = files.filter((_, i) => isOutput[i]);
+    if (outputs.length > 0) await this.openOutput(outputs[0]);
+    return files.filter((_, i) => !isOutput[i]);
+  }
+
+  /** Opens `file` in the check panel (which opens unless the file is refused). */
+  async openOutput(file: File): Promise<void> {
+    const panel = await this.load(this.check, () => this.loadCheck());
+    if (panel && (await panel.openFile(file))) void this.setHomeworkOpen(true);
+  }
+
+  inspectorSnapshot(): InspectorSnapshot | null {
+    return this.inspector.panel?.snapshot() ?? null;
+  }
+
+  homeworkSnapshot(): HomeworkSnapshot | null {
+    return this.check.panel?.snapshot() ?? null;
+  }
+
+  private setHomeworkOpen(open: boolean): Promise<HomeworkPanel | null> {
+    this.check.open = open;
+    this.showColumn();
+    return this.load(this.check, () => this.loadCheck()).then((p) => {
+      p?.setVisible(this.check.open);
+      this.showColumn();
+      return p;
+    });
+  }
+
+  /** The column is there while a panel is open (so a layout can tell). */
+  private showColumn(): void {
+    this.column.hidden = !(this.inspector.open || this.check.open);
+  }
+
+  private async isOutput(file: File): Promise<boolean> {
+    if (OUTPUT_NAME.test(file.name)) return true;
+    if (!NO_EXTENSION.test(file.name)) return false;
+    try {
+      const [{ looksLikeHomeworkOutput }, head] = await Promise.all([import('../../homework/outputParser'), file.slice(0, SNIFF_BYTES).text()]);
+      return looksLikeHomeworkOutput(head);
+    } catch {
+      return false;
+    }
+  }
+
+  private load<T>(p: Part<T>, make: () => Promise<T>): Promise<T | null> {
+    p.pending ??= make().then(
+      (panel) => {
+        p.panel = panel;
+        this.deps.scene.stage.invalidate();
+        return panel;
+      },
+      (error: unknown) => {
+        p.pending = null;
+        p.open = false;
+        this.deps.notify(this.deps.localizer.t('homework.loadFailed', { detail: error instanceof Error ? error.message : String(error) }), 'error');
+        return null;
+      },
+    );
+    return p.pending;
+  }
+
+  private async loadInspector(): Promise<InspectorPanel> {
+    const { InspectorPanel } = await import('./InspectorPanel');
+    const panel = new InspectorPanel(this.column, {
+      localizer: this.deps.localizer,
+      close: () => this.toggleInspector(),
+      notify: (text) => this.deps.notify(text, 'error'),
+    });
+    this.column.prepend(panel.root); // above the check, whichever came first
+    return panel;
+  }
+
+  private async loadCheck(): Promise<HomeworkPanel> {
+    const { HomeworkPanel } = await import('./HomeworkPanel');
+    return new HomeworkPanel(this.column, { ...this.deps, close: () => this.toggleHomework() });
+  }
+}
