@@ -1,6 +1,7 @@
 // The keys for the lecture's C++ program: the export compiles with g++ against a small vecmath-like header,
 // and with a correct UpdateModelMat (written here, in the slides' sample-program style) the exported output
-// function writes what the app's reference computes, within the homework check's tolerance.
+// function writes what the app's reference computes, within the homework check's tolerance, and the app's
+// check (outputParser, diagnoseHomework) reads it as a match.
 import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -13,6 +14,8 @@ import type { Track } from '../../web/core/types';
 import {
   cppKeyframes, cppOutputFunction, DEFAULT_OUTPUT_STEP, floatDecimal, floatLiteral, outputSampleCount, outputStepProblem, plainKeys, rotationRows,
 } from '../../web/homework/cppExport';
+import { diagnoseHomework, sceneSize } from '../../web/homework/diagnoseHomework';
+import { parseHomeworkOutput } from '../../web/homework/outputParser';
 import { defaultDocument } from '../../web/state/document/StudioDocument';
 
 const folder = mkdtempSync(join(tmpdir(), 'kf-cpp-export-'));
@@ -173,17 +176,6 @@ function runProgram(name: string, track: Track, step: number, tangent: 'T_CATMUL
   return readFileSync(output, 'utf8');
 }
 
-/** The diagonal of the keys' bounding box, at least 1 (the homework check's scene size). */
-function sceneSize(track: Track): number {
-  const lo = [Infinity, Infinity, Infinity];
-  const hi = [-Infinity, -Infinity, -Infinity];
-  for (const k of track.keys) for (let a = 0; a < 3; a++) {
-    lo[a] = Math.min(lo[a], k.position[a]);
-    hi[a] = Math.max(hi[a], k.position[a]);
-  }
-  return Math.max(1, Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]));
-}
-
 /** The rotation angle (degrees) between the rotation parts of two column-major 4 × 4 matrices: ‖ΔR‖_F = 2√2 sin(θ/2). */
 function angleBetweenDeg(a: ArrayLike<number>, b: ArrayLike<number>): number {
   let sum = 0;
@@ -196,7 +188,10 @@ function samples(text: string): number[][] {
   return text.split('\n').filter((l) => l.trim() !== '' && !l.startsWith('#')).map((l) => l.trim().split(/\s+/).map(Number));
 }
 
-/** Checks the program's output against the reference: the times asked for, and every pose within 1e-4 of the scene size and 0.01°. */
+/**
+ * Checks the program's output against the reference: the times asked for, and every pose within 1e-4 of the scene
+ * size and 0.01°; and the app's own check reads it and finds it a match.
+ */
 function expectMatchesReference(text: string, track: Track, step: number): void {
   const lines = samples(text);
   const keys = track.keys;
@@ -219,6 +214,10 @@ function expectMatchesReference(text: string, track: Track, step: number): void 
   });
   expect(worstPosition).toBeLessThan(1e-4);
   expect(worstAngle).toBeLessThan(0.01);
+  const report = diagnoseHomework(track, parseHomeworkOutput(text));
+  expect(report.lines).toBe(lines.length);
+  expect(report.diagnosis).toEqual(['match']);
+  expect(report.firstDeviationTime).toBeNull();
 }
 
 describe('C++ number literals', () => {
