@@ -137,6 +137,7 @@ describe('views made from the registry', () => {
       ['S', 'Snapping on/off (0.25 / 15° / 0.1 s)'], ['T', 'Show/hide the trajectory'], ['K', 'Show/hide the keys'], ['L', 'Show/hide the labels'],
       ['C', 'Compare every method side by side (paths, ghosts, legend)'], ['P', 'Motion plots (position, speed, acceleration, angular speed)'],
       ['B', 'How the curve is built (control points, de Casteljau, basis, formula)'],
+      ['U', 'See what UpdateModelMat computes (segment, s, weights, q, mat[16])'], ['Y', 'Check your report: open your program’s output and compare it with the right motion'],
       ['R', 'Keys at t = 1, 2, …, n s (as in the sample program)'], ['N', 'Number fields for the selected key (time, position, rotation)'],
       ['F', 'Frame all keys'], ['O', 'Load an OBJ model'],
       ['? / H', 'Show/hide this help'], ['Ctrl+Z', 'Undo'], ['Ctrl+Shift+Z / Ctrl+Y', 'Redo'], ['Ctrl+S', 'Save to a file (.json)'], ['Ctrl+O', 'Open a file (.json)'],
@@ -171,8 +172,8 @@ describe('views made from the registry', () => {
 
   it('the report folder lists the lecture\'s key tools and performs them', () => {
     const { registry, performed } = appRegistry();
-    expect(HOMEWORK_MENU_ACTIONS.map((id) => menuEntryName(registry, id, english))).toEqual(['Keys at t = 1, 2, …, n', 'Type a key’s numbers…', 'Keys for the C++ program…']);
+    expect(HOMEWORK_MENU_ACTIONS.map((id) => menuEntryName(registry, id, english))).toEqual(['Keys at t = 1, 2, …, n', 'Type a key’s numbers…', 'Keys for the C++ program…', 'Inside UpdateModelMat (U)', 'Check your report (Y)']);
     for (const id of HOMEWORK_MENU_ACTIONS) registry.perform(id);
-    expect(performed).toEqual(['lectureTimes', 'toggleFields', 'openCppExport']);
+    expect(performed).toEqual(['lectureTimes', 'toggleFields', 'openCppExport', 'toggleInspector', 'toggleHomework']);
   });
 });
