@@ -137,7 +137,7 @@ describe('the lecture\'s key tools', () => {
     await app.finish();
   }, 150_000);
 
-  it('the keys for the C++ program: the dialog holds the current keys, the output function follows Δ', async () => {
+  it('the keys for the C++ program, from the settings and from the check\'s panel: the current keys, the output function follows Δ', async () => {
     const app = await App.open(browser());
     await menuEntry(app, 'Keys for the C++ program…');
     const dialog = app.page.locator('dialog.cpp-dialog');
@@ -163,6 +163,12 @@ describe('the lecture\'s key tools', () => {
     await app.screenshot('homework-keys-cpp-dialog');
     await dialog.getByRole('button', { name: 'Close', exact: true }).click();
     await dialog.waitFor({ state: 'hidden' });
+    // The check of a program's output (Y) starts with the same keys.
+    await app.press('y');
+    await app.waitFor(() => document.querySelector('.homework-panel:not([hidden])') !== null);
+    await app.page.locator('.homework-panel').getByRole('button', { name: 'Keys for the C++ program…', exact: true }).click();
+    await dialog.waitFor({ state: 'visible' });
+    expect(await dialog.getByLabel('1. A function that fills vector<Keyframe> keyframes').inputValue()).toContain('void SetKeyframesFromStudio()');
     await app.finish();
   }, 150_000);
 });

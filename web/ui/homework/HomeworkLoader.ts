@@ -15,6 +15,8 @@ export interface HomeworkDeps {
   notify(text: string, kind: 'error' | 'info'): void;
   /** Puts the playhead at `time` (a click on the error plot). */
   seek(time: number): void;
+  /** Opens the keys for the C++ program (the first step of the check). */
+  exportKeys(): void;
 }
 
 /** Files that are a program's output by their name; a file without an extension is read to see. */

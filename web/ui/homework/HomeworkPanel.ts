@@ -22,6 +22,8 @@ export interface HomeworkPanelDeps {
   readonly localizer: Localizer;
   notify(text: string, kind: 'error' | 'info'): void;
   seek(time: number): void;
+  /** Opens the keys for the C++ program. */
+  exportKeys(): void;
   close(): void;
 }
 
@@ -52,6 +54,7 @@ export class HomeworkPanel {
   private readonly closeButton: HTMLButtonElement;
   private readonly intro = element('p', 'hw-intro');
   private readonly openButton: HTMLButtonElement;
+  private readonly exportButton: HTMLButtonElement;
   private readonly input = element('input', 'homework-file-input');
   private readonly fileLine = element('p', 'hw-file');
   private readonly results = element('div', 'hw-results');
@@ -86,6 +89,7 @@ export class HomeworkPanel {
       if (file) void this.openFile(file);
     });
     this.openButton = button('hw-button homework-open', () => this.input.click());
+    this.exportButton = button('hw-button homework-export', () => deps.exportKeys());
     const figures = element('div', 'insp-block');
     this.figures = panelLines(figures, 5);
     const plots = element('div', 'hw-plots');
@@ -95,7 +99,7 @@ export class HomeworkPanel {
     for (const p of [this.positionPlot, this.anglePlot]) p.setWidth(PLOT_WIDTH);
     this.results.append(this.fileLine, figures, this.tolerance, this.diagnosisHeading, this.diagnosis, plots);
     this.results.hidden = true;
-    this.root.append(header, this.intro, this.openButton, this.input, this.results);
+    this.root.append(header, this.intro, this.exportButton, this.openButton, this.input, this.results);
     this.root.hidden = true;
     parent.append(this.root);
 
@@ -243,6 +247,7 @@ export class HomeworkPanel {
     this.closeButton.setAttribute('aria-label', t('homework.close'));
     this.intro.textContent = t('homework.intro');
     this.openButton.textContent = t('homework.open');
+    this.exportButton.textContent = t('menu.exportCpp');
     this.diagnosisHeading.textContent = t('homework.diagnosisTitle');
     this.positionPlot.setTitle(t('homework.plot.position'));
     this.anglePlot.setTitle(t('homework.plot.angle'));
