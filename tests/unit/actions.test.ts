@@ -139,7 +139,8 @@ describe('views made from the registry', () => {
       ['B', 'How the curve is built (control points, de Casteljau, basis, formula)'],
       ['U', 'See what UpdateModelMat computes (segment, s, weights, q, mat[16])'], ['Y', 'Check your report: open your program’s output and compare it with the right motion'],
       ['R', 'Keys at t = 1, 2, …, n s (as in the sample program)'], ['N', 'Number fields for the selected key (time, position, rotation)'],
-      ['F', 'Frame all keys'], ['O', 'Load an OBJ model'],
+      ['F', 'Frame all keys'], ['X', 'Open the list of examples'], ['PageDown', 'Next example (a presenter’s clicker)'],
+      ['PageUp', 'Previous example'], ['G', 'Presentation mode on/off (large text, thick lines)'], ['O', 'Load an OBJ model'],
       ['? / H', 'Show/hide this help'], ['Ctrl+Z', 'Undo'], ['Ctrl+Shift+Z / Ctrl+Y', 'Redo'], ['Ctrl+S', 'Save to a file (.json)'], ['Ctrl+O', 'Open a file (.json)'],
     ]);
   });
@@ -150,6 +151,7 @@ describe('views made from the registry', () => {
     expect(buttons.map((b) => b.className)).toEqual([
       'tool tool-addKey', 'tool tool-duplicateKey', 'tool tool-deleteKey',
       'tool tool-translate', 'tool tool-rotate', 'tool tool-toggleSpace', 'tool tool-toggleSnap',
+      'tool tool-examples', 'tool tool-frameAll', 'tool tool-present',
       'tool tool-loadModel', 'tool tool-help',
       'tool tool-undo icon-only', 'tool tool-redo icon-only', 'tool tool-save icon-only', 'tool tool-open icon-only', 'tool tool-share', 'tool tool-embed',
     ]);

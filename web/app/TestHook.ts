@@ -1,3 +1,4 @@
+import type { HomeworkReport } from '../homework/homeworkTypes';
 import type { CameraView, SavedDocument } from '../state/persistence/savedDocument';
 import type { StudioDocument } from '../state/document/StudioDocument';
 import type { TeachingSnapshot } from '../ui/teaching/TeachingViews';
@@ -64,17 +65,11 @@ export interface KeyframeStudioHook {
   homeworkLoading(): boolean;
 }
 
-/** The report check of a program's output (the diagnosis codes best first; firstDeviationTime null when it matches). */
-export interface HomeworkSnapshot {
-  readonly lines: number;
-  readonly maxPositionError: number;
-  readonly maxAngleErrorDeg: number;
-  readonly firstDeviationTime: number | null;
-  readonly diagnosis: readonly string[];
-  readonly wrongSegments: readonly number[];
+/** The report check of a program's output: its report's figures (the diagnosis codes best first), and what is drawn. */
+export type HomeworkSnapshot = Pick<HomeworkReport, 'lines' | 'maxPositionError' | 'maxAngleErrorDeg' | 'firstDeviationTime' | 'diagnosis' | 'wrongSegments'> & {
   /** The student's path and ghost in the 3D view. */
   readonly student: { readonly visible: boolean; readonly pathPoints: number; readonly ghostMatrix: number[] };
-}
+};
 
 /** What the UpdateModelMat inspector shows at the playhead (the trace of web/homework/updateModelMatTrace.ts). */
 export interface InspectorSnapshot {

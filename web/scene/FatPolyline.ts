@@ -12,6 +12,11 @@ export interface FatPolylineStyle {
   readonly dash?: { readonly size: number; readonly gap: number };
 }
 
+/** The thinnest line drawn while presenting, in CSS pixels (read from the back of a lecture hall). */
+const PRESENTING_MIN_WIDTH = 4;
+/** Lines are this much wider while presenting. */
+const PRESENTING_SCALE = 1.5;
+
 /**
  * A thick polyline (readable on a projector) whose points are rewritten in place: the buffers
  * grow to the largest point count seen and are reused, so redrawing during a drag allocates nothing.
@@ -24,8 +29,17 @@ export class FatPolyline {
   private distances = new Float32Array(0);
   private segmentBuffer: InstancedInterleavedBuffer | null = null;
   private distanceBuffer: InstancedInterleavedBuffer | null = null;
+  /** Every line made, so presentation mode widens them all (they live as long as the page). */
+  private static readonly all = new Set<FatPolyline>();
+  private static presenting = false;
 
-  constructor(style: FatPolylineStyle) {
+  /** Widens every line (at least PRESENTING_MIN_WIDTH) while presenting, or back. */
+  static setPresenting(on: boolean): void {
+    FatPolyline.presenting = on;
+    for (const line of FatPolyline.all) line.applyWidth();
+  }
+
+  constructor(private readonly style: FatPolylineStyle) {
     this.material = new LineMaterial({
       color: style.color,
       linewidth: style.width,
@@ -37,6 +51,13 @@ export class FatPolyline {
     });
     this.line = new LineSegments2(this.geometry, this.material);
     this.line.frustumCulled = false; // the bounds change with every edit
+    FatPolyline.all.add(this);
+    this.applyWidth();
+  }
+
+  private applyWidth(): void {
+    const w = this.style.width;
+    this.material.linewidth = FatPolyline.presenting ? Math.max(PRESENTING_MIN_WIDTH, w * PRESENTING_SCALE) : w;
   }
 
   /** Draws the polyline through the first `count` points of `xyz` (x, y, z each). */

@@ -29,6 +29,7 @@ export class KeyTools {
     this.gizmo.setSpace(editor.gizmoSpace);
     this.gizmo.setSnap(editor.snap);
     this.gizmo.attach(selected, selected !== null ? track.keys[selected] : null);
+    this.picker.setKeys(track.keys);
     this.scene.stage.invalidate();
   }
 }

@@ -8,6 +8,21 @@ import { CSS2DRenderer } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 /** Half the side of the ground square (world units). */
 export const GROUND_HALF_SIZE = 20;
 const BACKGROUND = 0x161a21;
+/** The look of the room around the keys, for a dark room (projector) or a lit one. */
+const LOOKS = {
+  dark: { background: BACKGROUND, ground: 0x262c36, grid: [0x5a6a80, 0x394250] },
+  light: { background: 0xe9edf3, ground: 0xd5dbe4, grid: [0x8793a5, 0xb3bcc9] },
+} as const;
+/** A free area narrower than this (width / height) keeps this one's width in view instead of its height (portrait screens, a docked column). */
+const WIDEST_KEPT_ASPECT = 1.6;
+
+/** A rectangle in CSS pixels from the canvas's top left. */
+export interface ScreenArea {
+  readonly x: number;
+  readonly y: number;
+  readonly width: number;
+  readonly height: number;
+}
 
 /** The scene, camera, lights, ground with grid and shadows, orbit controls and the label layer; fills its container. */
 export class Stage {
@@ -17,10 +32,15 @@ export class Stage {
   readonly labels = new CSS2DRenderer();
   readonly orbit: OrbitControls;
   readonly ground: Mesh;
+  private grid: GridHelper | null = null;
   /** Listeners for a new canvas size (CSS pixels). */
   private readonly resizeListeners: ((width: number, height: number) => void)[] = [];
   /** Listeners called before each drawn frame. */
   private readonly drawListeners: (() => void)[] = [];
+  /** Listeners for a new free area (after the projection follows it). */
+  private readonly freeAreaListeners: (() => void)[] = [];
+  /** The part of the canvas no panel covers, where the view is centred and framed; null: the whole canvas. */
+  private free: ScreenArea | null = null;
   private readonly projected = new Vector3();
   /** Whether something visible changed since the last frame (drawing only then saves a laptop's battery). */
   private dirty = true;
@@ -72,6 +92,34 @@ export class Stage {
     return this.container.clientHeight || 1;
   }
 
+  /**
+   * Centres and frames the view in `area` of the canvas (the rest is under panels): the camera's axis goes through
+   * its middle and its field of view spans its height (or, when it is narrow, the width it would have at
+   * WIDEST_KEPT_ASPECT). The canvas itself stays whole, so the scene still shows behind the panels.
+   */
+  setFreeArea(area: ScreenArea | null): void {
+    const old = this.free;
+    if (old && area && old.x === area.x && old.y === area.y && old.width === area.width && old.height === area.height) return;
+    this.free = area && area.width >= 1 && area.height >= 1 ? area : null;
+    this.project();
+    for (const listener of this.freeAreaListeners) listener();
+  }
+
+  /** The free area (the whole canvas when none was set). */
+  get freeArea(): ScreenArea {
+    return this.free ?? { x: 0, y: 0, width: this.width, height: this.height };
+  }
+
+  /** Calls `listener` after each change of the free area. */
+  onFreeAreaChange(listener: () => void): void {
+    this.freeAreaListeners.push(listener);
+  }
+
+  /** The tangent of half the vertical field of view over the free area (what framing fits to). */
+  get tanHalfHeight(): number {
+    return Math.tan((this.camera.fov * Math.PI) / 360) / this.camera.zoom;
+  }
+
   /** Calls `listener` before each frame is drawn, with the camera where it will be drawn from. */
   onBeforeDraw(listener: () => void): void {
     this.drawListeners.push(listener);
@@ -113,11 +161,36 @@ export class Stage {
   private resize(): void {
     const w = this.width;
     const h = this.height;
-    this.camera.aspect = w / h;
-    this.camera.updateProjectionMatrix();
+    this.project();
     this.renderer.setSize(w, h);
     this.labels.setSize(w, h);
     for (const listener of this.resizeListeners) listener(w, h);
+    this.invalidate();
+  }
+
+  private project(): void {
+    const camera = this.camera;
+    const f = this.free;
+    if (f) {
+      camera.aspect = f.width / f.height;
+      camera.zoom = Math.min(1, camera.aspect / WIDEST_KEPT_ASPECT);
+      camera.setViewOffset(f.width, f.height, -f.x, -f.y, this.width, this.height);
+    } else {
+      camera.aspect = this.width / this.height;
+      camera.zoom = 1;
+      camera.clearViewOffset();
+    }
+    camera.updateProjectionMatrix();
+    this.invalidate();
+  }
+
+  /** Colours the background, the fog, the ground and its grid for a dark or a lit room. */
+  setTheme(theme: keyof typeof LOOKS): void {
+    const look = LOOKS[theme];
+    (this.scene.background as Color).setHex(look.background);
+    (this.scene.fog as Fog).color.setHex(look.background);
+    (this.ground.material as MeshStandardMaterial).color.setHex(look.ground);
+    this.addGrid(look.grid[0], look.grid[1]);
     this.invalidate();
   }
 
@@ -151,10 +224,20 @@ export class Stage {
     ground.name = 'ground';
     this.scene.add(ground);
 
-    const grid = new GridHelper(size, size, 0x5a6a80, 0x394250);
+    this.addGrid(LOOKS.dark.grid[0], LOOKS.dark.grid[1]);
+    return ground;
+  }
+
+  private addGrid(centre: number, lines: number): void {
+    if (this.grid) {
+      this.scene.remove(this.grid);
+      this.grid.dispose();
+    }
+    const size = GROUND_HALF_SIZE * 2;
+    const grid = new GridHelper(size, size, centre, lines);
     grid.position.y = 0.002; // just above the floor, against z-fighting
     grid.name = 'grid';
     this.scene.add(grid);
-    return ground;
+    this.grid = grid;
   }
 }

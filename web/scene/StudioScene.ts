@@ -1,11 +1,12 @@
-import { Box3, Mesh, Vector3, type Material, type Object3D, type Texture } from 'three';
+import { Mesh, type Material, type Object3D, type Texture } from 'three';
 import type { CompiledTrack } from '../core/Core';
 import type { Key, Track } from '../core/types';
 import type { EditorFields } from '../state/EditorState';
 import type { StudioDocument } from '../state/document/StudioDocument';
 import { AnimatedObject } from './AnimatedObject';
 import { MODEL_SIZE, restingHeight } from './fitModel';
-import { KeyMarkers, type KeyLabeler } from './KeyMarkers';
+import { KeyMarkers, LABEL_HEIGHT, type KeyLabeler } from './KeyMarkers';
+import { fitView } from './stageCamera';
 import { Stage } from './Stage';
 import { Trajectory } from './Trajectory';
 
@@ -24,8 +25,11 @@ export class StudioScene {
   private shownTrack: Track | null = null;
   /** The shown track compiled in the core (given with the document), which poses the object. */
   private compiled: CompiledTrack | null = null;
-  private readonly box = new Box3();
-  private readonly point = new Vector3();
+  /** The keys last shown, and whether the camera still frames them (no orbit, pan or zoom since): then a new free area frames them again. */
+  private keys: readonly Key[] = [];
+  private framed = false;
+  private readonly position: number[] = [0, 0, 0];
+  private readonly target: number[] = [0, 0, 0];
 
   constructor(container: HTMLElement, labeler: KeyLabeler) {
     this.stage = new Stage(container);
@@ -36,6 +40,8 @@ export class StudioScene {
       this.markers.sortFrom(this.stage.camera.position);
       this.markers.declutter(this.stage.camera, this.stage.width, this.stage.height);
     });
+    this.stage.orbit.addEventListener('start', () => (this.framed = false));
+    this.stage.onFreeAreaChange(() => this.framed && this.frameAll(this.keys));
   }
 
   /** How high a key's origin sits when the model rests on the floor. */
@@ -58,6 +64,7 @@ export class StudioScene {
   show(doc: StudioDocument, compiled: CompiledTrack, editor: EditorFields): void {
     this.compiled = compiled;
     const { track, view } = doc;
+    this.keys = track.keys;
     const selected = editor.selected !== null && editor.selected < track.keys.length ? editor.selected : null;
     this.markers.update(track.keys, selected);
     this.markers.setVisible(view.showKeys, view.showLabels);
@@ -82,19 +89,24 @@ export class StudioScene {
     return this.stage.renderIfNeeded();
   }
 
-  /** Points the camera at all the keys. */
+  /** Points the camera at all the keys, as close as they fit in the free area (the camera keeps its direction). */
   frameAll(keys: readonly Key[]): void {
-    this.box.makeEmpty();
-    for (const k of keys) this.box.expandByPoint(this.point.fromArray(k.position));
-    this.box.expandByScalar(MODEL_SIZE);
-    const center = this.box.getCenter(new Vector3());
-    const radius = this.box.getSize(new Vector3()).length() / 2;
-    const camera = this.stage.camera;
-    const distance = radius / Math.sin((camera.fov * Math.PI) / 360);
-    const direction = camera.position.clone().sub(this.stage.orbit.target).normalize();
-    this.stage.orbit.target.copy(center);
-    camera.position.copy(center).addScaledVector(direction, distance);
-    this.stage.orbit.update();
+    const { camera, orbit } = this.stage;
+    camera.updateMatrixWorld();
+    const e = camera.matrixWorld.elements;
+    const basis = { right: [e[0], e[1], e[2]], up: [e[4], e[5], e[6]], back: [e[8], e[9], e[10]] };
+    // Each key with its label above it; the ball around each point holds the model.
+    const points: number[] = [];
+    for (const k of keys) points.push(...k.position, k.position[0], k.position[1] + LABEL_HEIGHT, k.position[2]);
+    const { width, height } = this.stage.freeArea;
+    fitView(points, basis, this.stage.tanHalfHeight, width / height, MODEL_SIZE * 0.7, this.position, this.target);
+    orbit.target.fromArray(this.target);
+    camera.position.fromArray(this.position);
+    // Beyond the orbit's reach (a huge document), stand at its farthest, looking at the same point.
+    const distance = camera.position.distanceTo(orbit.target);
+    if (distance > orbit.maxDistance) camera.position.sub(orbit.target).multiplyScalar(orbit.maxDistance / distance).add(orbit.target);
+    orbit.update();
+    this.framed = true;
     this.stage.invalidate();
   }
 }

@@ -21,6 +21,9 @@ export interface TimelineHandlers {
 
 /** Space at the ends of the track, in CSS pixels (so the first and last markers are easy to grab). */
 const PADDING = 18;
+/** On a touch screen, key markers at least this far apart (CSS pixels; a fingertip), at most this long a track. */
+const MIN_TOUCH_MARKER_GAP = 28;
+const MAX_SCROLLED_WIDTH = 40_000;
 /** A marker press that moves less than this is a click (select), more a drag (retime). */
 const DRAG_THRESHOLD = 3;
 const TIME_SNAP = 0.1;
@@ -64,6 +67,9 @@ export class Timeline {
   private readonly field = element('input', 'tl-field');
   private readonly fieldUnit = element('span', 'tl-field-unit');
   private markers: HTMLElement[] = [];
+  /** The shortest time between two keys (Infinity for one key). */
+  private closestGap = Infinity;
+  private readonly touch = window.matchMedia('(pointer: coarse)').matches;
 
   private keys: readonly Key[] = [];
   private selected: number | null = null;
@@ -111,6 +117,8 @@ export class Timeline {
   /** Shows the document's keys and the selection. */
   setKeys(keys: readonly Key[], selected: number | null): void {
     this.keys = keys;
+    this.closestGap = Infinity;
+    for (let i = 1; i < keys.length; i++) this.closestGap = Math.min(this.closestGap, keys[i].time - keys[i - 1].time);
     this.selected = selected;
     if (!this.dragging) {
       this.viewStart = Math.min(0, Math.floor(keys[0].time));
@@ -135,7 +143,9 @@ export class Timeline {
     this.time = time;
     if (time === this.shownTime) return;
     this.shownTime = time;
-    this.playhead.style.transform = `translateX(${this.timeToX(time)}px)`;
+    const x = this.timeToX(time);
+    this.playhead.style.transform = `translateX(${x}px)`;
+    if (this.touch) this.keepInView(x);
     const text = timeText(this.localizer, time);
     this.readout.textContent = text;
     this.ruler.setAttribute('aria-valuenow', String(roundTime(time)));
@@ -144,7 +154,7 @@ export class Timeline {
 
   /** Viewport x (CSS pixels) of `time` on the track. */
   timeToScreenX(time: number): number {
-    return this.track.getBoundingClientRect().left + this.timeToX(time);
+    return this.track.getBoundingClientRect().left - this.track.scrollLeft + this.timeToX(time);
   }
 
   /** Viewport centre of the playhead's handle. */
@@ -161,8 +171,16 @@ export class Timeline {
     return { x: r.left + r.width / 2, y: r.top + r.height / 2 };
   }
 
+  /** On a touch screen key markers keep a fingertip apart: the track is made longer than its box and scrolls. */
   private get trackWidth(): number {
-    return Math.max(1, this.track.clientWidth - 2 * PADDING);
+    const fit = Math.max(1, this.track.clientWidth - 2 * PADDING);
+    return this.touch ? Math.max(fit, Math.min(MAX_SCROLLED_WIDTH, (this.viewSpan * MIN_TOUCH_MARKER_GAP) / this.closestGap)) : fit;
+  }
+
+  /** Scrolls a track longer than its box so that `x` (on the track) is in view. */
+  private keepInView(x: number): void {
+    const { scrollLeft, clientWidth } = this.track;
+    if (x < scrollLeft + PADDING || x > scrollLeft + clientWidth - PADDING) this.track.scrollLeft = x - clientWidth / 2;
   }
 
   private get viewSpan(): number {
@@ -175,13 +193,14 @@ export class Timeline {
   }
 
   private xToTime(clientX: number): number {
-    const x = clientX - this.track.getBoundingClientRect().left - PADDING;
+    const x = clientX - this.track.getBoundingClientRect().left + this.track.scrollLeft - PADDING;
     return Math.min(Math.max(this.viewStart + (x / this.trackWidth) * this.viewSpan, this.viewStart), this.viewEnd);
   }
 
   /** Places the ruler, the markers and the span; the track's width is read once, before any write. */
   private layout(): void {
     const width = this.trackWidth;
+    if (this.touch) for (const part of [this.ruler, this.lane]) part.style.width = `${width + 2 * PADDING}px`;
     this.drawRuler(width);
     this.markers.forEach((m, i) => {
       const key = this.keys[i];

@@ -19,6 +19,10 @@ const ICONS = {
   open: 'M3 7V5.5A1.5 1.5 0 0 1 4.5 4H9l2 2.5h8.5A1.5 1.5 0 0 1 21 8v10.5a1.5 1.5 0 0 1-1.5 1.5h-15A1.5 1.5 0 0 1 3 18.5z',
   share: 'M10 14a4.5 4.5 0 0 0 6.4 0l3-3a4.5 4.5 0 0 0-6.4-6.4l-1 1M14 10a4.5 4.5 0 0 0-6.4 0l-3 3a4.5 4.5 0 0 0 6.4 6.4l1-1',
   embed: 'M8 7l-5 5 5 5M16 7l5 5-5 5M13.5 5l-3 14',
+  frame: 'M4 9V4h5M15 4h5v5M20 15v5h-5M9 20H4v-5M9 12h6M12 9v6',
+  examples: 'M5 4h10l4 4v12H5zM15 4v4h4M8 12h8M8 16h6',
+  present: 'M3 4h18v11H3zM12 15v5M8 20h8M7 11l3-3 2 2 4-4',
+  more: 'M5 12h.01M12 12h.01M19 12h.01',
 } as const;
 
 export type IconName = keyof typeof ICONS;

@@ -57,13 +57,13 @@ export async function sortFiles(files: readonly File[]): Promise<{ documents: Fi
   return { documents: files.filter((_, i) => isDocument[i]), models: files.filter((_, i) => !isDocument[i]) };
 }
 
-/** The file picker for .json documents. */
+/** A file picker for one file: .json documents unless `accept` says otherwise. */
 export class DocumentFilePicker {
   private readonly input = element('input', 'document-file-input');
 
-  constructor(parent: HTMLElement, onFile: (file: File) => void) {
+  constructor(parent: HTMLElement, onFile: (file: File) => void, accept = '.json,application/json') {
     this.input.type = 'file';
-    this.input.accept = '.json,application/json';
+    this.input.accept = accept;
     this.input.hidden = true;
     this.input.addEventListener('change', () => {
       const file = this.input.files?.[0];

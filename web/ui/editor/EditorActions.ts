@@ -29,7 +29,11 @@ export interface ActionDeps {
   /** The teaching views' switches (web/ui/teaching/TeachingLoader.ts: they work before the views' code has arrived). */
   /** The report tools' panels (web/ui/homework/HomeworkLoader.ts): the UpdateModelMat inspector, the check of a program's output. */
   readonly homework: { toggleInspector(): void; toggleHomework(): void; readonly inspectorOpen: boolean; readonly homeworkOpen: boolean };
-  readonly teaching: { toggleCompare(): void; togglePlots(): void; toggleConstruction(): void };
+  readonly teaching: { toggleCompare(): void; togglePlots(): void; toggleConstruction(): void; stepPreset(step: 1 | -1): void };
+  /** Opens the examples' list under its toolbar button. */
+  readonly openExamples: () => void;
+  /** Presentation mode (web/ui/editor/PresentationMode.ts). */
+  readonly presentation: { toggle(): void; readonly active: boolean };
   /** The lecture's key tools: keys at t = 1 … n, the selected key's number fields, the keys for the C++ program. */
   readonly keyTools: { lectureTimes(): void; toggleFields(): void; readonly fieldsOpen: boolean; openCppExport(): void };
 }
@@ -113,7 +117,11 @@ export function editorActions(d: ActionDeps): Actions<EditorActionId> {
     lectureTimes: { ...act('lectureTimes', () => d.keyTools.lectureTimes()), menuLabel: 'menu.lectureTimes' },
     toggleKeyFields: { ...act('toggleKeyFields', () => d.keyTools.toggleFields()), menuLabel: 'menu.keyFields', active: () => d.keyTools.fieldsOpen },
     exportCpp: { ...act('exportCpp', () => d.keyTools.openCppExport()), menuLabel: 'menu.exportCpp' },
-    frameAll: act('frameAll', d.frameAll),
+    frameAll: act('frameAll', d.frameAll, { icon: 'frame', label: 'tool.frameAll' }),
+    examples: act('examples', d.openExamples, { icon: 'examples', label: 'tool.examples' }),
+    nextExample: act('nextExample', () => d.teaching.stepPreset(1)),
+    previousExample: act('previousExample', () => d.teaching.stepPreset(-1)),
+    present: { ...act('present', () => d.presentation.toggle(), { icon: 'present', label: 'tool.present' }), active: () => d.presentation.active },
     loadModel: { ...act('loadModel', d.openModelPicker, { icon: 'upload', label: 'tool.loadModel' }), menuLabel: 'menu.loadModel' },
     defaultModel: { perform: d.showDefaultModel, label: (l) => l.t('menu.defaultModel'), menuLabel: 'menu.defaultModel' },
     help: { ...act('help', () => d.help.toggle(), { icon: 'help', label: 'tool.help' }), inHelp: true },

@@ -9,7 +9,7 @@ import { defaultDocument } from '../../state/document/StudioDocument';
 import { UndoHistory } from '../../state/document/UndoHistory';
 import { createBuiltinModel } from '../../scene/builtinModels';
 import { KeyTools } from '../../scene/KeyTools';
-import { keyLabelText } from '../dom';
+import { element, keyLabelText } from '../dom';
 import { describeStage } from '../methodWords';
 import { editRefusalMessage } from '../documentMessages';
 import { DEFAULT_MODEL } from '../document/DocumentSession';
@@ -30,6 +30,12 @@ import { HomeworkLoader } from '../homework/HomeworkLoader';
 import { Timeline } from '../Timeline';
 import { Toast } from '../Toast';
 import { Toolbar } from './Toolbar';
+import { PanelDock } from '../PanelDock';
+import { Preferences } from '../../state/Preferences';
+import { PresentationMode } from './PresentationMode';
+import { FirstUseHint } from './FirstUseHint';
+import { ExamplesMenu } from './ExamplesMenu';
+import { DisplayMenu } from './DisplayMenu';
 import { createDocumentModel } from '../../app/DocumentModel';
 import { PlayerRuntime } from '../../app/PlayerRuntime';
 import type { installTestHook } from '../../app/TestHook';
@@ -82,11 +88,24 @@ export class EditorApp {
       onRotate: (index, rotation) => store.preview({ type: 'rotateKey', index, rotation }),
       onRelease: () => store.commit(),
       onKey: (index) => keys.select(index),
-      onGround: (x, z, restingHeight) => keys.addAt(x, z, restingHeight),
-      onNothing: () => {},
+      onGround: (x, z, restingHeight) => {
+        keys.addAt(x, z, restingHeight);
+        hint.done();
+      },
+      onNothing: () => keys.select(null),
     });
     const defaultModel = () => createBuiltinModel(DEFAULT_MODEL)!;
     scene.setModel(defaultModel());
+
+    // The panels dock beside the 3D view (or in a bottom sheet), and the camera frames the scene in what is left.
+    const canvas = scene.stage.renderer.domElement;
+    const dock = new PanelDock(overlay, (area) => {
+      const c = canvas.getBoundingClientRect();
+      scene.stage.setFreeArea({ x: area.x - c.left, y: area.y - c.top, width: area.width, height: area.height });
+    }, () => app.querySelector('.toasts'));
+    const prefs = new Preferences();
+    const presentation = new PresentationMode(prefs, scene.stage, dock);
+    const hint = new FirstUseHint(dock.info, localizer, prefs);
 
     // The UI: one registry of actions, which the keys, the toolbar, the menu and the help read.
     const registry = new ActionRegistry();
@@ -94,7 +113,7 @@ export class EditorApp {
     // The teaching views: compare every method, plot the motion, show how the curve is built; the examples.
     // Their code comes on first use (TeachingLoader).
     const teaching = new TeachingLoader({
-      core, store, scene, overlay, localizer,
+      core, store, scene, dock, localizer,
       loadFailed: (error) => toast.show(localizer.t('teach.loadFailed', { detail: errorDetail(error) }), 'error'),
       seek: (time) => {
         playback.pause();
@@ -111,7 +130,7 @@ export class EditorApp {
     teaching.state.subscribe((fields) => teachingMenu.setState(fields));
     // Undo/redo, save/open, share, embed, autosave and the way back to the user's own work.
     const documents = new DocumentUi({
-      app, overlay, store, history, playback, stage: scene.stage, toast, localizer, storage, tab, start,
+      app, overlay: dock.info, store, history, playback, stage: scene.stage, toast, localizer, storage, tab, start,
       showModel: (model) => scene.setModel(model), startTime: () => runtime.startTime,
     });
     registry.register(documents.actions);
@@ -142,7 +161,6 @@ export class EditorApp {
     // The report tools (the UpdateModelMat inspector, the check of a program's output), their code on first use;
     // a program's output among dropped or picked files goes to the check before the document and model readers.
     const homework = new HomeworkLoader({
-      exportKeys: () => registry.perform('exportCpp'),
       store, scene, localizer, place: (column) => overlay.append(column), notify: (text, kind) => toast.show(text, kind),
       seek: (time) => {
         playback.pause();
@@ -163,6 +181,8 @@ export class EditorApp {
       store, editor, keys, playback, help, teaching, homework, keyTools: lecture,
       span: () => ({ start: runtime.startTime, end: runtime.endTime }),
       openModelPicker: () => fileInput.open(),
+      openExamples: () => examples.toggle(toolbar.anchorFor('examples')),
+      presentation,
       frameAll: () => scene.frameAll(store.document.track.keys),
       snapChanged: (on) => toast.show(localizer.t('notice.snap', { state: localizer.t(on ? 'state.on' : 'state.off') }), 'info'),
       showDefaultModel: () => {
@@ -173,15 +193,27 @@ export class EditorApp {
     }));
     new KeyboardShortcuts(registry, () => (help.isOpen ? 'help' : documents.dialogOpen || lecture.dialogOpen ? 'dialog' : null));
     const toolbar = new Toolbar(overlay, localizer, registry);
+    overlay.prepend(toolbar.root); // first in the keyboard's order
     history.subscribe(() => toolbar.refresh());
-    const badge = new MethodBadge(overlay, localizer);
-    const menu = new Menu(overlay, localizer, registry, {
+    const examples = new ExamplesMenu(overlay, localizer, (id) => teaching.openPreset(id));
+    const badge = new MethodBadge(dock.info, localizer);
+    const display = new DisplayMenu(localizer, prefs, presentation);
+    presentation.onChange(() => {
+      toolbar.refresh();
+      display.refresh();
+    });
+    const settings = element('div', 'dock-settings');
+    const menu = new Menu(settings, localizer, registry, {
       edit: (edit) => store.apply(edit),
       preview: (edit) => store.preview(edit),
       commit: () => store.commit(),
       setLanguage: (language) => (localizer.language = language),
-      extend: (gui) => teachingMenu.build(gui),
+      extend: (gui) => {
+        teachingMenu.build(gui);
+        display.build(gui);
+      },
     });
+    dock.add({ element: settings, isOpen: () => menu.isOpen, fold: () => menu.fold() });
     const timeline = new Timeline(app, localizer, {
       seek: (time) => {
         playback.pause();
@@ -224,6 +256,9 @@ export class EditorApp {
       describeStage(scene.stage.renderer.domElement, localizer, store.document.track);
     });
     show();
+    // A document without a camera of its own opens framed in the free area (a phone's portrait view too).
+    if (!start.document?.camera) scene.frameAll(store.document.track.keys);
+    if (new URLSearchParams(location.search).has('present')) presentation.set(true);
     hook.connect(runtime.readers({
       savedDocument: () => documents.session.current,
       selectedKey: () => editor.selected,

@@ -64,6 +64,17 @@ export class Menu {
     localizer.bind(() => this.build());
   }
 
+  /** Whether the panel is unfolded. */
+  get isOpen(): boolean {
+    return !this.panelClosed;
+  }
+
+  /** Folds the panel to its title bar (out of the way of a panel or a presentation). */
+  fold(): void {
+    this.gui?.close();
+    this.panelClosed = true;
+  }
+
   /** Shows the document's settings (without sending them back as edits). */
   setDocument(doc: StudioDocument): void {
     const p = this.params;

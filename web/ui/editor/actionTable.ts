@@ -15,7 +15,8 @@ export type EditorActionId =
   | 'toggleCompare' | 'togglePlots' | 'toggleConstruction'
   | 'toggleInspector' | 'toggleHomework'
   | 'lectureTimes' | 'toggleKeyFields' | 'exportCpp'
-  | 'frameAll' | 'loadModel' | 'defaultModel' | 'help';
+  | 'frameAll' | 'examples' | 'nextExample' | 'previousExample' | 'present'
+  | 'loadModel' | 'defaultModel' | 'help';
 
 /** Everything a key, a toolbar button, a menu entry or a help row can trigger. */
 export type ActionId = EditorActionId | DocumentActionId;
@@ -84,6 +85,10 @@ export const BINDINGS = {
   toggleKeyFields: [letter('n')],
   exportCpp: [],
   frameAll: [letter('f')],
+  examples: [letter('x')],
+  nextExample: [key('PageDown')],
+  previousExample: [key('PageUp')],
+  present: [letter('g')],
   loadModel: [letter('o')],
   defaultModel: [],
   help: [key('?'), letter('h')],

@@ -7,6 +7,7 @@ import {
 import { parseHomeworkOutput } from '../../homework/outputParser';
 import { studentPosition, studentQuaternion } from '../../homework/studentPose';
 import { StudentOverlay } from '../../scene/StudentOverlay';
+import { DocumentFilePicker } from '../document/DocumentFileIo';
 import type { StudioScene } from '../../scene/StudioScene';
 import type { DocumentStore } from '../../state/document/DocumentStore';
 import { button, element, formatSeconds } from '../dom';
@@ -22,8 +23,6 @@ export interface HomeworkPanelDeps {
   readonly localizer: Localizer;
   notify(text: string, kind: 'error' | 'info'): void;
   seek(time: number): void;
-  /** Opens the keys for the C++ program. */
-  exportKeys(): void;
   close(): void;
 }
 
@@ -49,13 +48,12 @@ const PARAMETER_WORDS: Readonly<Record<string, (value: string) => StringId>> = {
  * that is not an output is refused with the line that is wrong, and nothing else changes.
  */
 export class HomeworkPanel {
-  readonly root = element('aside', 'hw-panel homework-panel');
-  private readonly heading = element('h2', 'hw-panel-title');
+  readonly root = element('aside', 'teach-panel homework-panel');
+  private readonly heading = element('h2', 'teach-panel-title');
   private readonly closeButton: HTMLButtonElement;
   private readonly intro = element('p', 'hw-intro');
   private readonly openButton: HTMLButtonElement;
-  private readonly exportButton: HTMLButtonElement;
-  private readonly input = element('input', 'homework-file-input');
+  private readonly picker: DocumentFilePicker;
   private readonly fileLine = element('p', 'hw-file');
   private readonly results = element('div', 'hw-results');
   private readonly figures: PanelLine[];
@@ -76,20 +74,12 @@ export class HomeworkPanel {
   private readonly q = new Float64Array(4);
 
   constructor(parent: HTMLElement, private readonly deps: HomeworkPanelDeps) {
-    this.closeButton = button('hw-panel-close', deps.close);
+    this.closeButton = button('teach-panel-close', deps.close);
     this.closeButton.textContent = '×';
-    const header = element('header', 'hw-panel-header');
+    const header = element('header', 'teach-panel-header');
     header.append(this.heading, this.closeButton);
-    this.input.type = 'file';
-    this.input.accept = '.txt,.csv,.dat,.out,text/plain,text/csv';
-    this.input.hidden = true;
-    this.input.addEventListener('change', () => {
-      const file = this.input.files?.[0];
-      this.input.value = ''; // the same file again still fires 'change'
-      if (file) void this.openFile(file);
-    });
-    this.openButton = button('hw-button homework-open', () => this.input.click());
-    this.exportButton = button('hw-button homework-export', () => deps.exportKeys());
+    this.picker = new DocumentFilePicker(this.root, (file) => void this.openFile(file), '.txt,.csv,.dat,.out,text/plain,text/csv');
+    this.openButton = button('hw-button homework-open', () => this.picker.open());
     const figures = element('div', 'insp-block');
     this.figures = panelLines(figures, 5);
     const plots = element('div', 'hw-plots');
@@ -99,7 +89,7 @@ export class HomeworkPanel {
     for (const p of [this.positionPlot, this.anglePlot]) p.setWidth(PLOT_WIDTH);
     this.results.append(this.fileLine, figures, this.tolerance, this.diagnosisHeading, this.diagnosis, plots);
     this.results.hidden = true;
-    this.root.append(header, this.intro, this.exportButton, this.openButton, this.input, this.results);
+    this.root.append(header, this.intro, this.openButton, this.results);
     this.root.hidden = true;
     parent.append(this.root);
 
@@ -247,7 +237,6 @@ export class HomeworkPanel {
     this.closeButton.setAttribute('aria-label', t('homework.close'));
     this.intro.textContent = t('homework.intro');
     this.openButton.textContent = t('homework.open');
-    this.exportButton.textContent = t('menu.exportCpp');
     this.diagnosisHeading.textContent = t('homework.diagnosisTitle');
     this.positionPlot.setTitle(t('homework.plot.position'));
     this.anglePlot.setTitle(t('homework.plot.angle'));

@@ -8,6 +8,7 @@ import { downloadBlob } from '../document/DocumentFileIo';
 import { button, element } from '../dom';
 import type { Localizer } from '../strings';
 import { fixed, formatVector, panelLines, setText, writeLine, type PanelLine } from './panelLines';
+import '../teaching/teaching.css';
 import './homework.css';
 
 export interface InspectorDeps {
@@ -33,8 +34,8 @@ const WEIGHT_NAMES: Readonly<Record<Track['position'], readonly string[]>> = {
  * float mat[16] it must write, with Copy. A CSV of reference samples every Δ seconds can be saved.
  */
 export class InspectorPanel {
-  readonly root = element('aside', 'hw-panel inspector-panel');
-  private readonly heading = element('h2', 'hw-panel-title');
+  readonly root = element('aside', 'teach-panel inspector-panel');
+  private readonly heading = element('h2', 'teach-panel-title');
   private readonly closeButton: HTMLButtonElement;
   private readonly timeLine = element('p', 'insp-time');
   private readonly note = element('p', 'insp-note');
@@ -57,9 +58,9 @@ export class InspectorPanel {
   private shownTime = NaN;
 
   constructor(parent: HTMLElement, private readonly deps: InspectorDeps) {
-    this.closeButton = button('hw-panel-close', deps.close);
+    this.closeButton = button('teach-panel-close', deps.close);
     this.closeButton.textContent = '×';
-    const header = element('header', 'hw-panel-header');
+    const header = element('header', 'teach-panel-header');
     header.append(this.heading, this.closeButton);
     const segment = element('div', 'insp-block');
     const position = element('div', 'insp-block');

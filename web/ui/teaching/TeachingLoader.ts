@@ -1,4 +1,4 @@
-import type { PresetId } from '../../state/presets';
+import { PRESETS, type PresetId } from '../../state/presets';
 import { TeachState, type TeachFields } from '../../state/TeachState';
 import { element } from '../dom';
 import type { TeachingDeps, TeachingSnapshot, TeachingViews } from './TeachingViews';
@@ -21,11 +21,13 @@ export class TeachingLoader {
   private views: TeachingViews | null = null;
   private pending: Promise<TeachingViews | null> | null = null;
   private readonly status = element('p', 'teach-loading');
+  /** The example opened last (−1: none yet). */
+  private presetIndex = -1;
 
   constructor(private readonly deps: TeachingLoaderDeps) {
     this.status.setAttribute('role', 'status');
     this.status.hidden = true;
-    deps.overlay.append(this.status);
+    deps.dock.info.append(this.status);
     deps.localizer.bind(() => (this.status.textContent = deps.localizer.t('teach.loading')));
     this.state.subscribe((fields) => {
       if (fields.compare || fields.plots || fields.construction) void this.load();
@@ -50,7 +52,15 @@ export class TeachingLoader {
   }
 
   openPreset(id: PresetId): void {
+    this.presetIndex = PRESETS.findIndex((p) => p.id === id);
     void this.load().then((views) => views?.openPreset(id));
+  }
+
+  /** Opens the next (1) or the previous (−1) example, round the list (a presenter's clicker: Page Down, Page Up). */
+  stepPreset(step: 1 | -1): void {
+    const n = PRESETS.length;
+    const next = this.presetIndex < 0 ? (step > 0 ? 0 : n - 1) : (this.presetIndex + step + n) % n;
+    this.openPreset(PRESETS[next].id);
   }
 
   frame(time: number): void {

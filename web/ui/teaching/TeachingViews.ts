@@ -16,14 +16,15 @@ import { button, element } from '../dom';
 import { MethodExplainer } from './MethodExplainer';
 import { MotionPlots } from './MotionPlots';
 import type { Localizer } from '../strings';
+import type { PanelDock } from '../PanelDock';
 import './teaching.css';
 
 export interface TeachingDeps {
   readonly core: Core;
   readonly store: DocumentStore;
   readonly scene: StudioScene;
-  /** Where the panels go (the UI overlay over the 3D view). */
-  readonly overlay: HTMLElement;
+  /** Where the panels go (a column beside the 3D view, or a bottom sheet), and the notes' row under the toolbar. */
+  readonly dock: PanelDock;
   readonly localizer: Localizer;
   /** The views' switches (kept by whoever loads the views, so a switch made before they are loaded counts). */
   readonly state: TeachState;
@@ -66,10 +67,6 @@ export class TeachingViews {
   private readonly construction = new ConstructionOverlay();
   private readonly legend: ComparePanel;
   private readonly plots: MotionPlots;
-  /** The left column (motion plots above the construction panel) and the bottom centre (the compare legend). */
-  private readonly left = element('div', 'teach-left');
-  private readonly bottom = element('div', 'teach-bottom');
-  private readonly top = element('div', 'teach-top');
   private readonly explainPanel = element('aside', 'teach-panel explain-panel');
   private readonly explainHeading = element('h2', 'teach-panel-title');
   private readonly explainLegend = element('p', 'plot-legend');
@@ -92,7 +89,7 @@ export class TeachingViews {
   private readonly right = new Vector3();
 
   constructor(private readonly deps: TeachingDeps) {
-    const { scene, overlay, localizer } = deps;
+    const { scene, dock, localizer } = deps;
     this.state = deps.state;
     this.tracks = new MethodTracks(deps.core);
     this.ghosts = new CompareGhosts((kind, method) => localizer.t(kind === 'position' ? `position.${method as Track['position']}` : `orientation.${method as Track['orientation']}`));
@@ -105,14 +102,12 @@ export class TeachingViews {
     scene.stage.orbit.addEventListener('change', () => this.followCamera());
     this.followCamera();
 
-    this.legend = new ComparePanel(overlay, localizer, {
+    this.legend = new ComparePanel(dock.root, localizer, {
       togglePosition: (m) => this.state.toggleHidden('position', m),
       toggleOrientation: (m) => this.state.toggleHidden('orientation', m),
       close: () => this.state.set({ compare: false }),
     });
-    overlay.append(this.left, this.bottom);
-    this.bottom.append(this.legend.root);
-    this.plots = new MotionPlots(this.left, localizer, { seek: deps.seek, close: () => this.state.set({ plots: false }) });
+    this.plots = new MotionPlots(dock.root, localizer, { seek: deps.seek, close: () => this.state.set({ plots: false }) });
     const close = button('teach-panel-close', () => this.state.set({ construction: false }));
     close.textContent = '×';
     const header = element('header', 'teach-panel-header');
@@ -126,14 +121,14 @@ export class TeachingViews {
     this.basis = new BasisPlot(figure, localizer);
     figure.append(this.explainLegend);
     this.explainPanel.hidden = true;
-    this.left.append(this.explainPanel);
+    // Docked in this order: the compare legend, the plots, the construction.
+    for (const panel of [this.legend.root, this.plots.root, this.explainPanel]) dock.add({ element: panel });
     const closeCaption = button('teach-panel-close', () => this.showCaption(null));
     closeCaption.textContent = '×';
     this.caption.append(this.captionTitle, this.captionText, closeCaption);
     this.caption.hidden = true;
     // The example's point stands under the method badge.
-    this.top.append(this.caption);
-    overlay.append(this.top);
+    dock.info.append(this.caption);
     localizer.bind(() => {
       this.explainHeading.textContent = localizer.t('explain.title');
       close.title = localizer.t('explain.close');
@@ -153,32 +148,6 @@ export class TeachingViews {
     this.state.set(preset.teach);
     this.showCaption(id);
     this.deps.presetOpened(preset);
-    this.centreBetweenPanels();
-  }
-
-  /**
-   * Pans the camera sideways so the middle of the view is the middle of the space the panels leave free (the
-   * left column, the settings): a framed example is then not half hidden behind the plots.
-   */
-  private centreBetweenPanels(): void {
-    const { stage } = this.deps.scene;
-    const canvas = stage.renderer.domElement.getBoundingClientRect();
-    const fields = this.state.value;
-    const left = fields.plots || fields.construction ? this.left.getBoundingClientRect().right : canvas.left;
-    const menu = this.deps.overlay.querySelector('.lil-gui.menu');
-    const right = menu && !menu.classList.contains('lil-closed') ? menu.getBoundingClientRect().left : canvas.right;
-    const shift = (left + right) / 2 - (canvas.left + canvas.right) / 2; // CSS pixels, + = the free middle is right of centre
-    const camera = stage.camera;
-    // Framing fits the keys to the view's height; step back a little when the free space is much narrower.
-    const back = Math.min(1.4, Math.max(1, (0.7 * canvas.width) / Math.max(1, right - left)));
-    camera.position.sub(stage.orbit.target).multiplyScalar(back).add(stage.orbit.target);
-    const distance = camera.position.distanceTo(stage.orbit.target);
-    const worldPerPixel = (2 * distance * Math.tan((camera.fov * Math.PI) / 360)) / canvas.height;
-    this.right.set(1, 0, 0).applyQuaternion(camera.quaternion).multiplyScalar(-shift * worldPerPixel);
-    camera.position.add(this.right);
-    stage.orbit.target.add(this.right);
-    stage.orbit.update();
-    stage.invalidate();
   }
 
   /** Shows example `id`'s title and point under the 3D view (null hides it). */
@@ -255,11 +224,6 @@ export class TeachingViews {
     if (fields.plots) this.plots.update(this.tracks, fields);
     this.construction.setVisible(fields.construction);
     this.explainPanel.hidden = !fields.construction;
-    // The plots fill the left column; then the construction panel goes to the bottom, wide and short.
-    const home = fields.plots ? this.bottom : this.left;
-    if (this.explainPanel.parentElement !== home) home.append(this.explainPanel);
-    this.explainPanel.classList.toggle('wide', fields.plots);
-    for (const band of [this.top, this.bottom]) band.classList.toggle('beside-column', fields.plots || fields.construction);
     this.reference = fields.construction ? new ReferenceTrack(track) : null;
     if (fields.construction) {
       this.explainer.update(resolvedMethods(track));

@@ -1,0 +1,77 @@
+// The layout never hides the scene: at projector, laptop, tablet and phone sizes (and at 150 % and 200 % browser
+// zoom), normal and presenting, with the panels open in turn, every key of the document is in the 3D view (no
+// toolbar, panel, note or timeline over it) and every toolbar button is free; on phones the timeline's track is
+// the window's width with its markers a finger apart; presenting, key labels and explanations are ≥ 20 px.
+import { mkdirSync } from 'node:fs';
+import { join } from 'node:path';
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import { useBrowser } from './browser';
+import { layoutProblems, openAt, panelsOpen, settle, smallestFont, type Screen } from './layout-helpers';
+
+const browser = useBrowser();
+
+const SCREENS: readonly Screen[] = [
+  { name: 'phone 360×640', width: 360, height: 640, touch: true, phone: true },
+  { name: 'phone 390×844', width: 390, height: 844, touch: true, phone: true },
+  { name: 'tablet 820×1180', width: 820, height: 1180, touch: true },
+  { name: 'laptop 1024×768', width: 1024, height: 768 },
+  { name: 'laptop 1280×800', width: 1280, height: 800 },
+  { name: 'projector 1920×1080', width: 1920, height: 1080 },
+  { name: '1920×1080 at 150 % zoom', width: 1280, height: 720, scale: 1.5 },
+  { name: '1920×1080 at 200 % zoom', width: 960, height: 540, scale: 2 },
+];
+
+/** Screenshots for docs/ (committed) and for a person to look at. */
+const DOCS = join(process.cwd(), 'docs');
+const SHOTS = join(process.cwd(), 'test-results', 'e2e');
+
+/** Key labels and the explanations that must be readable from the back of the hall while presenting. */
+const PRESENTED_WORDS = '.key-label, .preset-caption-text, .explainer-text, .plot-legend, .compare-hint';
+
+/** Switches the views to `want` with their keys (C, P, B) and the settings by their title bar, as a person would. */
+async function setPanels(page: Page, want: { compare: boolean; plots: boolean; construction: boolean; settings: boolean }): Promise<void> {
+  const now = await panelsOpen(page);
+  for (const [view, key] of [['compare', 'c'], ['plots', 'p'], ['construction', 'b']] as const) {
+    if (now[view] !== want[view]) await page.keyboard.press(key);
+  }
+  if (now.settings !== want.settings) await page.locator('.lil-gui.menu > .lil-title').click({ timeout: 10_000 });
+  await settle(page);
+}
+
+const NONE = { compare: false, plots: false, construction: false, settings: false };
+const ALL = { compare: true, plots: true, construction: true, settings: true };
+
+describe('layout geometry', () => {
+  for (const screen of SCREENS) {
+    it(`${screen.name}: keys and toolbar clear, normal and presenting, with the panels in turn`, async () => {
+      const { page, errors } = await openAt(browser(), screen);
+      const states = [{ ...NONE }, { ...NONE, compare: true, construction: true }, { ...ALL }];
+      const problems: string[] = [];
+      const check = async (label: string): Promise<void> => {
+        for (const p of await layoutProblems(page, screen.phone ?? false)) problems.push(`${label}: ${p}`);
+      };
+      for (const state of states) {
+        await setPanels(page, state).catch((e: Error) => problems.push(`switching to ${JSON.stringify(state)}: ${e.message.split('\n')[0]}`));
+        await check(JSON.stringify(await panelsOpen(page)));
+      }
+      expect.soft(problems).toEqual([]);
+      if (screen.width === 1280 && !screen.scale) await page.screenshot({ path: join(DOCS, 'layout-panels-1280x800.png') });
+      if (screen.width === 390) await page.screenshot({ path: join(DOCS, 'layout-phone-390x844.png') });
+      mkdirSync(SHOTS, { recursive: true });
+      await page.screenshot({ path: join(SHOTS, `layout-${screen.width}x${screen.height}-all.png`) });
+
+      await page.keyboard.press('g');
+      await setPanels(page, { ...ALL, settings: false });
+      expect(await page.evaluate(() => document.documentElement.classList.contains('presenting'))).toBe(true);
+      await check('presenting, compare + plots + construction');
+      expect(await smallestFont(page, PRESENTED_WORDS)).toBeGreaterThanOrEqual(20);
+      if (screen.width === 1920) await page.screenshot({ path: join(DOCS, 'layout-presenting-1920x1080.png') });
+      await page.screenshot({ path: join(SHOTS, `layout-${screen.width}x${screen.height}-presenting.png`) });
+
+      expect(problems).toEqual([]);
+      expect(errors).toEqual([]);
+      await page.context().close();
+    }, 180_000);
+  }
+});

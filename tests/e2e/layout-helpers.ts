@@ -1,0 +1,108 @@
+// Helpers of the layout tests: a page at a given size (touch, zoom), and the geometry checks run in it.
+import type { Browser, Page } from 'playwright-core';
+import { inject } from 'vitest';
+
+/** A window as the tests open it: CSS size, device pixel ratio (browser zoom), touch. */
+export interface Screen {
+  readonly name: string;
+  readonly width: number;
+  readonly height: number;
+  /** 2 with half the CSS size: a 1920 × 1080 screen at 200 % browser zoom. */
+  readonly scale?: number;
+  readonly touch?: boolean;
+  /** A phone: the timeline's markers must be a finger apart. */
+  readonly phone?: boolean;
+}
+
+/** Opens the editor still (reduced motion) at `screen`, in a context of its own, and waits until it is ready. */
+export async function openAt(browser: Browser, screen: Screen, suffix = ''): Promise<{ page: Page; errors: string[] }> {
+  const context = await browser.newContext({
+    viewport: { width: screen.width, height: screen.height },
+    deviceScaleFactor: screen.scale ?? 1,
+    hasTouch: screen.touch ?? false,
+    isMobile: screen.phone ?? false,
+    locale: 'en-US',
+    reducedMotion: 'reduce',
+    serviceWorkers: 'block',
+  });
+  const page = await context.newPage();
+  const errors: string[] = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto(`${inject('appUrl')}${suffix}`);
+  await page.waitForFunction(() => window.__keyframeStudio?.ready === true, null, { timeout: 60_000 });
+  return { page, errors };
+}
+
+/** Waits until the teaching views' code is in and two more frames are drawn (the dock and the camera have followed). */
+export async function settle(page: Page): Promise<void> {
+  await page.waitForFunction(() => !window.__keyframeStudio!.teachingLoading(), null, { timeout: 30_000 });
+  for (let i = 0; i < 2; i++) await page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
+}
+
+/** The panels open now and whether the settings are unfolded. */
+export async function panelsOpen(page: Page): Promise<{ compare: boolean; plots: boolean; construction: boolean; settings: boolean }> {
+  return page.evaluate(() => {
+    const t = window.__keyframeStudio!.teaching()?.fields;
+    const gui = document.querySelector('.lil-gui.menu');
+    return { compare: t?.compare ?? false, plots: t?.plots ?? false, construction: t?.construction ?? false, settings: !!gui && !gui.classList.contains('lil-closed') };
+  });
+}
+
+/**
+ * What is wrong with the layout, each as a sentence: a key of the document whose point on screen is not in the 3D
+ * view (another element on top, or inside the box of a toolbar, panel, note or the timeline, or off the window); a
+ * toolbar button outside the window or under another element at its centre; with `phone`, timeline markers
+ * closer than 24 px or a track narrower than 90 % of the window.
+ */
+export function layoutProblems(page: Page, phone: boolean): Promise<string[]> {
+  return page.evaluate((phone) => {
+    const hook = window.__keyframeStudio!;
+    const problems: string[] = [];
+    const name = (e: Element | null): string => (e ? `<${e.tagName.toLowerCase()} class="${e.getAttribute('class') ?? ''}">` : 'nothing');
+    const inside = (r: DOMRect, x: number, y: number): boolean => x >= r.left && x <= r.right && y >= r.top && y <= r.bottom;
+    const shown = (e: Element): boolean => e.getClientRects().length > 0 && getComputedStyle(e).visibility !== 'hidden';
+    const ui = [...document.querySelectorAll('.toolbar, .dock > *, .dock-info > *, .timeline, .toast, .popup-menu')]
+      .filter(shown).map((e) => [e, e.getBoundingClientRect()] as const);
+    const keys = hook.document().track.keys;
+    keys.forEach((_, i) => {
+      const p = hook.keyScreenPosition(i)!;
+      const what = `key ${i + 1} at (${Math.round(p.x)}, ${Math.round(p.y)})`;
+      if (p.x < 0 || p.y < 0 || p.x > innerWidth || p.y > innerHeight) return void problems.push(`${what} is off the ${innerWidth}×${innerHeight} window`);
+      const top = document.elementFromPoint(p.x, p.y);
+      if (top?.tagName !== 'CANVAS') problems.push(`${what}: ${name(top)} is on top`);
+      for (const [e, r] of ui) if (inside(r, p.x, p.y)) problems.push(`${what} is inside ${name(e)}`);
+    });
+    for (const b of document.querySelectorAll('.toolbar button')) {
+      if (!shown(b)) continue;
+      const r = b.getBoundingClientRect();
+      const what = `toolbar button ${b.getAttribute('aria-label') ?? b.className}`;
+      if (r.left < 0 || r.top < 0 || r.right > innerWidth + 0.5 || r.bottom > innerHeight + 0.5) problems.push(`${what} is outside the window`);
+      const top = document.elementFromPoint((r.left + r.right) / 2, (r.top + r.bottom) / 2);
+      if (!top || !b.contains(top)) problems.push(`${what}: ${name(top)} is on top at its centre`);
+      for (const [e, o] of ui) {
+        if (e.contains(b)) continue;
+        if (r.left < o.right && o.left < r.right && r.top < o.bottom && o.top < r.bottom) problems.push(`${what} overlaps ${name(e)}`);
+      }
+    }
+    if (phone) {
+      const track = document.querySelector('.tl-track')!.getBoundingClientRect();
+      if (track.width < 0.9 * innerWidth) problems.push(`the timeline's track is ${Math.round(track.width)} px of ${innerWidth}`);
+      const xs = keys.map((_, i) => hook.timelineKeyScreenPosition(i)!.x);
+      for (let i = 1; i < xs.length; i++) if (xs[i] - xs[i - 1] < 24) problems.push(`timeline markers ${i} and ${i + 1} are ${(xs[i] - xs[i - 1]).toFixed(1)} px apart`);
+    }
+    return problems;
+  }, phone);
+}
+
+/** The smallest font size on screen (CSS pixels, zoom included) among the elements that match `selector`; Infinity if none. */
+export function smallestFont(page: Page, selector: string): Promise<number> {
+  return page.evaluate((selector) => {
+    let least = Infinity;
+    for (const e of document.querySelectorAll(selector)) {
+      if (e.getClientRects().length === 0 || !e.textContent?.trim()) continue;
+      least = Math.min(least, parseFloat(getComputedStyle(e).fontSize) * (e.currentCSSZoom || 1));
+    }
+    return least;
+  }, selector);
+}

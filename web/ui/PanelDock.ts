@@ -1,0 +1,124 @@
+import './layout.css';
+import type { ScreenArea } from '../scene/Stage';
+import { button, element } from './dom';
+
+/** A docked panel: its element is open while it is not `hidden` (or while `isOpen` says so). */
+export interface DockEntry {
+  readonly element: HTMLElement;
+  /** For a panel that folds instead of hiding (the settings): whether it is unfolded. */
+  readonly isOpen?: () => boolean;
+  /** Folds it out of the way (a narrow screen shows one panel at a time; presentation mode folds the settings). */
+  readonly fold?: () => void;
+}
+
+/** Below this width (CSS pixels of the overlay, after presentation mode's zoom) the dock is a bottom sheet. */
+const SHEET_WIDTH = 760;
+
+/**
+ * Where the editor's panels go, so that none floats over the 3D view: a column at the right on wide screens, a
+ * bottom sheet on narrow ones (one open panel at a time; the others wait behind a tab, the settings fold). Any
+ * panel element can be added. The overlay becomes a grid: the toolbar row, a row for notes under it (`info`:
+ * badge, example caption, hints, banners), the free area and the dock; the free area is measured and reported
+ * (`onFreeArea`), so the camera frames the scene in what is left.
+ */
+export class PanelDock {
+  readonly root = element('div', 'dock');
+  /** Notes under the toolbar: the method badge, the example's caption, hints, banners. */
+  readonly info = element('div', 'dock-info');
+  private readonly tabs = element('div', 'dock-tabs');
+  private readonly free = element('div', 'scene-free');
+  private readonly entries: DockEntry[] = [];
+  /** The panel opened last: the one a sheet shows. */
+  private front: DockEntry | null = null;
+  private readonly openNow = new Set<DockEntry>();
+  private sheet = false;
+  private readonly observer = new MutationObserver(() => this.update());
+
+  constructor(
+    private readonly overlay: HTMLElement,
+    /** Called with the free area in viewport CSS pixels whenever it may have changed. */
+    private readonly onFreeArea: (area: ScreenArea) => void,
+    /** A row under the overlay whose height the free area ignores (messages come and go; the view should not jump). */
+    private readonly ignoredBelow: () => HTMLElement | null = () => null,
+  ) {
+    overlay.classList.add('docked-layout');
+    this.tabs.hidden = true;
+    this.root.append(this.tabs);
+    overlay.append(this.info, this.free, this.root);
+    new ResizeObserver(() => this.measure()).observe(this.free);
+    // The overlay's own width decides (a zoomed overlay is narrower in its own pixels than the window).
+    new ResizeObserver(() => this.checkSheet()).observe(overlay);
+    window.addEventListener('resize', () => this.measure());
+    this.checkSheet();
+  }
+
+  /** Docks `entry` (its element moves into the dock, after the ones added before). */
+  add(entry: DockEntry): void {
+    this.entries.push(entry);
+    this.root.append(entry.element);
+    // A folding panel (lil-gui) marks its state on an element inside.
+    this.observer.observe(entry.element, { attributes: true, attributeFilter: ['hidden', 'class'], subtree: entry.isOpen !== undefined });
+    this.update();
+  }
+
+  /** Whether the dock is a bottom sheet now. */
+  get isSheet(): boolean {
+    return this.sheet;
+  }
+
+  private checkSheet(): void {
+    const sheet = this.overlay.clientWidth < SHEET_WIDTH;
+    if (sheet === this.sheet) return;
+    this.sheet = sheet;
+    this.overlay.classList.toggle('dock-sheet', sheet);
+    this.update();
+  }
+
+  /** Folds every panel that folds (the settings). */
+  foldAll(): void {
+    for (const e of this.entries) if (e.fold && this.isOpen(e)) e.fold();
+  }
+
+  private isOpen(e: DockEntry): boolean {
+    return e.isOpen ? e.isOpen() : !e.element.hidden;
+  }
+
+  /** After a panel opened or closed: the newest is in front; on a sheet the others fold or wait behind tabs. */
+  private update(): void {
+    const open = this.entries.filter((e) => this.isOpen(e));
+    for (const e of open) if (!this.openNow.has(e)) this.front = e;
+    this.openNow.clear();
+    for (const e of open) this.openNow.add(e);
+    if (this.front && !this.openNow.has(this.front)) this.front = open.find((e) => !e.fold) ?? open[0] ?? null;
+    const sheet = this.isSheet;
+    if (sheet && this.front) for (const e of open) if (e !== this.front && e.fold) e.fold();
+    const waiting = sheet ? open.filter((e) => e !== this.front && !e.fold) : [];
+    for (const e of this.entries) e.element.classList.toggle('dock-waiting', waiting.includes(e));
+    this.showTabs(waiting);
+    // Nothing open but folded panels: the dock shrinks to its title bars beside the toolbar.
+    this.root.classList.toggle('dock-idle', open.length === 0);
+    this.measure();
+  }
+
+  /** One button per panel waiting behind the one in front (a sheet), named by the panel's heading. */
+  private showTabs(waiting: readonly DockEntry[]): void {
+    this.tabs.hidden = waiting.length === 0;
+    this.tabs.replaceChildren(...waiting.map((e) => {
+      const b = button('dock-tab', () => {
+        this.front = e;
+        this.update();
+      });
+      b.textContent = e.element.querySelector('h2, .lil-title')?.textContent ?? e.element.getAttribute('aria-label') ?? '…';
+      return b;
+    }));
+  }
+
+  private measure(): void {
+    const r = this.free.getBoundingClientRect();
+    const below = this.ignoredBelow();
+    const bottom = r.bottom + (below ? below.getBoundingClientRect().height : 0);
+    const o = this.overlay.getBoundingClientRect();
+    if (o.width === 0) return;
+    this.onFreeArea({ x: r.left, y: r.top, width: r.width, height: Math.max(1, bottom - r.top) });
+  }
+}
