@@ -127,6 +127,18 @@ describe('checking a program\'s output', () => {
     await app.finish();
   });
 
+  it('speaks Japanese on a Japanese browser: the panel, the figures and the diagnosis', async () => {
+    const app = await App.open(browser(), { locale: 'ja-JP' });
+    await drop(app, 'student.txt', await makeOutput(app, 'transposed'));
+    await report(app, 41);
+    expect(await panel(app).locator('.teach-panel-title').textContent()).toBe('レポートの確認');
+    const words = (await panel(app).textContent())!;
+    expect(words).toContain('読み込んだ行数');
+    expect(await panel(app).locator('.hw-explanation-text').first().textContent()).toMatch(/[\u3040-\u30ff]/);
+    await app.screenshot('homework-output-ja-1280');
+    await app.finish();
+  });
+
   it('fits a phone screen (390 × 844)', async () => {
     const app = await App.open(browser(), { width: 390, height: 844 });
     await drop(app, 'output.txt', await makeOutput(app, 'right'));
