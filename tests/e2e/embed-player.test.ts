@@ -41,15 +41,22 @@ describe('embedded player', () => {
         keyField: getComputedStyle(document.querySelector('.tl-key-field')!).display,
       };
     });
-    expect(layout.canvas).toMatchObject({ x: 0, y: 0, width: 480, height: 270 });
     expect(layout.timeline!.bottom).toBe(270);
+    expect(layout.canvas, 'the canvas ends where the timeline begins').toMatchObject({ x: 0, y: 0, width: 480, height: layout.timeline!.top });
     expect(layout.timeline!.height).toBeLessThanOrEqual(56);
     expect(layout.play!.width).toBeGreaterThan(24);
     expect(layout.editing, 'no toolbar, no menu, no dialogs').toBe(0);
     expect(layout.keyField).toBe('none');
     expect(await frame.evaluate(() => localStorage.length), 'the player stores nothing (the user\'s work stays untouched)').toBe(0);
     expect(await read(frame, 'document()')).toEqual({ track: doc.track, view: doc.view });
-    expect((await read<{ target: number[] }>(frame, 'camera()')).target, 'the document\'s camera').toEqual(doc.camera!.target);
+    // The document's camera gives the direction of view; the path is framed from there.
+    const camera = await read<{ position: number[]; target: number[] }>(frame, 'camera()');
+    const direction = (v: { position: number[]; target: number[] }) => {
+      const d = v.position.map((x, i) => x - v.target[i]);
+      const length = Math.hypot(...d);
+      return d.map((x) => x / length);
+    };
+    expect(direction(camera).map((x) => x.toFixed(6)), 'the document\'s direction of view').toEqual(direction(doc.camera!).map((x) => x.toFixed(6)));
 
     // A click on the floor adds no key; a click on a key selects nothing (there is no gizmo to show).
     const frameBox = (await (await page.$('iframe'))!.boundingBox())!;

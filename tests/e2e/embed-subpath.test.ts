@@ -26,11 +26,11 @@ describe('a sub-folder of a web server', () => {
     const dialog = app.page.locator('dialog.embed-dialog');
     await dialog.waitFor({ state: 'visible' });
     const snippet = dialog.locator('textarea.kf-copy-field');
-    expect(await snippet.inputValue()).toMatch(new RegExp(`^<iframe src="${base.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}\\?embed#d=[\\w-]+" width="640" height="360" title="Keyframe animation \\(Keyframe Studio\\)" style="border:0" loading="lazy" allowfullscreen></iframe>$`));
+    expect(await snippet.inputValue()).toMatch(new RegExp(`^<iframe src="${base.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}\\?embed#d=[\\w-]+" width="640" height="360" title="Keyframe animation \\(Keyframe Studio\\)" style="border:0;width:100%;max-width:640px;height:auto;aspect-ratio:16/9" loading="lazy" allowfullscreen></iframe>$`));
     const [width, height] = await dialog.locator('input.kf-size').all();
     await width.fill('480');
     await height.fill('270');
-    await dialog.locator('input[type=checkbox]').check();
+    await dialog.getByLabel('Let viewers switch the interpolation methods').check();
     const html = await snippet.inputValue();
     expect(html).toContain('?embed=menu#d=');
     expect(html).toContain('width="480" height="270"');

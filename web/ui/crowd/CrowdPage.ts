@@ -23,7 +23,7 @@ const READOUT_INTERVAL_MS = 250;
 export class CrowdPage {
   readonly crowd: CrowdScene;
   private readonly stage: Stage;
-  private readonly readout = element('div', 'crowd-readout');
+  private readonly readout = element('p', 'crowd-readout');
   private lastReadout = 0;
   private lastFrame = 0;
   private frameMs = 0;
@@ -42,7 +42,15 @@ export class CrowdPage {
     // An arrow whose tip is the model's front (+Z), so each instance's orientation reads at a glance.
     const arrow = new ConeGeometry(0.35, 1.1, 5).rotateX(Math.PI / 2);
     this.crowd = new CrowdScene(core, this.stage.scene, arrow, new MeshStandardMaterial({ roughness: 0.6, flatShading: true }), { count, spacing: 1.6 });
-    overlay.append(this.readout);
+    // What the page shows, and the way back to the editor (the same page without the query).
+    const panel = element('div', 'crowd-panel');
+    const caption = localizer.t('crowd.caption', { count: count.toLocaleString(localizer.language) });
+    const back = element('a', 'crowd-back', localizer.t('crowd.back'));
+    back.href = location.pathname;
+    panel.append(element('h1', 'crowd-caption', caption), this.readout, back);
+    overlay.append(panel);
+    this.stage.renderer.domElement.setAttribute('role', 'img');
+    this.stage.renderer.domElement.setAttribute('aria-label', caption);
     requestAnimationFrame(this.frame);
     hook.resolve();
   }

@@ -93,9 +93,9 @@ export class DocumentSession {
     return documentUrl(location.href, this.current);
   }
 
-  /** The address of the embeddable player of the current document. */
-  embedUrl(menu: boolean): string {
-    return documentUrl(location.href, this.current, menu ? '?embed=menu' : '?embed');
+  /** The address of the embeddable player of the current document, with the player's `query` ('?embed…'). */
+  embedUrl(query: string): string {
+    return documentUrl(location.href, this.current, query);
   }
 
   /** Notes which model is shown (the user loaded an OBJ: null, or went back to a built-in one). */

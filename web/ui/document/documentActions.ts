@@ -29,6 +29,6 @@ export function documentActions(d: DocumentActionDeps): Actions<DocumentActionId
     save: { ...tool('save', 'tool.save', () => session.saveFile()), fieldsKeep: 'none' },
     open: { ...tool('open', 'tool.open', () => d.files.open()), fieldsKeep: 'none' },
     share: tool('share', 'tool.share', () => void d.share.open({ url: session.shareUrl(), modelLeftOut: session.modelLeftOut })),
-    embed: tool('embed', 'tool.embed', () => d.embed.open((menu) => session.embedUrl(menu))),
+    embed: tool('embed', 'tool.embed', () => d.embed.open((query) => session.embedUrl(query))),
   };
 }

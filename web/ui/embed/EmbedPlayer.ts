@@ -7,10 +7,12 @@ import { fromSavedDocument, sceneOf, toSavedDocument } from '../../state/persist
 import { DEFAULT_EDITOR_FIELDS } from '../../state/EditorState';
 import { defaultDocument } from '../../state/document/StudioDocument';
 import { createBuiltinModel } from '../../scene/builtinModels';
-import { element, formatSeconds } from '../dom';
+import { element, keyLabelText } from '../dom';
 import { documentErrorText } from '../documentMessages';
 import { EmbedApi, type MethodChoice, type PlayerState } from './EmbedApi';
 import { EmbedMethodMenu } from './EmbedMethodMenu';
+import { MethodBadge } from '../editor/MethodBadge';
+import { describeStage } from '../methodWords';
 import type { EmbedOptions } from './embedOptions';
 import { readCamera, writeCamera } from '../../scene/stageCamera';
 import { detectLanguage, Localizer } from '../strings';
@@ -35,33 +37,41 @@ const noop = (): void => {};
 
 /**
  * The player for an iframe on a course page (`index.html?embed#d=…`): the animation with play,
- * pause and the timeline, fitted to the frame; no editing (no gizmo, no toolbar, no keys added by
- * a click), no storage. With `?embed=menu` viewers may switch the methods. A host page drives it
- * through EmbedApi.
+ * pause and the timeline, the path framed tightly, its keys numbered and the methods in a badge; no
+ * editing (no gizmo, no toolbar, no keys added by a click), no storage. With `?embed=menu` viewers may
+ * switch the methods. A host page drives it through EmbedApi.
  */
 export class EmbedPlayer {
   private readonly runtime: PlayerRuntime;
   private readonly timeline: Timeline;
   private readonly api: EmbedApi;
   private readonly menu: EmbedMethodMenu | null = null;
+  private readonly badge: MethodBadge | null = null;
+  private readonly localizer: Localizer;
+  /** Whether the camera still frames the keys as it started (no orbit since): a resized frame frames them again. */
+  private framed = true;
 
   constructor(private readonly p: EmbedPlayerParts) {
     p.app.classList.add('embed');
     const localizer = new Localizer(p.options.language ?? detectLanguage(navigator.language));
+    this.localizer = localizer;
     document.documentElement.lang = localizer.language;
     const link = decodeHash(location.hash);
     this.runtime = new PlayerRuntime({
       viewport: p.viewport,
       store: createDocumentModel(p.core, link.ok ? fromSavedDocument(link.document) : defaultDocument()),
-      labeler: (i, t) => localizer.t('key.label', { n: i + 1, t: formatSeconds(t) }),
+      labeler: (i, t) => (p.options.times ? keyLabelText(localizer, i, t) : String(i + 1)),
     });
     this.scene.setModel(createBuiltinModel(link.ok ? link.document.model?.name ?? 'airplane' : 'airplane') ?? createBuiltinModel('airplane')!);
     // The wheel scrolls the course page, not the camera.
     this.scene.stage.orbit.enableZoom = false;
+    // The document's camera gives the direction; the path fills the frame from there (and again when the frame is resized).
     if (link.ok) {
       const camera = sceneOf(link.document).camera;
       if (camera) writeCamera(this.scene.stage, camera);
     }
+    this.scene.stage.orbit.addEventListener('start', () => (this.framed = false));
+    this.scene.stage.onResize(() => this.framed && this.scene.frameAll(this.store.document.track.keys));
 
     this.timeline = new Timeline(p.app, localizer, {
       seek: (time) => this.seek(time),
@@ -70,7 +80,10 @@ export class EmbedPlayer {
       toStart: () => this.seek(this.runtime.startTime),
       toEnd: () => this.seek(this.runtime.endTime),
     });
-    if (p.options.menu) this.menu = new EmbedMethodMenu(p.overlay, localizer, (choice) => this.setMethods(choice));
+    const top = element('div', 'embed-top');
+    p.overlay.append(top);
+    if (p.options.menu) this.menu = new EmbedMethodMenu(top, localizer, (choice) => this.setMethods(choice));
+    if (p.options.badge) this.badge = new MethodBadge(top, localizer);
     this.addEditorLink(localizer);
     if (!link.ok) this.addNotice(link.empty ? localizer.t('embed.missing') : localizer.t('embed.refused', { reason: documentErrorText(localizer, link.error) }));
 
@@ -140,6 +153,8 @@ export class EmbedPlayer {
     this.scene.show(doc, this.store.compiled, DEFAULT_EDITOR_FIELDS);
     this.timeline.setKeys(doc.track.keys, null);
     this.menu?.setTrack(doc.track);
+    this.badge?.setTrack(doc.track);
+    describeStage(this.scene.stage.renderer.domElement, this.localizer, doc.track);
     this.runtime.pose();
   }
 
