@@ -2,6 +2,9 @@
 // anywhere (a .txt goes to the check, not to the model loader) is read, diagnosed against the current methods and
 // shown (figures, the diagnosis in words, the error plots, the student's path and ghost); an edit diagnoses it
 // again; a malformed file is refused with its line number and changes nothing.
+import { mkdtempSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import type { JSHandle, Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { App } from './appDriver';
@@ -90,6 +93,19 @@ describe('checking a program\'s output', () => {
     expect(await panel(app).isVisible()).toBe(true);
     expect(await panel(app).locator('.hw-explanation').first().getAttribute('data-codes')).toBe('matrix-transposed');
     expect(await app.page.locator('.toast.error').count()).toBe(0);
+    await app.finish();
+  });
+
+  it('a real drop (the browser\'s own drag and drop of a file from disk) opens the output too', async () => {
+    const app = await App.open(browser());
+    const path = join(mkdtempSync(join(tmpdir(), 'kf-output-')), 'output.txt');
+    writeFileSync(path, await makeOutput(app, 'right'));
+    const cdp = await app.page.context().newCDPSession(app.page);
+    const data = { items: [], files: [path], dragOperationsMask: 1 };
+    for (const type of ['dragEnter', 'dragOver', 'drop'] as const) await cdp.send('Input.dispatchDragEvent', { type, x: 500, y: 400, data });
+    const r = await report(app, 41);
+    expect(r.diagnosis[0]).toBe('match');
+    expect((await panel(app).textContent())!).toContain('output.txt (41 lines)');
     await app.finish();
   });
 
