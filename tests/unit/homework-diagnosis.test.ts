@@ -2,6 +2,7 @@
 // written apart from the app's reference and catalogue) are named by their mistake's code, correct float outputs are
 // 'match' for every method, and a wrong matrix layout with one method mistake is found as the pair.
 import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
 import {
   EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, TANGENT_MODES,
   type EulerOrder, type Key, type OrientationMethod, type PositionMethod, type Quat, type TangentMode, type Track, type Vec3,
@@ -11,6 +12,7 @@ import type { DiagnosisCode, HomeworkReport } from '../../web/homework/homeworkT
 import { MAX_OUTPUT_LINES } from '../../web/homework/homeworkTypes';
 import { parseHomeworkOutput } from '../../web/homework/outputParser';
 import { isStringId, translate } from '../../web/ui/strings';
+import { quatArb, vec3Arb } from '../support/arbitraries';
 import { studentOutput, studentOutputAt, type StudentProgram } from '../support/studentProgram';
 
 const DEG = Math.PI / 180;
@@ -54,6 +56,24 @@ function diagnose(keys: Key[], doc: Methods, program: StudentProgram): HomeworkR
 /** The student's program: the document's methods with the given changes. */
 const asDoc = (doc: Methods, changes: Partial<StudentProgram> = {}): StudentProgram => ({ ...doc, ...changes });
 
+const unit = (q: Quat): Quat => { const n = Math.hypot(...q); return [q[0] / n, q[1] / n, q[2] / n, q[3] / n]; };
+const dot = (a: Quat, b: Quat): number => unit(a).reduce((sum, c, k) => sum + c * unit(b)[k], 0);
+/** Not half a turn apart (no arc is the shorter) nor q and −q (whose long arc is a full turn in no one plane). */
+const clearTurns = (keys: Key[]): boolean => keys.every((k, i) => i === 0 || (Math.abs(dot(k.rotation, keys[i - 1].rotation)) > 0.05 && dot(k.rotation, keys[i - 1].rotation) > -0.999));
+/** Whether a rotation is near gimbal lock in some Euler order (an off-diagonal entry, some order's middle sine, near ±1). */
+function nearGimbal(rotation: Quat): boolean {
+  const [x, y, z, w] = unit(rotation);
+  return [x * y - w * z, x * y + w * z, x * z + w * y, x * z - w * y, y * z - w * x, y * z + w * x].some((h) => Math.abs(2 * h) > 0.99);
+}
+
+/**
+ * Random keys at uneven times with clear turns between them, and no key near gimbal lock (where three.js's Euler
+ * angles take a branch of their own that a student's formula does not).
+ */
+const randomKeysArb = fc.array(fc.record({ gap: fc.double({ min: 0.2, max: 3, noNaN: true }), position: vec3Arb, rotation: quatArb }), { minLength: 2, maxLength: 9 })
+  .map((parts) => { let time = 0.5; return parts.map(({ gap, position, rotation }) => ({ time: (time += gap), position, rotation })); })
+  .filter((keys) => clearTurns(keys) && !keys.some((k) => nearGimbal(k.rotation)));
+
 describe('a correct float32 output is match', () => {
   const docs: Methods[] = [];
   for (const position of POSITION_METHODS) {
@@ -75,6 +95,17 @@ describe('a correct float32 output is match', () => {
       }
     });
   }
+
+  it('on random keys at uneven times, for every position method with slerp or none', () => {
+    const docArb = fc.record({
+      position: fc.constantFrom(...POSITION_METHODS),
+      orientation: fc.constantFrom<OrientationMethod>('none', 'slerp'),
+      tangents: fc.constantFrom(...TANGENT_MODES),
+    });
+    fc.assert(fc.property(randomKeysArb, docArb, (keys, doc) => {
+      expect(diagnose(keys, doc, asDoc(doc)).diagnosis).toEqual(['match']);
+    }), { numRuns: 40 });
+  });
 
   it('a single key, and two keys', () => {
     for (const keys of [LECTURE.slice(0, 1), LECTURE.slice(0, 2)]) {
@@ -136,6 +167,13 @@ describe('each mistake is named by its code, first, and not as match', () => {
       });
     }
   }
+
+  it('on random keys, each mistake is among the explanations, or the keys cannot show it (match)', () => {
+    fc.assert(fc.property(randomKeysArb, fc.constantFrom(...CASES), (keys, { doc, student, code }) => {
+      const report = diagnose(keys, doc, asDoc(doc, student));
+      if (report.diagnosis[0] !== 'match') expect(report.explanations.map((e) => e.codes)).toContainEqual([code]);
+    }), { numRuns: 60 });
+  });
 
   it('unknown, with the first deviation and the wrong segments, when nothing fits', () => {
     const report = diagnose(LECTURE, HERMITE, asDoc(HERMITE, { hermiteScale: 2 }));
