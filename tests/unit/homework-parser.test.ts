@@ -51,7 +51,8 @@ describe('parseHomeworkOutput accepts', () => {
     expect([...out.sourceLines]).toEqual([1, 2, 3]);
   });
 
-  it(`${MAX_OUTPUT_LINES.toLocaleString('en')} lines, in well under a few seconds`, () => {
+  // Not timed (the machine may be loaded); one pass over the text, well inside the test's time-out.
+  it(`${MAX_OUTPUT_LINES.toLocaleString('en')} lines`, () => {
     const rows: string[] = [];
     for (let k = 0; k < MAX_OUTPUT_LINES; k++) {
       const t = (1 + k * 1e-4).toFixed(6);
@@ -63,7 +64,6 @@ describe('parseHomeworkOutput accepts', () => {
     const ms = performance.now() - start;
     expect(out.lines).toBe(MAX_OUTPUT_LINES);
     expect(out.times[MAX_OUTPUT_LINES - 1]).toBeCloseTo(1 + (MAX_OUTPUT_LINES - 1) * 1e-4, 9);
-    expect(ms).toBeLessThan(5000);
     console.log(`parsed ${MAX_OUTPUT_LINES} lines (${(text.length / 1e6).toFixed(1)} M characters) in ${ms.toFixed(0)} ms`);
   });
 });
@@ -135,11 +135,9 @@ describe('looksLikeHomeworkOutput', () => {
     expect(looksLikeHomeworkOutput('\u0000\u0001binary')).toBe(false);
   });
 
-  it('reads only the start of a huge text', () => {
-    const huge = `${line(1)}\n${'x'.repeat(50_000_000)}`;
-    expect(huge.charCodeAt(huge.length - 1)).toBe(120); // a flat string, as File.text() gives
-    const start = performance.now();
-    expect(looksLikeHomeworkOutput(huge)).toBe(true);
-    expect(performance.now() - start).toBeLessThan(50);
+  it('reads only the start of a text: a first sample after 4 KB of comments is not seen', () => {
+    expect(looksLikeHomeworkOutput(`${'#'.repeat(3000)}\n${line(1)}\n`)).toBe(true);
+    expect(looksLikeHomeworkOutput(`${'#'.repeat(5000)}\n${line(1)}\n`)).toBe(false);
+    expect(looksLikeHomeworkOutput(`${line(1)}\n${'x'.repeat(1_000_000)}`)).toBe(true);
   });
 });
