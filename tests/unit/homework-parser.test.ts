@@ -52,6 +52,15 @@ describe('parseHomeworkOutput accepts', () => {
   });
 
   // Not timed (the machine may be loaded); one pass over the text, well inside the test's time-out.
+  it('reads every decimal exactly as Number() does', () => {
+    const fields = ['0.1', '-0.000000', '123456789012345', '1234567890123456', '0.30000000000000004', '9007199254740993',
+      '-.5', '5.', '+12.5e-3', '1E21', '0.999950', '3.14159265358979', '000001.500', '-999999.999999'];
+    for (let k = 0; k < 2000; k++) fields.push((Math.random() * 2000 - 1000).toFixed(k % 10), String(Math.random() * 10 ** (k % 30 - 15)));
+    const rows = fields.map((f, k) => `${k} ${f} 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1`);
+    const out = parseHomeworkOutput(rows.join('\n'));
+    fields.forEach((f, k) => expect(Object.is(out.matrices[16 * k], Number(f)), f).toBe(true));
+  });
+
   it(`${MAX_OUTPUT_LINES.toLocaleString('en')} lines`, () => {
     const rows: string[] = [];
     for (let k = 0; k < MAX_OUTPUT_LINES; k++) {

@@ -58,17 +58,48 @@ function scanLine(text: string, start: number, end: number, values: Float64Array
       return fail(scan, 'notFinite', text.slice(i, j + 5), skipLine(text, j, end));
     }
     if (scan.error === null && scan.count < OUTPUT_COLUMNS) {
-      const field = text.slice(i, j);
-      const value = numeric ? Number(field) : Number.NaN;
+      const value = numeric ? decimalValue(text, i, j) : Number.NaN;
       if (Number.isFinite(value)) values[scan.count] = value;
-      else if (Number.isNaN(value) && !NOT_FINITE_WORD.test(field)) { scan.error = 'notANumber'; scan.detail = field; }
-      else { scan.error = 'notFinite'; scan.detail = field; }
+      else {
+        const field = text.slice(i, j);
+        scan.error = Number.isNaN(value) && !NOT_FINITE_WORD.test(field) ? 'notANumber' : 'notFinite';
+        scan.detail = field;
+      }
     }
     scan.count++;
     i = j;
   }
   scan.next = lineEnd(text, i, end);
   return scan;
+}
+
+const POWERS_OF_TEN = [1, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15];
+
+/**
+ * The number text[start, end) (digits, point, e, signs only) spells, as Number() reads it. A plain decimal of at
+ * most 15 digits, what printf's %f writes, is its digits over a power of ten: both exact, so the one division
+ * rounds correctly; anything else goes to Number().
+ */
+function decimalValue(text: string, start: number, end: number): number {
+  let k = start;
+  const first = text.charCodeAt(k);
+  const negative = first === 45;
+  if (negative || first === 43) k++;
+  let digits = 0;
+  let mantissa = 0;
+  let decimals = -1;
+  for (; k < end; k++) {
+    const c = text.charCodeAt(k);
+    if (c >= 48 && c <= 57) {
+      mantissa = mantissa * 10 + (c - 48);
+      digits++;
+      if (decimals >= 0) decimals++;
+    } else if (c === 46 && decimals < 0) decimals = 0;
+    else return Number(text.slice(start, end));
+  }
+  if (digits === 0 || digits > 15) return Number(text.slice(start, end));
+  const value = decimals > 0 ? mantissa / POWERS_OF_TEN[decimals] : mantissa;
+  return negative ? -value : value;
 }
 
 function fail(scan: LineScan, code: HomeworkParseErrorCode, detail: string, next: number): LineScan {
