@@ -24,7 +24,7 @@ describe('motion plots', () => {
     await page.keyboard.press('p');
     const on = await teaching(page);
     expect(on.plots.visible).toBe(true);
-    expect(Object.keys(on.plots)).toEqual(['visible', 'position', 'speed', 'acceleration', 'angular']);
+    expect(Object.keys(on.plots)).toEqual(['visible', 'position', 'speed', 'acceleration', 'angular', 'naiveNote']);
     expect(on.plots.position.series.map((s) => s.label)).toEqual(['x', 'y', 'z']);
     const ink = await plotInk(page);
     expect(ink).toHaveLength(4);

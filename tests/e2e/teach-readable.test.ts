@@ -86,4 +86,53 @@ describe('readable teaching views', () => {
     expect(errors).toEqual([]);
     await page.context().close();
   });
+
+  it('the plots have an x, y, z legend, k1… over the top plot and badges saying what jumps; an example shows only its plots', async () => {
+    const { page, errors } = await openStill(browser());
+    await page.keyboard.press('p');
+    const all = (await teaching(page)).plots;
+    expect(await page.locator('.motion-plot').first().locator('.plot-series-legend').innerText()).toMatch(/x\s*y\s*z/);
+    expect(all.position.keyNumbers).toEqual(['k1', 'k2', 'k3', 'k4', 'k5']);
+    expect(all.position.numbered && !all.speed.numbered).toBe(true);
+    // Hermite and slerp: the acceleration and the angular velocity jump at the inner keys, said in words where they fit.
+    expect(all.acceleration.badges[0]).toBe('acceleration jumps (C1)');
+    expect(all.angular.badges[0]).toBe('angular velocity jumps (C0)');
+    expect(all.angular.badges.every((b) => b === 'angular velocity jumps (C0)' || b === 'C0')).toBe(true);
+
+    await page.locator('[data-preset="bezier-joints"] button').click();
+    const joints = (await teaching(page)).plots;
+    expect([joints.position.shown, joints.speed.shown, joints.acceleration.shown, joints.angular.shown]).toEqual([true, true, false, false]);
+    expect(joints.speed.badges).toEqual(['velocity jumps (C0)']);
+    expect(await page.locator('.motion-plot:visible').count()).toBe(2);
+    await page.screenshot({ path: '/tmp/teach-readable-joints.png' });
+    await page.locator('.plots-show-all').click();
+    expect((await teaching(page)).plots.angular.shown).toBe(true);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('the q and −q example shows naive slerp beside shortest-arc slerp, with the dot product of the keys', async () => {
+    const { page, errors } = await openStill(browser());
+    await page.locator('[data-preset="negated-quaternion"] button').click();
+    await frames(page);
+    await page.keyboard.press('Home');
+    for (let i = 0; i < 15; i++) await page.keyboard.press('ArrowRight'); // t = 2.5: keys 2 → 3, into −q
+    const views = await teaching(page);
+    const lineUp = views.ghosts.filter((g) => g.kind === 'orientation' && g.visible);
+    expect(lineUp.map((g) => g.method)).toEqual(['slerp', 'slerp-naive']);
+    const [slerp, naive] = lineUp.map((g) => g.matrix);
+    let trace = 0;
+    for (let i = 0; i < 3; i++) for (let k = 0; k < 3; k++) trace += slerp[i * 4 + k] * naive[i * 4 + k];
+    expect((Math.acos(Math.min(1, (trace - 1) / 2)) * 180) / Math.PI, 'naive slerp faces elsewhere halfway').toBeGreaterThan(60);
+    const series = views.plots.angular.series;
+    expect(series.map((s) => s.label)).toEqual(['slerp', 'slerp-naive']);
+    expect(series[1].max).toBeGreaterThan(180);
+    expect(series[1].max).toBeGreaterThan(2 * series[0].max);
+    expect(views.plots.naiveNote).toMatch(/^Keys 2 → 3: q2·q3 = \u2212\d\.\d\d — Negative/);
+    expect(await page.locator('.naive-note').isVisible()).toBe(true);
+    expect(await page.locator('.compare-tag', { hasText: 'No sign check' }).isVisible()).toBe(true);
+    await page.screenshot({ path: '/tmp/teach-readable-negated.png' });
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
 });

@@ -1,10 +1,10 @@
 // The method colours (web/scene/methodStyles.ts) stay apart for people with normal colour vision and with
 // protanopia or deuteranopia (simulated at full severity): every pair of position methods, and every pair of
-// orientation methods, differs by at least ΔE*ab 30 (CIE76) and ΔE00 15 (CIEDE2000), and every colour stands
+// orientation methods (naive slerp of the q and −q example among them), differs by at least ΔE*ab 30 (CIE76) and ΔE00 15 (CIEDE2000), and every colour stands
 // out from the dark stage. The two rows are compared each on its own (the legend, paths and plots never mix them).
 // The basis plot's weights have a palette of their own.
 import { describe, expect, it } from 'vitest';
-import { BASIS_STYLES, ORIENTATION_STYLES, POSITION_STYLES, type MethodStyle } from '../../web/scene/methodStyles';
+import { BASIS_STYLES, NAIVE_SLERP_STYLE, ORIENTATION_STYLES, POSITION_STYLES, type MethodStyle } from '../../web/scene/methodStyles';
 import { deltaE2000, deltaE76, labOf, type Vision } from '../support/colourVision';
 
 const VISIONS: readonly Vision[] = ['normal', 'protanopia', 'deuteranopia'];
@@ -35,7 +35,7 @@ describe('the colour difference', () => {
 });
 
 describe.each(VISIONS)('method colours with %s', (vision) => {
-  it.each([...pairs(POSITION_STYLES), ...pairs(ORIENTATION_STYLES)])('$a and $b are told apart', ({ ca, cb }) => {
+  it.each([...pairs(POSITION_STYLES), ...pairs({ ...ORIENTATION_STYLES, 'slerp-naive': NAIVE_SLERP_STYLE })])('$a and $b are told apart', ({ ca, cb }) => {
     const [p, q] = [labOf(ca, vision), labOf(cb, vision)];
     expect(deltaE76(p, q)).toBeGreaterThanOrEqual(MIN_CIE76);
     expect(deltaE2000(p, q)).toBeGreaterThanOrEqual(MIN_CIEDE2000);

@@ -1,20 +1,27 @@
 import { Color, Group, Vector3, type Mesh, type Object3D } from 'three';
 import { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
-import type { CompiledTrack } from '../core/Core';
 import { ORIENTATION_METHODS, POSITION_METHODS, type OrientationMethod, type PositionMethod } from '../core/types';
 import { MODEL_SIZE } from './fitModel';
 import { GhostMaterials } from './GhostMaterials';
 import { markerSolid, methodMarker } from './methodMarkers';
 import type { MethodTracks } from './MethodTracks';
-import { ORIENTATION_STYLES, POSITION_STYLES, type MarkerSolid, type MethodStyle } from './methodStyles';
+import { NAIVE_SLERP_STYLE, ORIENTATION_STYLES, POSITION_STYLES, type MarkerSolid, type MethodStyle } from './methodStyles';
 
 export type CompareKind = 'position' | 'orientation';
 /** Writes a ghost's tag (the UI owns the words). */
 export type MethodNamer = (kind: CompareKind, method: string) => string;
 
+/** The extra orientation ghost beside slerp: naive slerp, written into `out` with the translation of `pose`. */
+export interface ExtraOrientation {
+  sample(time: number, pose: ArrayLike<number>, out: number[]): unknown;
+}
+
+/** The extra ghost's method name (its tag is `orientation.slerp-naive`). */
+const NAIVE = 'slerp-naive';
+
 interface Ghost {
   readonly kind: CompareKind;
-  readonly method: PositionMethod | OrientationMethod;
+  readonly method: PositionMethod | OrientationMethod | typeof NAIVE;
   /** Posed by the core's matrix (plus the line-up offset for orientation ghosts). */
   readonly root: Group;
   /** An orientation ghost's name tag (a position ghost's shape says which it is, as in the legend). */
@@ -32,6 +39,7 @@ interface Ghost {
 const LINEUP_SPACING = MODEL_SIZE * 1.45;
 const LINEUP_LIFT = MODEL_SIZE * 0.7;
 const TAG_HEIGHT = MODEL_SIZE * 0.55;
+const TAG_STAGGER = MODEL_SIZE * 0.4;
 
 /** A dimmed copy of a colour for the ghost's glow, so the tint reads without washing out the model's own colours. */
 function glow(color: number): number {
@@ -56,11 +64,15 @@ export class CompareGhosts {
   private readonly right = new Vector3(1, 0, 0);
   private readonly base = new Vector3();
   private source: Object3D | null = null;
+  private readonly naive: Ghost;
+  /** The line-up now (reused). */
+  private readonly lineUp: Ghost[] = [];
 
   constructor(private readonly namer: MethodNamer) {
     this.root.name = 'compare-ghosts';
     for (const method of POSITION_METHODS) this.positionGhosts.set(method, this.add('position', method, POSITION_STYLES[method]));
     for (const method of ORIENTATION_METHODS) this.orientationGhosts.set(method, this.add('orientation', method, ORIENTATION_STYLES[method]));
+    this.naive = this.add('orientation', NAIVE, NAIVE_SLERP_STYLE);
     this.relabel();
   }
 
@@ -89,11 +101,12 @@ export class CompareGhosts {
     this.right.set(x, y, z).normalize();
   }
 
-  /** Poses every shown ghost at `time` from `tracks`; marks the current methods' tags. */
-  update(time: number, tracks: MethodTracks, shownPositions: readonly PositionMethod[], shownOrientations: readonly OrientationMethod[]): void {
+  /** Poses every shown ghost at `time` from `tracks` (and `extra`'s beside slerp); marks the current methods' tags. */
+  update(time: number, tracks: MethodTracks, shownPositions: readonly PositionMethod[], shownOrientations: readonly OrientationMethod[], extra: ExtraOrientation | null = null): void {
     const current = tracks.current;
     for (const g of this.ghosts) {
-      const shown = g.kind === 'position' ? shownPositions.includes(g.method as PositionMethod) : shownOrientations.includes(g.method as OrientationMethod);
+      const shown = g === this.naive ? extra !== null
+        : g.kind === 'position' ? shownPositions.includes(g.method as PositionMethod) : shownOrientations.includes(g.method as OrientationMethod);
       g.root.visible = shown;
       if (g.tag) g.tag.visible = shown;
       const isCurrent = g.method === (g.kind === 'position' ? current.position : current.orientation);
@@ -102,15 +115,26 @@ export class CompareGhosts {
         g.tag?.element.classList.toggle('current', isCurrent);
       }
     }
-    for (const method of shownPositions) this.place(this.positionGhosts.get(method)!, tracks.position(method), time, 0, 0);
-    if (shownOrientations.length === 0) return;
+    for (const method of shownPositions) {
+      const g = this.positionGhosts.get(method)!;
+      tracks.position(method).sample(time, g.root.matrix.elements);
+      this.place(g, 0, 0);
+    }
+    const lineUp = this.lineUp;
+    lineUp.length = 0;
+    for (const method of shownOrientations) lineUp.push(this.orientationGhosts.get(method)!);
+    if (extra) lineUp.push(this.naive);
+    if (lineUp.length === 0) return;
     // The line-up stands at the current path point, raised when position ghosts occupy it.
     tracks.currentCompiled.sample(time, this.pose);
     this.base.set(this.pose[12], this.pose[13] + (shownPositions.length > 0 ? LINEUP_LIFT : 0), this.pose[14]);
-    const middle = (shownOrientations.length - 1) / 2;
-    for (let i = 0; i < shownOrientations.length; i++) {
-      const method = shownOrientations[i];
-      this.place(this.orientationGhosts.get(method)!, tracks.orientation(method), time, (i - middle) * LINEUP_SPACING, 1);
+    const middle = (lineUp.length - 1) / 2;
+    for (let i = 0; i < lineUp.length; i++) {
+      const g = lineUp[i];
+      const e = g.root.matrix.elements;
+      if (g === this.naive) extra!.sample(time, this.pose, e);
+      else tracks.orientation(g.method as OrientationMethod).sample(time, e);
+      this.place(g, (i - middle) * LINEUP_SPACING, 1, i % 2 === 1 ? TAG_STAGGER : 0);
     }
   }
 
@@ -127,17 +151,19 @@ export class CompareGhosts {
     }));
   }
 
-  /** Writes the core's pose into the ghost; a line-up ghost moves to base + offset along the camera's right. */
-  private place(g: Ghost, track: CompiledTrack, time: number, offset: number, lineUp: 0 | 1): void {
+  /**
+   * After its pose is written: a line-up ghost moves to base + offset along the camera's right; its tag follows,
+   * every other one a little higher (`lift`), so that neighbouring tags wider than the spacing do not meet.
+   */
+  private place(g: Ghost, offset: number, lineUp: 0 | 1, lift = 0): void {
     const e = g.root.matrix.elements;
-    track.sample(time, e);
     if (lineUp) {
       e[12] = this.base.x + this.right.x * offset;
       e[13] = this.base.y + this.right.y * offset;
       e[14] = this.base.z + this.right.z * offset;
     }
     g.root.matrixWorldNeedsUpdate = true;
-    g.tag?.position.set(e[12], e[13] + TAG_HEIGHT, e[14]);
+    g.tag?.position.set(e[12], e[13] + TAG_HEIGHT + lift, e[14]);
   }
 
   /**
@@ -157,7 +183,7 @@ export class CompareGhosts {
     g.root.add(g.model);
   }
 
-  private add(kind: CompareKind, method: PositionMethod | OrientationMethod, style: MethodStyle): Ghost {
+  private add(kind: CompareKind, method: Ghost['method'], style: MethodStyle): Ghost {
     const root = new Group();
     root.name = `compare-ghost-${kind}-${method}`;
     root.matrixAutoUpdate = false;

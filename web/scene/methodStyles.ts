@@ -40,6 +40,9 @@ export const ORIENTATION_STYLES: Readonly<Record<OrientationMethod, MethodStyle>
   slerp: style(0x3d9bdb, null, [], 'hexagon'), // Okabe–Ito blue (0072b2), lightened to read on the dark stage
 };
 
+/** Naive slerp (no check of the dot product's sign), beside slerp in the q and −q example: a warning yellow. */
+export const NAIVE_SLERP_STYLE: MethodStyle = style(0xf0e442, null, [6, 3], 'triangle');
+
 /**
  * The basis plot's four weights (key 1–4, or control point, or tangent): a palette of their own, unlike any
  * method's colour (so that "key 1" is never read as "linear"), light to dark so the order reads without hue too.

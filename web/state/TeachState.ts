@@ -1,6 +1,9 @@
 import type { OrientationMethod, PositionMethod } from '../core/types';
 import { Emitter } from './Emitter';
 
+/** The motion plots: position x, y, z; speed; acceleration; angular speed. */
+export type PlotId = 'position' | 'speed' | 'acceleration' | 'angular';
+
 /** What the teaching views show, beside the document (not saved, not undone): a lecturer's switches. */
 export interface TeachFields {
   /** Every method at once over the same keys: a path and a ghost per position method, a ghost per orientation method. */
@@ -12,10 +15,14 @@ export interface TeachFields {
   /** Methods left out of the comparison (legend toggles). */
   readonly hiddenPositions: readonly PositionMethod[];
   readonly hiddenOrientations: readonly OrientationMethod[];
+  /** The plots shown (an example shows only the ones it is about); null for all. */
+  readonly shownPlots: readonly PlotId[] | null;
+  /** Naive slerp (no check of the dot product's sign) beside slerp, in the line-up and the angular plot. */
+  readonly naiveSlerp: boolean;
 }
 
 export const DEFAULT_TEACH_FIELDS: TeachFields = {
-  compare: false, plots: false, construction: false, hiddenPositions: [], hiddenOrientations: [],
+  compare: false, plots: false, construction: false, hiddenPositions: [], hiddenOrientations: [], shownPlots: null, naiveSlerp: false,
 };
 
 /** The teaching views' switches, with change notification. */

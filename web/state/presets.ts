@@ -6,7 +6,10 @@ import { DEFAULT_TEACH_FIELDS, type TeachFields } from './TeachState';
 
 export type PresetId = 'bspline-loop' | 'bezier-joints' | 'euler-long-way' | 'gimbal-lock' | 'negated-quaternion';
 
-/** An example: its document and the teaching views that show its point (its title and explanation are UI strings). */
+/**
+ * An example: its document and the teaching views that show its point, no more — only the plots it is about
+ * (`teach.shownPlots`), so that no badge it is not about competes with the one it is. Its title and explanation are UI strings.
+ */
 export interface Preset {
   readonly id: PresetId;
   readonly document: StudioDocument;
@@ -64,7 +67,8 @@ function bezierJoints(): Preset {
   return {
     id: 'bezier-joints',
     document: documentOf({ keys, position: 'bezier', orientation: 'slerp', tangents: 'catmull-rom', eulerOrder: 'XYZ' }),
-    teach: { ...DEFAULT_TEACH_FIELDS, plots: true },
+    // The speed plot's one C0 badge at key 7 is the point (the angular plot would add slerp's C0 at every key).
+    teach: { ...DEFAULT_TEACH_FIELDS, plots: true, shownPlots: ['position', 'speed'] },
   };
 }
 
@@ -80,7 +84,7 @@ function eulerLongWay(): Preset {
   return {
     id: 'euler-long-way',
     document: documentOf({ keys, position: 'hermite', orientation: 'euler', tangents: 'catmull-rom', eulerOrder: 'YXZ' }),
-    teach: { ...DEFAULT_TEACH_FIELDS, compare: true, plots: true, hiddenPositions: ['linear', 'hermite', 'bezier', 'bspline', 'bspline-interpolating'], hiddenOrientations: ['none'] },
+    teach: { ...DEFAULT_TEACH_FIELDS, compare: true, plots: true, shownPlots: ['angular'], hiddenPositions: ['linear', 'hermite', 'bezier', 'bspline', 'bspline-interpolating'], hiddenOrientations: ['none'] },
   };
 }
 
@@ -97,7 +101,7 @@ function gimbalLock(): Preset {
   return {
     id: 'gimbal-lock',
     document: documentOf({ keys, position: 'hermite', orientation: 'euler', tangents: 'catmull-rom', eulerOrder: 'YXZ' }),
-    teach: { ...DEFAULT_TEACH_FIELDS, compare: true, plots: true, hiddenPositions: ['linear', 'hermite', 'bezier', 'bspline', 'bspline-interpolating'], hiddenOrientations: ['none'] },
+    teach: { ...DEFAULT_TEACH_FIELDS, compare: true, plots: true, shownPlots: ['angular'], hiddenPositions: ['linear', 'hermite', 'bezier', 'bspline', 'bspline-interpolating'], hiddenOrientations: ['none'] },
   };
 }
 
@@ -109,7 +113,10 @@ export function negated(q: Quat): Quat {
 /** Which key of the negated-quaternion preset stores −q. */
 export const NEGATED_KEY = 2;
 
-/** A banking S-turn whose third key stores −q (w < 0): the same rotation, and slerp takes the shorter arc either way. */
+/**
+ * A banking S-turn whose third key stores −q (w < 0): the same rotation, and slerp takes the shorter arc either way;
+ * naive slerp, which does not flip q when the dot product is negative, turns the long way round into and out of key 3.
+ */
 function negatedQuaternion(): Preset {
   const keys = [
     key(1, [-4.5, 1.6, 1.5], 110, 0, -25),
@@ -121,7 +128,11 @@ function negatedQuaternion(): Preset {
   return {
     id: 'negated-quaternion',
     document: documentOf({ keys, position: 'hermite', orientation: 'slerp', tangents: 'catmull-rom', eulerOrder: 'XYZ' }),
-    teach: { ...DEFAULT_TEACH_FIELDS, compare: true, plots: true, hiddenPositions: ['linear', 'hermite', 'bezier', 'bspline', 'bspline-interpolating'], hiddenOrientations: ['none'] },
+    // Slerp beside naive slerp (no check of the dot product's sign), which takes the long way into key 3.
+    teach: {
+      ...DEFAULT_TEACH_FIELDS, compare: true, plots: true, shownPlots: ['angular'], naiveSlerp: true,
+      hiddenPositions: ['linear', 'hermite', 'bezier', 'bspline', 'bspline-interpolating'], hiddenOrientations: ['none', 'euler'],
+    },
   };
 }
 

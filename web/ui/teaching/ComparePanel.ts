@@ -3,31 +3,12 @@ import { ORIENTATION_STYLES, POSITION_STYLES, type MethodStyle } from '../../sce
 import type { TeachFields } from '../../state/TeachState';
 import { button, element } from '../dom';
 import type { Localizer } from '../strings';
+import { lineSwatch } from './lineSwatch';
 
 export interface ComparePanelHandlers {
   togglePosition(method: PositionMethod): void;
   toggleOrientation(method: OrientationMethod): void;
   close(): void;
-}
-
-const SVG = 'http://www.w3.org/2000/svg';
-
-/** A short line in the method's colour and dash, as on its path and its plots. */
-function lineSwatch(style: MethodStyle): SVGSVGElement {
-  const svg = document.createElementNS(SVG, 'svg');
-  svg.setAttribute('class', 'swatch-line');
-  svg.setAttribute('viewBox', '0 0 36 12');
-  svg.setAttribute('aria-hidden', 'true');
-  const line = document.createElementNS(SVG, 'line');
-  line.setAttribute('x1', '1');
-  line.setAttribute('y1', '6');
-  line.setAttribute('x2', '35');
-  line.setAttribute('y2', '6');
-  line.setAttribute('stroke', style.css);
-  line.setAttribute('stroke-width', '3.5');
-  if (style.plotDash.length > 0) line.setAttribute('stroke-dasharray', style.plotDash.join(' '));
-  svg.append(line);
-  return svg;
 }
 
 /**
@@ -75,7 +56,7 @@ export class ComparePanel {
     b.style.setProperty('--method-color', style.css);
     const shape = element('span', `method-shape shape-${style.shape}`);
     const name = element('span', 'compare-chip-name');
-    b.append(lineSwatch(style), shape, name);
+    b.append(lineSwatch(style.css, style.plotDash), shape, name);
     this.chips.push({ kind, method, button: b, name });
     return b;
   }

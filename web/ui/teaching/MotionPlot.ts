@@ -1,6 +1,7 @@
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import { element, followPointer } from '../dom';
+import { lineSwatch } from './lineSwatch';
 
 /** One plotted line: its name (for the hook), colour, dash pattern (CSS px) and values. */
 export interface PlotSeries {
@@ -11,27 +12,36 @@ export interface PlotSeries {
   readonly values: Float64Array;
 }
 
-/** A badge at a key saying how the motion jumps there ('C0', 'G1', 'C1', 'step'); `kind` picks its colour. */
+/** A badge at a key saying what jumps there ('C0', 'G1', 'C1', 'step'); `kind` picks its colour. */
 export interface PlotMark {
   readonly time: number;
   readonly kind: 'C0' | 'G1' | 'C1' | 'step';
+  /** What jumps, in words ("velocity jumps (C0)"). */
   readonly text: string;
+  /** The badge where the words would run into the badge before: the class alone. */
+  readonly short: string;
 }
 
 /** The axes' look on the dark panels (shared with the basis plot). */
 export const PLOT_AXIS = { stroke: '#a5b0c2', grid: { stroke: 'rgba(255,255,255,0.07)', width: 1 }, ticks: { stroke: 'rgba(255,255,255,0.18)', width: 1, size: 4 }, font: '11px system-ui, sans-serif' };
 const MARK_COLORS: Readonly<Record<PlotMark['kind'], string>> = { C0: '#ff6b6b', G1: '#ffb547', C1: '#f0e442', step: '#ff6b6b' };
 const HEIGHT = 88;
+/** Room above a numbered plot for the key numbers (k1, k2, …). */
+const TOP_AXIS = 16;
+/** Space kept between two badges (CSS pixels). */
+const BADGE_GAP = 4;
 
 /**
- * A small uPlot of one quantity against time: several series, the keys as thin vertical lines (numbered when
- * `numbered`), continuity badges at the keys, and the playhead as a line on top (moved without redrawing).
- * Pressing or dragging on it seeks the playhead.
+ * A small uPlot of one quantity against time: several series (with a legend when asked), the keys as thin vertical
+ * lines (numbered k1, k2, … above the top plot), badges at the keys saying what jumps, and the playhead as a line on
+ * top (moved without redrawing). Pressing or dragging on it seeks the playhead.
  */
 export class MotionPlot {
   readonly root = element('section', 'motion-plot');
   private readonly title = element('span', 'plot-title');
   private readonly readout = element('span', 'plot-value');
+  private readonly legend = element('span', 'plot-series-legend');
+  private numbered = false;
   private readonly canvas = element('div', 'plot-canvas');
   private readonly playhead = element('div', 'plot-playhead');
   private plot: uPlot | null = null;
@@ -39,18 +49,49 @@ export class MotionPlot {
   private series: readonly PlotSeries[] = [];
   private keyTimes: readonly number[] = [];
   private marks: readonly PlotMark[] = [];
+  /** What the last drawing wrote: the badges' texts and the key numbers (for the test hook). */
+  private readonly badgeTexts: string[] = [];
+  private readonly keyNumbers: string[] = [];
+  /** Where each of the two badge rows ends (device pixels), while the badges are drawn. */
+  private readonly rowEnds = [-Infinity, -Infinity];
   private width = 320;
   private time = NaN;
 
-  constructor(parent: HTMLElement, private readonly options: { zeroBased: boolean; numbered: boolean; seek: (time: number) => void }) {
+  constructor(parent: HTMLElement, private readonly options: { zeroBased: boolean; numbered?: boolean; seek: (time: number) => void }) {
+    this.numbered = options.numbered ?? false;
     const header = element('header', 'plot-header');
-    header.append(this.title, this.readout);
+    this.legend.hidden = true;
+    header.append(this.title, this.legend, this.readout);
     this.root.append(header, this.canvas);
     parent.append(this.root);
   }
 
   setTitle(title: string): void {
     this.title.textContent = title;
+  }
+
+  /** Shows or hides the plot (an example shows only the plots it is about). */
+  setShown(shown: boolean): void {
+    this.root.hidden = !shown;
+  }
+
+  get shown(): boolean {
+    return !this.root.hidden;
+  }
+
+  /** Numbers the keys above the plot (the top plot shown); takes effect with the next setData. */
+  setNumbered(numbered: boolean): void {
+    this.numbered = numbered;
+  }
+
+  /** A legend of the series by name (x, y, z), each with its line. */
+  setLegend(items: readonly { label: string; css: string; dash: readonly number[] }[]): void {
+    this.legend.replaceChildren(...items.map((item) => {
+      const entry = element('span', 'plot-series-entry');
+      entry.append(lineSwatch(item.css, item.dash, 'swatch-line short'), item.label);
+      return entry;
+    }));
+    this.legend.hidden = items.length === 0;
   }
 
   /** The current value next to the title. */
@@ -64,7 +105,7 @@ export class MotionPlot {
     this.keyTimes = keyTimes;
     this.marks = marks;
     const data: uPlot.AlignedData = [x.subarray(0, count), ...series.map((s) => s.values.subarray(0, count))];
-    const signature = series.map((s) => `${s.label}|${s.css}|${s.dash.join(',')}|${s.width}`).join(';');
+    const signature = `${this.numbered};` + series.map((s) => `${s.label}|${s.css}|${s.dash.join(',')}|${s.width}`).join(';');
     if (this.plot && signature === this.signature) {
       this.plot.setData(data);
     } else {
@@ -89,7 +130,7 @@ export class MotionPlot {
   }
 
   /** What is drawn: series names with their value ranges, and the badges (for the test hook). */
-  describe(): { series: { label: string; count: number; min: number; max: number; sum: number }[]; marks: PlotMark[] } {
+  describe(): { shown: boolean; numbered: boolean; series: { label: string; count: number; min: number; max: number; sum: number }[]; marks: PlotMark[]; badges: string[]; keyNumbers: string[] } {
     const count = this.plot ? this.plot.data[0].length : 0;
     return {
       series: this.series.map((s) => {
@@ -103,6 +144,10 @@ export class MotionPlot {
         return { label: s.label, count, min, max, sum };
       }),
       marks: [...this.marks],
+      badges: [...this.badgeTexts],
+      keyNumbers: [...this.keyNumbers],
+      shown: this.shown,
+      numbered: this.numbered,
     };
   }
 
@@ -112,6 +157,7 @@ export class MotionPlot {
       width: this.width,
       height: HEIGHT,
       legend: { show: false },
+      padding: [this.numbered ? TOP_AXIS : 8, 8, 0, 0],
       cursor: { x: true, y: false, points: { show: false }, drag: { x: false, y: false } },
       scales: {
         x: { time: false },
@@ -143,7 +189,7 @@ export class MotionPlot {
     this.playhead.style.transform = `translateX(${x.toFixed(1)}px)`;
   }
 
-  /** Thin lines at the keys (numbered in the top plot) and a badge where the motion jumps. */
+  /** Thin lines at the keys (numbered k1, k2, … above the top plot) and a badge where the motion jumps. */
   private drawKeys(u: uPlot): void {
     const { ctx, bbox } = u;
     const ratio = devicePixelRatio;
@@ -151,7 +197,9 @@ export class MotionPlot {
     ctx.lineWidth = ratio;
     ctx.font = `${11 * ratio}px system-ui, sans-serif`;
     ctx.textAlign = 'center';
-    ctx.textBaseline = 'top';
+    ctx.textBaseline = 'bottom';
+    this.keyNumbers.length = 0;
+    let numberedTo = -Infinity;
     this.keyTimes.forEach((time, i) => {
       const x = Math.round(u.valToPos(time, 'x', true)) + 0.5;
       ctx.strokeStyle = 'rgba(220,230,245,0.28)';
@@ -160,16 +208,29 @@ export class MotionPlot {
       ctx.moveTo(x, bbox.top);
       ctx.lineTo(x, bbox.top + bbox.height);
       ctx.stroke();
-      if (this.options.numbered) {
-        ctx.fillStyle = 'rgba(220,230,245,0.75)';
-        ctx.fillText(String(i + 1), x, bbox.top + 2 * ratio);
-      }
+      if (!this.numbered) return;
+      // Numbers that would touch the one before are left out (a thousand keys): the lines stay.
+      const text = `k${i + 1}`;
+      const half = ctx.measureText(text).width / 2;
+      if (Math.min(x, ctx.canvas.width - half - ratio) - half < numberedTo + 4 * ratio) return;
+      // The last number stays inside the canvas.
+      const at = Math.min(x, ctx.canvas.width - half - ratio);
+      numberedTo = at + half;
+      ctx.fillStyle = 'rgba(220,230,245,0.8)';
+      ctx.fillText(text, at, bbox.top - 2 * ratio);
+      this.keyNumbers.push(text);
     });
     ctx.setLineDash([]);
+    this.badgeTexts.length = 0;
+    this.rowEnds.fill(-Infinity);
     for (const mark of this.marks) this.drawBadge(u, mark);
     ctx.restore();
   }
 
+  /**
+   * Draws the badge in words; where they would run into the badge before, its class alone; where that would too,
+   * the class a row lower; where both rows are taken, the line alone.
+   */
   private drawBadge(u: uPlot, mark: PlotMark): void {
     const { ctx, bbox } = u;
     const ratio = devicePixelRatio;
@@ -182,16 +243,26 @@ export class MotionPlot {
     ctx.lineTo(x, bbox.top + bbox.height);
     ctx.stroke();
     ctx.font = `700 ${11 * ratio}px system-ui, sans-serif`;
-    const w = ctx.measureText(mark.text).width + 8 * ratio;
+    const place = (text: string) => {
+      const w = ctx.measureText(text).width + 8 * ratio;
+      return { text, w, left: Math.min(Math.max(x - w / 2, bbox.left), bbox.left + bbox.width - w) };
+    };
     const h = 15 * ratio;
-    const left = Math.min(Math.max(x - w / 2, bbox.left), bbox.left + bbox.width - w);
-    const top = bbox.top + (this.options.numbered ? 15 : 2) * ratio;
+    const gap = BADGE_GAP * ratio;
+    let badge = place(mark.text);
+    let row = 0;
+    if (badge.left < this.rowEnds[0] + gap) badge = place(mark.short);
+    if (badge.left < this.rowEnds[0] + gap) row = 1;
+    if (row === 1 && badge.left < this.rowEnds[1] + gap) return;
+    this.rowEnds[row] = badge.left + badge.w;
+    const top = bbox.top + (2 * ratio) + row * (h + 2 * ratio);
     ctx.fillStyle = color;
     ctx.beginPath();
-    ctx.roundRect(left, top, w, h, 4 * ratio);
+    ctx.roundRect(badge.left, top, badge.w, h, 4 * ratio);
     ctx.fill();
     ctx.fillStyle = '#10141b';
     ctx.textBaseline = 'middle';
-    ctx.fillText(mark.text, left + w / 2, top + h / 2 + 0.5 * ratio);
+    ctx.fillText(badge.text, badge.left + badge.w / 2, top + h / 2 + 0.5 * ratio);
+    this.badgeTexts.push(badge.text);
   }
 }

@@ -2,14 +2,16 @@ import type { CompiledTrack } from '../../core/Core';
 import { ContinuityScratch, orientationContinuityAt, positionContinuityAt, type Continuity } from '../../core/continuity';
 import { ORIENTATION_METHODS, POSITION_METHODS, type OrientationMethod, type PositionMethod } from '../../core/types';
 import { shownMethods, type MethodTracks } from '../../scene/MethodTracks';
-import { ORIENTATION_STYLES, POSITION_STYLES, type MethodStyle } from '../../scene/methodStyles';
-import type { TeachFields } from '../../state/TeachState';
+import { NAIVE_SLERP_STYLE, ORIENTATION_STYLES, POSITION_STYLES, type MethodStyle } from '../../scene/methodStyles';
+import { weightText } from '../../scene/weightText';
+import type { PlotId, TeachFields } from '../../state/TeachState';
 import { button, element } from '../dom';
 import { MotionPlot, type PlotMark, type PlotSeries } from './MotionPlot';
 import { ACCELERATION, ANGULAR_VELOCITY, fillMagnitude, fillPosition, magnitudeAt, MotionTimeline, VELOCITY } from './motionSeries';
 import type { Localizer, StringId } from '../strings';
+import type { NaiveSlerp } from './NaiveSlerp';
 
-export type PlotId = 'position' | 'speed' | 'acceleration' | 'angular';
+export type { PlotId };
 const PLOT_IDS: readonly PlotId[] = ['position', 'speed', 'acceleration', 'angular'];
 const TITLES: Readonly<Record<PlotId, StringId>> = {
   position: 'plots.position', speed: 'plots.speed', acceleration: 'plots.acceleration', angular: 'plots.angular',
@@ -27,19 +29,27 @@ const AXES = [
 const MARKED: Readonly<Record<PlotId, readonly Continuity[]>> = {
   position: ['C0', 'G1'], speed: ['C0', 'G1'], acceleration: ['C0', 'G1', 'C1'], angular: ['step', 'C0'],
 };
+/** A badge's words: what jumps there (on the angular plot, C0 is the angular velocity's jump). */
+const MARK_WORDS: Readonly<Record<PlotMark['kind'], StringId>> = { C0: 'mark.velocity', G1: 'mark.speed', C1: 'mark.acceleration', step: 'mark.orientation' };
 const PANEL_WIDTH = 360;
 
 /**
  * The motion plots (uPlot): x, y, z; speed |p′|; acceleration |p″|; angular speed |ω| against time, from the
- * core's analytic derivatives. The playhead is a line on each; the keys are marked, with a badge where the
- * motion is only C0 (velocity jumps), G1 (speed jumps), C1 (acceleration jumps) or steps. In compare mode each
- * shown method is its own series, in its colour and dash.
+ * core's analytic derivatives. The playhead is a line on each; the keys are numbered k1, k2… over the top plot, with
+ * a badge saying what jumps where the motion is only C0 (velocity), G1 (speed), C1 (acceleration) or steps. In
+ * compare mode each shown method is its own series, in its colour and dash. An example may show only some plots;
+ * the q and −q example adds naive slerp to the angular plot, with the dot product of the segment's keys.
  */
 export class MotionPlots {
   readonly root = element('aside', 'teach-panel motion-plots');
   private readonly heading = element('h2', 'teach-panel-title');
   private readonly closeButton: HTMLButtonElement;
   private readonly legend = element('p', 'plot-legend');
+  private readonly showAllButton: HTMLButtonElement;
+  /** Under the angular plot in the q and −q example: the segment's dot product and what each slerp makes of it. */
+  private readonly naiveNote = element('p', 'plot-note naive-note');
+  private naive: NaiveSlerp | null = null;
+  private naiveSegment = -1;
   private readonly plots: Readonly<Record<PlotId, MotionPlot>>;
   private readonly timeline = new MotionTimeline();
   private readonly buffers = new Map<string, Float64Array>();
@@ -47,16 +57,21 @@ export class MotionPlots {
   private current: CompiledTrack | null = null;
   private readonly pose = new Float64Array(16);
 
-  constructor(parent: HTMLElement, private readonly localizer: Localizer, handlers: { seek(time: number): void; close(): void }) {
+  constructor(parent: HTMLElement, private readonly localizer: Localizer, handlers: { seek(time: number): void; close(): void; showAll(): void }) {
     this.closeButton = button('teach-panel-close', handlers.close);
     this.closeButton.textContent = '×';
     const header = element('header', 'teach-panel-header');
     header.append(this.heading, this.closeButton);
     this.root.append(header);
     const body = element('div', 'motion-plot-list');
-    this.root.append(body, this.legend);
-    const plot = (zeroBased: boolean, numbered: boolean) => new MotionPlot(body, { zeroBased, numbered, seek: handlers.seek });
-    this.plots = { position: plot(false, true), speed: plot(true, false), acceleration: plot(true, false), angular: plot(true, false) };
+    this.showAllButton = button('plots-show-all', handlers.showAll);
+    this.showAllButton.hidden = true;
+    this.root.append(body, this.legend, this.showAllButton);
+    const plot = (zeroBased: boolean) => new MotionPlot(body, { zeroBased, seek: handlers.seek });
+    this.plots = { position: plot(false), speed: plot(true), acceleration: plot(true), angular: plot(true) };
+    this.plots.position.setLegend(AXES);
+    this.naiveNote.hidden = true;
+    this.plots.angular.root.append(this.naiveNote);
     this.root.hidden = true;
     parent.append(this.root);
     for (const id of PLOT_IDS) this.plots[id].setWidth(PANEL_WIDTH - 24);
@@ -71,8 +86,18 @@ export class MotionPlots {
     this.root.hidden = !visible;
   }
 
-  /** Recomputes every plot for the current keys and the shown methods (after an edit or a switch). */
-  update(tracks: MethodTracks, fields: TeachFields): void {
+  /** Recomputes every shown plot for the current keys and the shown methods (after an edit or a switch); `naive` adds naive slerp. */
+  update(tracks: MethodTracks, fields: TeachFields, naive: NaiveSlerp | null): void {
+    const shown = fields.shownPlots ?? PLOT_IDS;
+    const top = PLOT_IDS.find((id) => shown.includes(id));
+    for (const id of PLOT_IDS) {
+      this.plots[id].setShown(shown.includes(id));
+      this.plots[id].setNumbered(id === top);
+    }
+    this.showAllButton.hidden = fields.shownPlots === null;
+    this.naive = naive;
+    this.naiveSegment = -1;
+    this.naiveNote.hidden = naive === null;
     const track = tracks.current;
     const times = track.keys.map((k) => k.time);
     this.timeline.build(times, SAMPLES);
@@ -96,11 +121,18 @@ export class MotionPlots {
     const byOrientation = (m: OrientationMethod) => tracks.orientation(m);
     this.plots.speed.setData(x, count, perMethod('speed', positions, POSITION_STYLES, byPosition, VELOCITY, 1, track.position), times, this.marks('speed', current, times));
     this.plots.acceleration.setData(x, count, perMethod('acceleration', positions, POSITION_STYLES, byPosition, ACCELERATION, 1, track.position), times, this.marks('acceleration', current, times));
-    this.plots.angular.setData(x, count, perMethod('angular', orientations, ORIENTATION_STYLES, byOrientation, ANGULAR_VELOCITY, DEGREES, track.orientation), times, this.marks('angular', current, times));
+    const angular = perMethod('angular', orientations, ORIENTATION_STYLES, byOrientation, ANGULAR_VELOCITY, DEGREES, track.orientation);
+    if (naive) {
+      const values = this.buffer('angular:slerp-naive');
+      for (let k = 0; k < count; k++) values[k] = DEGREES * naive.angularSpeed(x[k], this.timeline.left[k] === 1);
+      angular.push({ label: 'slerp-naive', css: NAIVE_SLERP_STYLE.css, dash: NAIVE_SLERP_STYLE.plotDash, width: 2.5, values });
+    }
+    this.plots.angular.setData(x, count, angular, times, this.marks('angular', current, times));
   }
 
   /** Moves the playheads and shows the current method's values at `time`. */
   setTime(time: number): void {
+    this.noteNaive(time);
     for (const id of PLOT_IDS) this.plots[id].setTime(time);
     const c = this.current;
     if (!c) return;
@@ -111,9 +143,27 @@ export class MotionPlots {
     this.plots.angular.setReadout(`${magnitudeAt(c, time, ANGULAR_VELOCITY, DEGREES).toFixed(0)}°/s`);
   }
 
-  /** Each plot's series and badges (for the test hook). */
-  describe(): Record<PlotId, ReturnType<MotionPlot['describe']>> {
-    return Object.fromEntries(PLOT_IDS.map((id) => [id, this.plots[id].describe()])) as Record<PlotId, ReturnType<MotionPlot['describe']>>;
+  /** Each plot's series and badges, and the naive slerp note (for the test hook). */
+  describe(): Record<PlotId, ReturnType<MotionPlot['describe']>> & { naiveNote: string | null } {
+    const plots = Object.fromEntries(PLOT_IDS.map((id) => [id, this.plots[id].describe()])) as Record<PlotId, ReturnType<MotionPlot['describe']>>;
+    return { ...plots, naiveNote: this.naiveNote.hidden ? null : this.naiveNote.textContent };
+  }
+
+  /** Writes the dot product of the keys of the segment under `time`, and what each slerp turns (only when the segment changes). */
+  private noteNaive(time: number): void {
+    const naive = this.naive;
+    if (!naive || naive.segmentCount === 0) return;
+    const i = naive.segmentAt(time);
+    if (i === this.naiveSegment) return;
+    this.naiveSegment = i;
+    const t = this.localizer.t.bind(this.localizer);
+    const dot = naive.dot(i);
+    const degrees = (radians: number) => (radians * DEGREES).toFixed(0);
+    const keys = { a: i + 1, b: i + 2 };
+    const head = t('naive.dot', { ...keys, dot: weightText(dot) });
+    const tail = dot < 0 ? t('naive.long', { ...keys, naive: degrees(naive.turn(i)), short: degrees(naive.shortestTurn(i)) }) : t('naive.short', { short: degrees(naive.shortestTurn(i)) });
+    this.naiveNote.textContent = `${head} — ${tail}`;
+    this.naiveNote.classList.toggle('negative', dot < 0);
   }
 
   /** The badges of plot `id`: the current track's continuity at each inner key, where it is one this plot shows. */
@@ -121,7 +171,9 @@ export class MotionPlots {
     const marks: PlotMark[] = [];
     for (let i = 1; i < times.length - 1; i++) {
       const kind = id === 'angular' ? orientationContinuityAt(track, times[i], this.scratch) : positionContinuityAt(track, times[i], this.scratch);
-      if (kind !== 'C2' && MARKED[id].includes(kind)) marks.push({ time: times[i], kind, text: kind === 'step' ? this.localizer.t('mark.step') : kind });
+      if (kind === 'C2' || !MARKED[id].includes(kind)) continue;
+      const words = id === 'angular' && kind === 'C0' ? 'mark.angular' : MARK_WORDS[kind];
+      marks.push({ time: times[i], kind, text: this.localizer.t(words), short: kind === 'step' ? this.localizer.t('mark.step') : kind });
     }
     return marks;
   }
@@ -142,6 +194,8 @@ export class MotionPlots {
     this.closeButton.title = t('plots.close');
     this.closeButton.setAttribute('aria-label', t('plots.close'));
     this.legend.textContent = t('plots.legend');
+    this.showAllButton.textContent = t('plots.showAll');
+    this.naiveSegment = -1; // rewrite the note in the new language
     for (const id of PLOT_IDS) this.plots[id].setTitle(t(TITLES[id]));
   }
 }

@@ -15,6 +15,7 @@ import { ComparePanel } from './ComparePanel';
 import { button, element } from '../dom';
 import { MethodExplainer } from './MethodExplainer';
 import { MotionPlots } from './MotionPlots';
+import { NaiveSlerp } from './NaiveSlerp';
 import type { Localizer } from '../strings';
 import type { PanelDock } from '../PanelDock';
 import './teaching.css';
@@ -78,6 +79,8 @@ export class TeachingViews {
   private readonly explainer: MethodExplainer;
   private readonly basis: BasisPlot;
   private reference: ReferenceTrack | null = null;
+  /** Naive slerp beside slerp (the q and −q example), or null. */
+  private naive: NaiveSlerp | null = null;
   private shownTrack: Track | null = null;
   private shownFields: TeachFields | null = null;
   private shownTime = NaN;
@@ -107,7 +110,7 @@ export class TeachingViews {
       toggleOrientation: (m) => this.state.toggleHidden('orientation', m),
       close: () => this.state.set({ compare: false }),
     });
-    this.plots = new MotionPlots(dock.root, localizer, { seek: deps.seek, close: () => this.state.set({ plots: false }) });
+    this.plots = new MotionPlots(dock.root, localizer, { seek: deps.seek, close: () => this.state.set({ plots: false }), showAll: () => this.state.set({ shownPlots: null }) });
     const close = button('teach-panel-close', () => this.state.set({ construction: false }));
     close.textContent = '×';
     const header = element('header', 'teach-panel-header');
@@ -221,7 +224,8 @@ export class TeachingViews {
     }
     this.legend.setState(fields, track);
     this.plots.setVisible(fields.plots);
-    if (fields.plots) this.plots.update(this.tracks, fields);
+    this.naive = fields.naiveSlerp ? new NaiveSlerp(track) : null;
+    if (fields.plots) this.plots.update(this.tracks, fields, this.naive);
     this.construction.setVisible(fields.construction);
     this.explainPanel.hidden = !fields.construction;
     this.reference = fields.construction ? new ReferenceTrack(track) : null;
@@ -233,7 +237,7 @@ export class TeachingViews {
   /** The ghosts and the construction at `time`. */
   private pose3d(time: number, fields: TeachFields): void {
     if (fields.compare) {
-      this.ghosts.update(time, this.tracks, this.shownPositions, this.shownOrientations);
+      this.ghosts.update(time, this.tracks, this.shownPositions, this.shownOrientations, this.naive);
     }
     if (this.reference) {
       const p = this.tracks.currentCompiled.sample(time, this.pose);
