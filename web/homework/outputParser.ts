@@ -16,7 +16,7 @@ const MSVC_NOT_FINITE = /^#(inf|ind|qnan|snan)/i;
 interface LineScan {
   /** Fields on the line (counted past 17, not parsed). */
   count: number;
-  /** Where the line's text ends (before its comment or line break) and the next line starts. */
+  /** Where the next line starts (past this one's line break). */
   next: number;
   /** The first refusal on the line, if any. */
   error: HomeworkParseErrorCode | null;
