@@ -73,7 +73,7 @@ async function dropFile(app: App, file: FileSpec): Promise<void> {
   await dispatch(['dragenter', 'dragover']);
   const hint = app.page.locator('.drop-hint');
   expect(await hint.isVisible(), 'the drop hint while dragging').toBe(true);
-  expect(await hint.textContent()).toBe('Drop an OBJ file (and its MTL) to replace the model');
+  expect(await hint.textContent()).toBe('Drop an OBJ file (and its MTL) or a glTF file (.glb / .gltf) to replace the model');
   await dispatch(['dragover', 'drop']);
   expect(await hint.isVisible(), 'the drop hint after the drop').toBe(false);
 }

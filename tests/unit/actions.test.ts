@@ -28,7 +28,7 @@ function appRegistry(): { registry: ActionRegistry; performed: string[] } {
     snapChanged: () => performed.push('snapChanged'),
   } as unknown as ActionDeps;
   const history = { canUndo: false, canRedo: true, undo: () => performed.push('undo'), redo: () => performed.push('redo') };
-  const documentDeps = { history, session: record, files: record, share: record, embed: record } as unknown as DocumentActionDeps;
+  const documentDeps = { history, session: record, files: record, share: record, embed: record, gltf: record } as unknown as DocumentActionDeps;
   const registry = new ActionRegistry();
   registry.register(editorActions(editorDeps));
   registry.register(documentActions(documentDeps));
@@ -140,8 +140,9 @@ describe('views made from the registry', () => {
       ['U', 'See what UpdateModelMat computes (segment, s, weights, q, mat[16])'], ['Y', 'Check your report: open your program’s output and compare it with the right motion'],
       ['R', 'Keys at t = 1, 2, …, n s (as in the sample program)'], ['N', 'Number fields for the selected key (time, position, rotation)'],
       ['F', 'Frame all keys'], ['X', 'Open the list of examples'], ['PageDown', 'Next example (a presenter’s clicker)'],
-      ['PageUp', 'Previous example'], ['G', 'Presentation mode on/off (large text, thick lines)'], ['O', 'Load an OBJ model'],
+      ['PageUp', 'Previous example'], ['G', 'Presentation mode on/off (large text, thick lines)'], ['O', 'Load a model (OBJ or glTF)'],
       ['? / H', 'Show/hide this help'], ['Ctrl+Z', 'Undo'], ['Ctrl+Shift+Z / Ctrl+Y', 'Redo'], ['Ctrl+S', 'Save to a file (.json)'], ['Ctrl+O', 'Open a file (.json)'],
+      ['V', 'Export glTF'],
     ]);
   });
 
@@ -167,9 +168,9 @@ describe('views made from the registry', () => {
 
   it('the menu lists its actions by their menu labels and performs them', () => {
     const { registry, performed } = appRegistry();
-    expect(MENU_ACTIONS.map((id) => menuEntryName(registry, id, english))).toEqual(['Load an OBJ file…', 'Back to the airplane']);
+    expect(MENU_ACTIONS.map((id) => menuEntryName(registry, id, english))).toEqual(['Load a model (OBJ / glTF)…', 'Back to the airplane', 'Export glTF (.glb / .gltf)…']);
     for (const id of MENU_ACTIONS) registry.perform(id);
-    expect(performed).toEqual(['openModelPicker', 'showDefaultModel']);
+    expect(performed).toEqual(['openModelPicker', 'showDefaultModel', 'openExport']);
   });
 
   it('the report folder lists the lecture\'s key tools and performs them', () => {

@@ -41,7 +41,8 @@ export function readGlb(bytes: Uint8Array): GltfAsset {
   const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
   if (!isGlb(bytes)) throw new GltfFormatError('not a .glb file');
   if (view.getUint32(4, true) !== 2) throw new GltfFormatError(`glTF version ${view.getUint32(4, true)}`);
-  const length = Math.min(view.getUint32(8, true), bytes.length);
+  const length = view.getUint32(8, true);
+  if (length > bytes.length) throw new GltfFormatError(`the file is cut short (${bytes.length} of ${length} bytes)`);
   let json: GltfJson | null = null;
   let bin: Uint8Array = new Uint8Array(0);
   for (let at = 12; at + 8 <= length;) {

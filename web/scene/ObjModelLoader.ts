@@ -1,7 +1,7 @@
 import { DoubleSide, LoadingManager, Mesh, type Group, type Material } from 'three';
 import { MTLLoader } from 'three/examples/jsm/loaders/MTLLoader.js';
 import { OBJLoader } from 'three/examples/jsm/loaders/OBJLoader.js';
-import { fitModel } from './fitModel';
+import { fitModel, hasFaces } from './fitModel';
 import { ModelLoadError } from './ModelLoadError';
 
 
@@ -82,14 +82,6 @@ function textureManager(files: readonly File[], blobUrls: string[]): LoadingMana
     return blobUrl;
   });
   return manager;
-}
-
-function hasFaces(root: Group): boolean {
-  let faces = false;
-  root.traverse((o) => {
-    if (o instanceof Mesh && (o.geometry.getAttribute('position')?.count ?? 0) >= 3) faces = true;
-  });
-  return faces;
 }
 
 /** Many hand-made OBJ files have inconsistent winding; show both sides. */

@@ -49,6 +49,12 @@ export class StudioScene {
     return this.restingHeight;
   }
 
+  /** The model shown (fitted to the standard size). */
+  get currentModel(): Object3D {
+    if (!this.model) throw new Error('no model shown yet');
+    return this.model;
+  }
+
   /** Uses `model` (already fitted to the standard size) for the animated object and the key copies. */
   setModel(model: Object3D): void {
     this.restingHeight = restingHeight(model); // measured before it is posed anywhere

@@ -31,6 +31,15 @@ export function fitModel(object: Object3D, maxSize = MODEL_SIZE): Group | null {
   return wrapper;
 }
 
+/** True when `root` holds a mesh with at least one triangle's worth of vertices. */
+export function hasFaces(root: Object3D): boolean {
+  let faces = false;
+  root.traverse((o) => {
+    if (o instanceof Mesh && (o.geometry.getAttribute('position')?.count ?? 0) >= 3) faces = true;
+  });
+  return faces;
+}
+
 /** How high a fitted model's origin sits when it rests on the floor (measure it before adding it to the scene). */
 export function restingHeight(model: Object3D): number {
   model.updateMatrixWorld(true);

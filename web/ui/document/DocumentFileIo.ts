@@ -5,8 +5,8 @@ import { element } from '../dom';
 
 /** The name a saved document gets. */
 export const DOCUMENT_FILE_NAME = 'keyframes.json';
-/** Model files by name (everything the OBJ loader reads). */
-const MODEL_FILE = /\.(obj|mtl|png|jpe?g|bmp|gif|webp)$/i;
+/** Model files by name (everything the OBJ and glTF loaders read). */
+const MODEL_FILE = /\.(obj|mtl|png|jpe?g|bmp|gif|webp|glb|gltf)$/i;
 const DOCUMENT_FILE = /\.json$/i;
 /** How long a download's blob URL lives (the browser has taken the file long before). */
 const REVOKE_AFTER_MS = 60_000;

@@ -7,6 +7,7 @@ import { documentActions } from './documentActions';
 import { DocumentFilePicker } from './DocumentFileIo';
 import { DocumentSession, type SessionDeps } from './DocumentSession';
 import { EmbedDialog } from './EmbedDialog';
+import { GltfTools } from '../export/GltfTools';
 import { ShareDialog } from './ShareDialog';
 import { SlotBanner } from './SlotBanner';
 
@@ -16,6 +17,8 @@ export interface DocumentUiParts extends Omit<SessionDeps, 'showBuiltinModel'> {
   readonly start: StartDocument;
   /** Shows a model (already fitted) in the scene. */
   readonly showModel: (model: Object3D) => void;
+  /** The model shown now (for the glTF export). */
+  readonly currentModel: () => Object3D;
 }
 
 /** The editor's document features, wired: undo/redo, save/open a file, share, embed, autosave, the way back. */
@@ -25,6 +28,7 @@ export class DocumentUi {
   readonly actions: Actions<DocumentActionId>;
   private readonly share: ShareDialog;
   private readonly embed: EmbedDialog;
+  private readonly gltf: GltfTools;
 
   constructor(p: DocumentUiParts) {
     this.session = new DocumentSession({
@@ -38,7 +42,8 @@ export class DocumentUi {
     this.share = new ShareDialog(p.app, p.localizer);
     this.embed = new EmbedDialog(p.app, p.localizer);
     const files = new DocumentFilePicker(p.app, (file) => void this.session.openFile(file));
-    this.actions = documentActions({ history: p.history, session: this.session, files, share: this.share, embed: this.embed });
+    this.gltf = new GltfTools({ parent: p.app, localizer: p.localizer, toast: p.toast, track: () => p.store.document.track, model: p.currentModel });
+    this.actions = documentActions({ history: p.history, session: this.session, files, share: this.share, embed: this.embed, gltf: this.gltf });
     const banner = new SlotBanner(p.overlay, p.localizer, () => this.session.backToMine());
     const showBanner = () => banner.setShown(this.session.canGoBack);
     this.session.onSlotChanged(showBanner);
@@ -47,6 +52,6 @@ export class DocumentUi {
 
   /** True while the share or the embed dialog is open (the app's keys wait). */
   get dialogOpen(): boolean {
-    return this.share.isOpen || this.embed.isOpen;
+    return this.share.isOpen || this.embed.isOpen || this.gltf.dialogOpen;
   }
 }

@@ -14,6 +14,8 @@ export interface DocumentActionDeps {
   readonly files: { open(): void };
   readonly share: ShareDialog;
   readonly embed: EmbedDialog;
+  /** The glTF export (its dialog loads on first use). */
+  readonly gltf: { openExport(): Promise<void> };
 }
 
 function tool(icon: IconName, label: StringId, perform: () => void): Action {
@@ -30,5 +32,6 @@ export function documentActions(d: DocumentActionDeps): Actions<DocumentActionId
     open: { ...tool('open', 'tool.open', () => d.files.open()), fieldsKeep: 'none' },
     share: tool('share', 'tool.share', () => void d.share.open({ url: session.shareUrl(), modelLeftOut: session.modelLeftOut })),
     embed: tool('embed', 'tool.embed', () => d.embed.open((query) => session.embedUrl(query))),
+    exportGltf: { perform: () => void d.gltf.openExport(), label: (l) => l.t('tool.exportGltf'), menuLabel: 'menu.exportGltf' },
   };
 }

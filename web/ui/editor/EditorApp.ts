@@ -19,8 +19,8 @@ import { editorActions } from './EditorActions';
 import { HelpOverlay } from './HelpOverlay';
 import { Menu } from './Menu';
 import { MethodBadge } from './MethodBadge';
-import { modelErrorMessage } from '../messages';
 import { ModelFileInput } from './ModelFileInput';
+import { ModelImport } from './ModelImport';
 import { KeyboardShortcuts } from './KeyboardShortcuts';
 import { LectureKeyTools } from './LectureKeyTools';
 import type { Localizer } from '../strings';
@@ -39,7 +39,6 @@ import { DisplayMenu } from './DisplayMenu';
 import { createDocumentModel } from '../../app/DocumentModel';
 import { PlayerRuntime } from '../../app/PlayerRuntime';
 import type { installTestHook } from '../../app/TestHook';
-import type { ObjModelLoader } from '../../scene/ObjModelLoader';
 
 export interface EditorAppParts {
   readonly core: Core;
@@ -131,32 +130,19 @@ export class EditorApp {
     // Undo/redo, save/open, share, embed, autosave and the way back to the user's own work.
     const documents = new DocumentUi({
       app, overlay: dock.info, store, history, playback, stage: scene.stage, toast, localizer, storage, tab, start,
-      showModel: (model) => scene.setModel(model), startTime: () => runtime.startTime,
+      showModel: (model) => scene.setModel(model), currentModel: () => scene.currentModel, startTime: () => runtime.startTime,
     });
     registry.register(documents.actions);
 
-    // Models from files; the OBJ and MTL readers come on first use.
-    let loader: Promise<ObjModelLoader> | null = null;
-    const importModel = async (files: File[]): Promise<void> => {
-      loader ??= import('../../scene/ObjModelLoader').then(({ ObjModelLoader }) => new ObjModelLoader());
-      let objLoader: ObjModelLoader;
-      try {
-        objLoader = await loader;
-      } catch (error) {
-        loader = null; // try again next time
-        toast.show(localizer.t('model.loaderFailed', { detail: errorDetail(error) }), 'error');
-        return;
-      }
-      try {
-        const loaded = await objLoader.load(files);
-        scene.setModel(loaded.model);
+    // Models from files (OBJ, glTF); their readers come on first use.
+    const models = new ModelImport({
+      localizer, toast,
+      show: (model) => {
+        scene.setModel(model);
         documents.session.modelShown(null);
-        toast.show(localizer.t('model.loaded', { name: loaded.name }), 'info');
-        if (loaded.brokenMaterialFile) toast.show(localizer.t('model.mtlBroken', { name: loaded.brokenMaterialFile }), 'error');
-      } catch (error) {
-        toast.show(modelErrorMessage(localizer, error), 'error');
-      }
-    };
+      },
+    });
+    const importModel = (files: File[]) => models.open(files);
     // Dropped files: a .json document opens, model files load (web/ui/document/DocumentFileIo.ts sorts them).
     // The report tools (the UpdateModelMat inspector, the check of a program's output), their code on first use;
     // a program's output among dropped or picked files goes to the check before the document and model readers.

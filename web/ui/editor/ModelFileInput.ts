@@ -10,7 +10,7 @@ export class ModelFileInput {
   constructor(parent: HTMLElement, localizer: Localizer, onFiles: (files: File[]) => void) {
     this.input.type = 'file';
     this.input.multiple = true;
-    this.input.accept = '.obj,.mtl,.png,.jpg,.jpeg,.bmp,.gif,.webp';
+    this.input.accept = '.obj,.mtl,.png,.jpg,.jpeg,.bmp,.gif,.webp,.glb,.gltf';
     this.input.hidden = true;
     this.input.addEventListener('change', () => {
       const files = [...(this.input.files ?? [])];

@@ -1,7 +1,7 @@
 import { ORIENTATION_METHODS, POSITION_METHODS, type OrientationMethod, type PositionMethod } from '../../core/types';
 
 /** What the document tools do: undo, redo, save and open a file, share a link, embed. */
-export type DocumentActionId = 'undo' | 'redo' | 'save' | 'open' | 'share' | 'embed';
+export type DocumentActionId = 'undo' | 'redo' | 'save' | 'open' | 'share' | 'embed' | 'exportGltf';
 
 /** What the editor itself does. */
 export type EditorActionId =
@@ -98,6 +98,7 @@ export const BINDINGS = {
   open: [ctrl('o', false)],
   share: [],
   embed: [],
+  exportGltf: [letter('v')],
 } satisfies Record<ActionId, readonly KeyBinding[]> as Readonly<Record<ActionId, readonly KeyBinding[]>>;
 
 /** Every action id, in the table's (the help's) order. */

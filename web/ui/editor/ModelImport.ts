@@ -1,0 +1,62 @@
+import type { Object3D } from 'three';
+import { GLTF_FILE } from '../../scene/modelFileNames';
+import type { LoadedModel } from '../../scene/ObjModelLoader';
+import { modelErrorMessage } from '../messages';
+import type { Localizer } from '../strings';
+import type { Toast } from '../Toast';
+
+interface ModelLoader {
+  load(files: readonly File[]): Promise<LoadedModel & { readonly animated?: boolean }>;
+}
+
+type Kind = 'obj' | 'gltf';
+
+const LOADERS: Record<Kind, () => Promise<ModelLoader>> = {
+  obj: () => import('../../scene/ObjModelLoader').then(({ ObjModelLoader }) => new ObjModelLoader()),
+  gltf: () => import('../../scene/GltfModelLoader').then(({ GltfModelLoader }) => new GltfModelLoader()),
+};
+
+export interface ModelImportDeps {
+  readonly localizer: Localizer;
+  readonly toast: Toast;
+  /** Shows a loaded model (fitted) and notes that it came from the user's files. */
+  readonly show: (model: Object3D) => void;
+}
+
+/** Models from files: OBJ (+MTL, textures) or glTF, each reader fetched on first use. */
+export class ModelImport {
+  private readonly loaders = new Map<Kind, Promise<ModelLoader>>();
+
+  constructor(private readonly d: ModelImportDeps) {}
+
+  async open(files: readonly File[]): Promise<void> {
+    const { localizer, toast } = this.d;
+    const kind: Kind = files.some((f) => GLTF_FILE.test(f.name)) ? 'gltf' : 'obj';
+    let loader: ModelLoader;
+    try {
+      loader = await this.loader(kind);
+    } catch (error) {
+      this.loaders.delete(kind); // try again next time
+      toast.show(localizer.t('model.loaderFailed', { detail: error instanceof Error ? error.message : String(error) }), 'error');
+      return;
+    }
+    try {
+      const loaded = await loader.load(files);
+      this.d.show(loaded.model);
+      toast.show(localizer.t('model.loaded', { name: loaded.name }), 'info');
+      if (loaded.brokenMaterialFile) toast.show(localizer.t('model.mtlBroken', { name: loaded.brokenMaterialFile }), 'error');
+      if (loaded.animated) toast.show(localizer.t('model.gltfAnimated', { name: loaded.name }), 'info');
+    } catch (error) {
+      toast.show(modelErrorMessage(localizer, error), 'error');
+    }
+  }
+
+  private loader(kind: Kind): Promise<ModelLoader> {
+    let loader = this.loaders.get(kind);
+    if (!loader) {
+      loader = LOADERS[kind]();
+      this.loaders.set(kind, loader);
+    }
+    return loader;
+  }
+}

@@ -1,0 +1,108 @@
+import type { Object3D } from 'three';
+import type { Track } from '../../core/types';
+import { exportGltf, type GltfFormat } from '../../interchange/gltfExport';
+import { GltfExportError } from '../../interchange/GltfExportError';
+import { gltfMotion } from '../../interchange/gltfMotion';
+import { Dialog } from '../document/Dialog';
+import { downloadBlob } from '../document/DocumentFileIo';
+import { button, element } from '../dom';
+import type { Localizer } from '../strings';
+import { exportReportLines } from './exportReportLines';
+import './export.css';
+
+/** What is exported: the shown model and the document's track. */
+export interface ExportSource {
+  readonly model: Object3D;
+  readonly track: Track;
+}
+
+const FORMATS: readonly GltfFormat[] = ['glb', 'gltf'];
+const MIME: Record<GltfFormat, string> = { glb: 'model/gltf-binary', gltf: 'model/gltf+json' };
+export const EXPORT_FILE_STEM = 'keyframes';
+
+/** The glTF export: what the file keeps exactly and what it resamples, the format, and the download. */
+export class ExportDialog {
+  private readonly dialog: Dialog;
+  private readonly intro = element('p', 'kf-dialog-text');
+  private readonly lines = element('ul', 'kf-dialog-notes export-report');
+  private readonly formats = element('fieldset', 'export-formats');
+  private readonly legend = element('legend');
+  private readonly choices = FORMATS.map((format) => ({ format, input: element('input'), label: element('label', 'export-format') }));
+  private readonly download = button('kf-copy-button export-download', () => void this.save());
+  private readonly problem = element('p', 'export-problem');
+  private source: ExportSource | null = null;
+
+  constructor(parent: HTMLElement, private readonly localizer: Localizer, private readonly saved: (name: string) => void) {
+    this.dialog = new Dialog(parent, localizer, 'export.title', 'export-dialog');
+    this.formats.append(this.legend);
+    for (const { format, input, label } of this.choices) {
+      input.type = 'radio';
+      input.name = 'export-format';
+      input.value = format;
+      input.checked = format === 'glb';
+      label.append(input, document.createTextNode(''));
+      this.formats.append(label);
+    }
+    this.problem.hidden = true;
+    this.dialog.body.append(this.intro, this.lines, this.formats, this.download, this.problem);
+    localizer.bind(() => this.render());
+  }
+
+  get isOpen(): boolean {
+    return this.dialog.isOpen;
+  }
+
+  open(source: ExportSource): void {
+    this.source = source;
+    this.problem.hidden = true;
+    this.render();
+    this.dialog.open();
+    this.download.focus();
+  }
+
+  private get format(): GltfFormat {
+    return this.choices.find((c) => c.input.checked)?.format ?? 'glb';
+  }
+
+  private render(): void {
+    const t = this.localizer.t.bind(this.localizer);
+    this.intro.textContent = t('export.intro');
+    this.legend.textContent = t('export.format');
+    for (const { format, label } of this.choices) label.lastChild!.textContent = t(`export.${format}`);
+    this.download.textContent = t('export.download');
+    if (!this.source) return;
+    try {
+      const report = gltfMotion(this.source.track).report;
+      this.lines.replaceChildren(...exportReportLines(this.localizer, report).map((line) => element('li', '', line)));
+      this.download.disabled = false;
+    } catch (error) {
+      this.lines.replaceChildren();
+      this.download.disabled = true;
+      this.showProblem(error);
+    }
+  }
+
+  private async save(): Promise<void> {
+    if (!this.source) return;
+    const format = this.format;
+    this.download.disabled = true;
+    try {
+      const { data } = await exportGltf(this.source.model, this.source.track, format);
+      const name = `${EXPORT_FILE_STEM}.${format}`;
+      downloadBlob(new Blob([data as BlobPart], { type: MIME[format] }), name);
+      this.saved(name);
+    } catch (error) {
+      this.showProblem(error);
+    } finally {
+      this.download.disabled = false;
+    }
+  }
+
+  private showProblem(error: unknown): void {
+    const t = this.localizer.t.bind(this.localizer);
+    this.problem.hidden = false;
+    this.problem.textContent = error instanceof GltfExportError
+      ? t(`export.${error.reason}`, error.params)
+      : t('export.failed', { detail: error instanceof Error ? error.message : String(error) });
+  }
+}
