@@ -9,6 +9,8 @@ export interface DockEntry {
   readonly isOpen?: () => boolean;
   /** Folds it out of the way (a narrow screen shows one panel at a time; presentation mode folds the settings). */
   readonly fold?: () => void;
+  /** Its name on the tab that brings it to the front (default: its heading). */
+  readonly name?: () => string;
 }
 
 /** Below this width (CSS pixels of the overlay, after presentation mode's zoom) the dock is a bottom sheet. */
@@ -86,7 +88,8 @@ export class PanelDock {
   /** After a panel opened or closed: the newest is in front; on a sheet the others fold or wait behind tabs. */
   private update(): void {
     const open = this.entries.filter((e) => this.isOpen(e));
-    for (const e of open) if (!this.openNow.has(e)) this.front = e;
+    const opened = open.filter((e) => !this.openNow.has(e));
+    for (const e of opened) this.front = e;
     this.openNow.clear();
     for (const e of open) this.openNow.add(e);
     if (this.front && !this.openNow.has(this.front)) this.front = open.find((e) => !e.fold) ?? open[0] ?? null;
@@ -98,6 +101,15 @@ export class PanelDock {
     // Nothing open but folded panels: the dock shrinks to its title bars beside the toolbar.
     this.root.classList.toggle('dock-idle', open.length === 0);
     this.measure();
+    // A panel just opened further down the column scrolls into view.
+    if (this.front && opened.includes(this.front)) this.reveal(this.front.element);
+  }
+
+  /** Scrolls the dock (only the dock: the page never scrolls) so that the top of `panel` is in view. */
+  private reveal(panel: HTMLElement): void {
+    const r = panel.getBoundingClientRect();
+    const d = this.root.getBoundingClientRect();
+    if (r.top < d.top || r.top > d.bottom - 40) this.root.scrollTop += (r.top - d.top) / (this.root.currentCSSZoom || 1);
   }
 
   /** One button per panel waiting behind the one in front (a sheet), named by the panel's heading. */
@@ -108,7 +120,7 @@ export class PanelDock {
         this.front = e;
         this.update();
       });
-      b.textContent = e.element.querySelector('h2, .lil-title')?.textContent ?? e.element.getAttribute('aria-label') ?? '…';
+      b.textContent = e.name?.() ?? e.element.querySelector('h2, .lil-title')?.textContent ?? '…';
       return b;
     }));
   }

@@ -125,7 +125,8 @@ export class TeachingViews {
     figure.append(this.explainLegend);
     this.explainPanel.hidden = true;
     // Docked in this order: the compare legend, the plots, the construction.
-    for (const panel of [this.legend.root, this.plots.root, this.explainPanel]) dock.add({ element: panel });
+    dock.add({ element: this.legend.root, name: () => localizer.t('menu.compare') });
+    for (const panel of [this.plots.root, this.explainPanel]) dock.add({ element: panel });
     const closeCaption = button('teach-panel-close', () => this.showCaption(null));
     closeCaption.textContent = '×';
     this.caption.append(this.captionTitle, this.captionText, closeCaption);
