@@ -147,6 +147,7 @@ export class EditorApp {
     // The report tools (the UpdateModelMat inspector, the check of a program's output), their code on first use;
     // a program's output among dropped or picked files goes to the check before the document and model readers.
     const homework = new HomeworkLoader({
+      exportKeys: () => registry.perform('exportCpp'),
       store, scene, localizer, place: (column) => dock.add({ element: column }), notify: (text, kind) => toast.show(text, kind),
       seek: (time) => {
         playback.pause();
