@@ -114,7 +114,7 @@ describe('the editor by keyboard and screen reader', () => {
 
   it('the Embed dialog names its snippet for a screen reader', async () => {
     const app = await App.open(browser());
-    await app.toolButton('embed').click();
+    await app.useTool('embed');
     const snippet = app.page.getByRole('textbox', { name: 'HTML to paste into the course page', exact: true });
     expect(await snippet.inputValue()).toMatch(/^<iframe /);
     await app.finish();

@@ -58,7 +58,7 @@ describe.each([{ width: 1280, height: 800 }, { width: 1920, height: 1080 }])('at
     expect(await smallTexts(page), 'help').toEqual([]);
     await app.press('Escape');
     for (const tool of ['share', 'embed']) {
-      await app.toolButton(tool).click();
+      await app.useTool(tool);
       await app.frame();
       expect(await smallTexts(page), `${tool} dialog`).toEqual([]);
       await app.press('Escape');

@@ -20,7 +20,7 @@ function helpSections(app: App) {
 describe('help', () => {
   it('is ordered by task, mouse and touch first, then keys, and every dt has its dd', async () => {
     const app = await App.open(browser());
-    await app.toolButton('help').click();
+    await app.useTool('help');
     const sections = await helpSections(app);
     expect(sections.map((s) => s.heading)).toEqual([
       'Add keys', 'Move and rotate keys', 'Choose the methods', 'Play', 'Look and learn', 'Save and share', 'More keys', 'Reading the trajectory',

@@ -45,7 +45,7 @@ describe('axe finds no critical or serious violation', () => {
     expect(await axeViolations(page), 'the help').toEqual([]);
     await app.press('Escape');
     for (const tool of ['share', 'embed']) {
-      await app.toolButton(tool).click();
+      await app.useTool(tool);
       await app.frame();
       expect(await axeViolations(page), `the ${tool} dialog`).toEqual([]);
       await app.press('Escape');

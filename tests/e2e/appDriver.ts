@@ -176,6 +176,13 @@ export class App {
     return this.page.locator(`.tool-${action}`);
   }
 
+  /** Clicks the toolbar's button of `action`, through the toolbar's "more" menu when the button has moved into it. */
+  async useTool(action: string): Promise<void> {
+    const tool = this.toolButton(action);
+    if (!(await tool.isVisible())) await this.toolButton('more').click();
+    await tool.click();
+  }
+
   /** Waits for a message (toast) of `kind` with exactly `text`; a timeout lists the messages there were. */
   async expectToast(kind: 'error' | 'info', text: string, timeout = 10_000): Promise<void> {
     try {

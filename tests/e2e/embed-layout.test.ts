@@ -1,4 +1,4 @@
-// The embedded player as a course page shows it: key numbers only (times when
+// The embedded player as a course page shows it: framed tightly on the path, key numbers only (times when
 // asked), the method badge (unless hidden), usable at the 358 × 360 a phone's max-width:100% gives; the Embed
 // dialog's snippet is responsive; and with reduced motion the player starts still.
 import type { Frame, Page } from 'playwright-core';
@@ -43,6 +43,28 @@ function overlaps(a: Box, b: Box): boolean {
   return a.x < b.x + b.width - 0.5 && b.x < a.x + a.width - 0.5 && a.y < b.y + b.height - 0.5 && b.y < a.y + a.height - 0.5;
 }
 
+/** The keys' screen box in the frame, as a share of the view below the top bar (menu, badge); and what of them the bar covers. */
+async function keySpread(frame: Frame): Promise<{ inside: boolean; spanX: number; spanY: number; top: number; underBar: string[] }> {
+  return frame.evaluate(() => {
+    const hook = window.__keyframeStudio!;
+    const canvas = document.querySelector('canvas')!.getBoundingClientRect();
+    const bars = [...document.querySelectorAll('.embed-top > *')].map((e) => e.getBoundingClientRect());
+    const barBottom = Math.max(canvas.top, ...bars.map((r) => r.bottom));
+    const points = hook.document().track.keys.map((_, i) => hook.keyScreenPosition(i)!);
+    const xs = points.map((p) => p.x), ys = points.map((p) => p.y);
+    const height = canvas.bottom - barBottom;
+    const hit = (a: DOMRect, b: DOMRect) => a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
+    const labels = [...document.querySelectorAll<HTMLElement>('.key-label')].filter((l) => l.checkVisibility());
+    return {
+      inside: points.every((p) => p.x >= canvas.left && p.x <= canvas.right && p.y >= barBottom && p.y <= canvas.bottom),
+      spanX: (Math.max(...xs) - Math.min(...xs)) / canvas.width,
+      spanY: (Math.max(...ys) - Math.min(...ys)) / height,
+      top: (Math.min(...ys) - barBottom) / height,
+      underBar: labels.filter((l) => bars.some((b) => hit(l.getBoundingClientRect(), b))).map((l) => l.textContent!),
+    };
+  });
+}
+
 describe('embedded player layout', () => {
   it('at 358 × 360 with the method menu: every control inside the frame, none over another', async () => {
     const { page, frame, errors } = await openCoursePage('?embed=menu', 358, 360);
@@ -57,6 +79,18 @@ describe('embedded player layout', () => {
     expect(clashes, 'controls over each other').toEqual([]);
     expect(covered, 'controls under something else').toEqual([]);
     expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it.each([{ w: 358, h: 360, query: '?embed=menu' }, { w: 640, h: 360, query: '?embed' }, { w: 480, h: 270, query: '?embed' }])('frames the path tightly below the bar at $w × $h ($query)', async ({ w, h, query }) => {
+    const { page, frame } = await openCoursePage(query, w, h);
+    await frame.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+    await page.screenshot({ path: `${process.cwd()}/test-results/e2e/embed-framed-${w}x${h}.png` });
+    const spread = await keySpread(frame);
+    expect(spread.inside, `every key in the view below the bar: ${JSON.stringify(spread)}`).toBe(true);
+    expect(Math.max(spread.spanX, spread.spanY), 'the keys span most of the view one way (labels and the model take the rest; the loose framing: about a fifth)').toBeGreaterThan(0.45);
+    expect(spread.top, 'no wide band of sky above the path').toBeLessThan(0.3);
+    expect(spread.underBar, 'key labels under the menu or badge').toEqual([]);
     await page.context().close();
   });
 
@@ -85,7 +119,7 @@ describe('embedded player layout', () => {
 
   it('the Embed dialog gives a responsive snippet that fills a phone’s column at 16:9, with the chosen options', async () => {
     const app = await App.open(browser());
-    await app.toolButton('embed').click();
+    await app.useTool('embed');
     const dialog = app.page.locator('.embed-dialog');
     const snippet = () => dialog.locator('textarea').inputValue();
     expect(await snippet()).toMatch(/ style="border:0;width:100%;max-width:640px;height:auto;aspect-ratio:16\/9"/);

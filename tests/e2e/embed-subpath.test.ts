@@ -22,7 +22,7 @@ describe('a sub-folder of a web server', () => {
     for (const url of requests.filter((u) => /\.(wasm|js|css)$/.test(u))) expect(url.startsWith(base), url).toBe(true);
 
     await app.press('1'); // linear, to see it arrive in the player
-    await app.toolButton('embed').click();
+    await app.useTool('embed');
     const dialog = app.page.locator('dialog.embed-dialog');
     await dialog.waitFor({ state: 'visible' });
     const snippet = dialog.locator('textarea.kf-copy-field');

@@ -34,6 +34,8 @@ export interface EmbedPlayerParts {
 }
 
 const noop = (): void => {};
+/** Space between the top bar and the framed path, CSS pixels. */
+const TOP_GAP = 4;
 
 /**
  * The player for an iframe on a course page (`index.html?embed#d=…`): the animation with play,
@@ -48,8 +50,6 @@ export class EmbedPlayer {
   private readonly menu: EmbedMethodMenu | null = null;
   private readonly badge: MethodBadge | null = null;
   private readonly localizer: Localizer;
-  /** Whether the camera still frames the keys as it started (no orbit since): a resized frame frames them again. */
-  private framed = true;
 
   constructor(private readonly p: EmbedPlayerParts) {
     p.app.classList.add('embed');
@@ -65,13 +65,10 @@ export class EmbedPlayer {
     this.scene.setModel(createBuiltinModel(link.ok ? link.document.model?.name ?? 'airplane' : 'airplane') ?? createBuiltinModel('airplane')!);
     // The wheel scrolls the course page, not the camera.
     this.scene.stage.orbit.enableZoom = false;
-    // The document's camera gives the direction; the path fills the frame from there (and again when the frame is resized).
     if (link.ok) {
       const camera = sceneOf(link.document).camera;
       if (camera) writeCamera(this.scene.stage, camera);
     }
-    this.scene.stage.orbit.addEventListener('start', () => (this.framed = false));
-    this.scene.stage.onResize(() => this.framed && this.scene.frameAll(this.store.document.track.keys));
 
     this.timeline = new Timeline(p.app, localizer, {
       seek: (time) => this.seek(time),
@@ -84,6 +81,14 @@ export class EmbedPlayer {
     p.overlay.append(top);
     if (p.options.menu) this.menu = new EmbedMethodMenu(top, localizer, (choice) => this.setMethods(choice));
     if (p.options.badge) this.badge = new MethodBadge(top, localizer);
+    // The path fills the view below the menu and badge, seen from the document's direction (framed again when the
+    // frame or the bar changes size, until the viewer orbits).
+    const fit = (): void => this.fitBelow(top);
+    const sizes = new ResizeObserver(fit);
+    sizes.observe(top);
+    sizes.observe(p.viewport);
+    fit();
+    this.scene.frameAll(this.store.document.track.keys);
     this.addEditorLink(localizer);
     if (!link.ok) this.addNotice(link.empty ? localizer.t('embed.missing') : localizer.t('embed.refused', { reason: documentErrorText(localizer, link.error) }));
 
@@ -102,6 +107,14 @@ export class EmbedPlayer {
       this.p.hook.resolve();
       this.api.announceReady();
     });
+  }
+
+  /** Keeps the view (where framing fits the keys) to the canvas below the top bar. */
+  private fitBelow(top: HTMLElement): void {
+    const stage = this.scene.stage;
+    const canvas = stage.renderer.domElement.getBoundingClientRect();
+    const below = top.childElementCount ? Math.min(canvas.height / 2, Math.max(0, top.getBoundingClientRect().bottom - canvas.top + TOP_GAP)) : 0;
+    stage.setFreeArea({ x: 0, y: below, width: stage.width, height: stage.height - below });
   }
 
   private get store(): DocumentModel {
