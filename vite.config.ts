@@ -1,5 +1,7 @@
+import { fileURLToPath } from 'node:url';
 import { VitePWA } from 'vite-plugin-pwa';
 import { defineConfig } from 'vitest/config';
+import { chunkStrings } from './scripts/chunkStrings';
 
 export default defineConfig({
   // Relative base: the built site works from any sub-folder of a web server.
@@ -8,6 +10,8 @@ export default defineConfig({
   // The manifest lists each page's chunks: tests/e2e/bundle-budget.test.ts sums what a first load fetches.
   build: { outDir: 'dist', target: 'es2022', chunkSizeWarningLimit: 1500, manifest: true },
   plugins: [
+    // Words only the editor shows come with the chunk that shows them, not in every page's first load.
+    chunkStrings(fileURLToPath(new URL('./web/ui/strings.ts', import.meta.url))),
     // The offline worker (web/sw/sw.ts → sw.js): precaches the built site; web/ui/offline/ registers it after the
     // first frame. KaTeX's fonts as woff2 only: every browser with service workers reads woff2 (and asks for it first).
     VitePWA({

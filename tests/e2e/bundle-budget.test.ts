@@ -6,6 +6,7 @@ import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
+import { tableParts, WORD_CHUNKS, wordChunk } from '../../scripts/chunkStrings';
 import { openApp, readHook, useBrowser } from './browser';
 
 const browser = useBrowser();
@@ -41,10 +42,9 @@ const PAGES = {
   crowd: 'web/ui/crowd/CrowdPage.ts',
 } as const;
 
-// The goals are 225, 180 and 170 KB. The player is not there yet (~191): three.js's core is one shared chunk of
-// ~147 KB, and the entry holds the whole strings table. These are ceilings: a change that makes a first load
-// heavier fails here.
-const CEILING_KB = { editor: 225, embed: 191, crowd: 170 };
+// The goals are 225, 180 and 170 KB. The player is not there yet (~189.5): three.js's core is one shared chunk of
+// ~145 KB. These are ceilings: a change that makes a first load heavier fails here.
+const CEILING_KB = { editor: 225, embed: 190, crowd: 170 };
 
 const TEACHING = 'web/ui/teaching/TeachingViews.ts';
 
@@ -59,6 +59,21 @@ describe('bundle budget', () => {
         expect(files, `${name} does not load ${lazy} at start`).not.toContain(manifest[lazy].file);
       }
     }
+  });
+
+  it('the words only the editor shows come with the chunk that shows them, none in any page\'s first load', () => {
+    const ids = tableParts(readFileSync(join(process.cwd(), 'web/ui/strings.ts'), 'utf8')).parts.flatMap((p) => (p.id ? [p.id] : []));
+    const text = (files: readonly string[]) => files.map((f) => readFileSync(join(dist, f), 'utf8')).join('\n');
+    const holds = (code: string, id: string) => code.includes(`"${id}"`) || code.includes(`'${id}'`);
+    const firstLoads = Object.values(PAGES).map((page) => text(firstLoad(page).filter((f) => f !== manifest[PAGES.editor].file)));
+    const moved = ids.filter((id) => wordChunk(id) !== null);
+    expect(moved.length).toBeGreaterThan(100);
+    for (const id of moved) {
+      expect(holds(text([manifest[WORD_CHUNKS[wordChunk(id)!].root].file]), id), `${id} is in its chunk`).toBe(true);
+      for (const code of firstLoads) expect(holds(code, id), `${id} is not in a first load`).toBe(false);
+    }
+    const common = ids.filter((id) => wordChunk(id) === null);
+    for (const id of common) expect(holds(firstLoads[0], id), `${id} is in every first load`).toBe(true);
   });
 
   it('only the editor loads the key gizmo (three\'s TransformControls): the player and the crowd page never edit keys', () => {

@@ -562,15 +562,26 @@ export const LANGUAGE_NAMES: Readonly<Record<Language, string>> = { ja: '日本�
 export type StringId = keyof typeof STRINGS;
 export type StringParams = Readonly<Record<string, string | number>>;
 
+type Table = Partial<Record<StringId, Readonly<Record<Language, string>>>>;
+/** Words a page's chunk brings: a build moves the groups only the editor shows out of STRINGS into the chunks that show them (scripts/chunkStrings.ts). */
+const ADDED: Table = {};
+
+/** Adds the words of a chunk (the build's `virtual:strings/…`). */
+export function addStrings(table: Table): void {
+  Object.assign(ADDED, table);
+}
+
 /** The string `id` in `language`, with {placeholders} filled from `params`. */
 export function translate(language: Language, id: StringId, params?: StringParams): string {
-  const template: string = STRINGS[id][language];
+  const entry = (STRINGS as Table)[id] ?? ADDED[id];
+  if (!entry) throw new Error(`No words for "${id}" on this page`);
+  const template: string = entry[language];
   return params ? template.replace(/\{(\w+)\}/g, (m, name: string) => (name in params ? String(params[name]) : m)) : template;
 }
 
 /** Whether `id` names a string (for ids built at run time, e.g. from an error code). */
 export function isStringId(id: string): id is StringId {
-  return Object.hasOwn(STRINGS, id);
+  return Object.hasOwn(STRINGS, id) || Object.hasOwn(ADDED, id);
 }
 
 /** Japanese for a Japanese browser, English otherwise. */

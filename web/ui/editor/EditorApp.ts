@@ -1,3 +1,4 @@
+import 'virtual:strings/editor'; // in a build, the words this chunk shows (scripts/chunkStrings.ts)
 import type { Core } from '../../core/Core';
 import { fromSavedDocument } from '../../state/persistence/documentIo';
 import { EditorState } from '../../state/EditorState';

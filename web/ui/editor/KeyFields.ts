@@ -1,3 +1,4 @@
+import 'virtual:strings/keyFields'; // in a build, the words this chunk shows (scripts/chunkStrings.ts)
 import { eulerToQuat, quatToEuler } from '../../core/eulerAngles';
 import { normalizeKeyRotation, normalizeQuat } from '../../core/quaternion';
 import { resolvedMethods, type Quat, type Track, type Vec3 } from '../../core/types';

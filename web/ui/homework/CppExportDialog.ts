@@ -1,3 +1,4 @@
+import 'virtual:strings/cppExport'; // in a build, the words this chunk shows (scripts/chunkStrings.ts)
 import type { Track } from '../../core/types';
 import {
   cppKeyframes, cppOutputFunction, DEFAULT_OUTPUT_STEP, MIN_OUTPUT_STEP, outputSampleCount, outputStepProblem, plainKeys,

@@ -1,3 +1,4 @@
+import 'virtual:strings/homework'; // in a build, the words this chunk shows (scripts/chunkStrings.ts)
 import type { HomeworkSnapshot } from '../../app/TestHook';
 import type { Track } from '../../core/types';
 import { diagnoseHomework } from '../../homework/diagnoseHomework';

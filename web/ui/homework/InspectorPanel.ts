@@ -1,3 +1,4 @@
+import 'virtual:strings/inspector'; // in a build, the words this chunk shows (scripts/chunkStrings.ts)
 import type { InspectorSnapshot } from '../../app/TestHook';
 import { ReferenceTrack } from '../../core/ReferenceTrack';
 import type { Track } from '../../core/types';

@@ -1,3 +1,4 @@
+import 'virtual:strings/teaching'; // in a build, the words this chunk shows (scripts/chunkStrings.ts)
 import { Vector3, type Object3D } from 'three';
 import type { Core } from '../../core/Core';
 import { ReferenceTrack } from '../../core/ReferenceTrack';
