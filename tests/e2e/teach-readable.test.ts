@@ -13,7 +13,7 @@ import { frames, openStill, read, teaching } from './teach-helpers';
 
 const browser = useBrowser();
 
-/** The address's hash of `count` keys a second apart on a small spiral: their labels would pile up on one another. */
+/** The address's hash of `count` keys a second apart on a small spiral, labels without key copies (quicker to draw): the labels would pile up. */
 function crowdedHash(count: number): string {
   const base = defaultDocument();
   const keys: Key[] = Array.from({ length: count }, (_, i) => ({
@@ -21,7 +21,7 @@ function crowdedHash(count: number): string {
     position: [0.9 * Math.cos(i * 0.9), 1.2 + 0.04 * i, 0.9 * Math.sin(i * 0.9)],
     rotation: quatFromYawPitchRoll(i * 20, 0),
   }));
-  const doc = toSavedDocument({ track: { ...base.track, keys }, view: base.view }, { camera: { position: [3.5, 4, 6.5], target: [0, 2, 0] }, model: { kind: 'builtin', name: 'airplane' } });
+  const doc = toSavedDocument({ track: { ...base.track, keys }, view: { ...base.view, showKeys: false } }, { camera: { position: [3.5, 4, 6.5], target: [0, 2, 0] }, model: { kind: 'builtin', name: 'airplane' } });
   return encodeToHash(doc);
 }
 
