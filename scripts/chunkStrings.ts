@@ -15,17 +15,22 @@ export const WORD_CHUNKS: Readonly<Record<string, { readonly root: string; reado
   editor: {
     root: 'web/ui/editor/EditorApp.ts',
     words: [
-      'action', 'app', 'back', 'banner', 'copy', 'dialog', 'file', 'gesture', 'help', 'homework.loadFailed', 'keyTools',
-      'legend', 'link', 'notice', 'preset', 'share', 'slot', 'storage', 'teach', 'tool',
+      'action', 'app', 'back', 'banner', 'copy', 'dialog', 'export.loadFailed', 'file', 'gesture', 'help', 'hint',
+      'homework.loadFailed', 'keyTools', 'legend', 'link', 'menu', 'notice', 'preset', 'share', 'slot', 'storage', 'teach',
+      'theme', 'tool',
     ],
   },
   // Each of these loads on first use.
   teaching: { root: 'web/ui/teaching/TeachingViews.ts', words: ['basis', 'compare', 'construction', 'explain', 'mark', 'plots'] },
+  exportDialog: { root: 'web/ui/export/ExportDialog.ts', words: ['export'] },
   homework: { root: 'web/ui/homework/HomeworkPanel.ts', words: ['homework'] },
   inspector: { root: 'web/ui/homework/InspectorPanel.ts', words: ['inspector'] },
   cppExport: { root: 'web/ui/homework/CppExportDialog.ts', words: ['cpp'] },
   keyFields: { root: 'web/ui/editor/KeyFields.ts', words: ['keyFields'] },
 };
+
+/** Words of a group above that the player or the crowd page shows too: they stay in the first load. */
+export const FIRST_LOAD_WORDS: readonly string[] = ['menu.orientationMethod', 'menu.positionMethod'];
 
 const PREFIX = 'virtual:strings/';
 const RESOLVED = '\0virtual:strings/';
@@ -54,7 +59,7 @@ export function tableParts(source: string): { before: string; parts: Part[]; aft
 
 /** The chunk whose words `id` is, or null for the first load. */
 export function wordChunk(id: string | null): string | null {
-  if (id === null) return null;
+  if (id === null || FIRST_LOAD_WORDS.includes(id)) return null;
   const chunks = Object.keys(WORD_CHUNKS);
   const group = id.slice(0, id.indexOf('.'));
   return chunks.find((chunk) => WORD_CHUNKS[chunk].words.includes(id)) ?? chunks.find((chunk) => WORD_CHUNKS[chunk].words.includes(group)) ?? null;

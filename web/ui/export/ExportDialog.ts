@@ -1,3 +1,4 @@
+import 'virtual:strings/exportDialog'; // in a build, the words this chunk shows (scripts/chunkStrings.ts)
 import type { Object3D } from 'three';
 import type { Track } from '../../core/types';
 import { exportGltf, type GltfFormat } from '../../interchange/gltfExport';
