@@ -33,7 +33,7 @@ describe('the look', () => {
     const shot = await app.screenshot('look-0-default-scene');
     expect(distinctColours(shot), 'distinct colours on the page').toBeGreaterThan(300);
     // The sky above the horizon is the plain background; the floor in front is lit and gridded.
-    const sky = meanColour(shot, { x: 260, y: 125, width: 200, height: 40 });
+    const sky = meanColour(shot, { x: 20, y: 170, width: 200, height: 40 }); // left of the notes under the toolbar
     expect(sky.map(Math.round), 'the background colour #161a21').toEqual([0x16, 0x1a, 0x21].map((v) => expect.closeTo(v, 0)));
     const floor = around(await app.read((h) => h.groundToScreen(-1, 5)), 40);
     expect(distinctColours(shot, floor, 64), 'the floor with its grid lines').toBeGreaterThan(4);
