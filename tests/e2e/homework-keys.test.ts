@@ -79,8 +79,10 @@ describe('the lecture\'s key tools', () => {
       const inside = p.x >= box.x && p.x <= box.x + box.width && p.y >= box.y && p.y <= box.y + box.height;
       expect(inside, `key ${i + 1} at (${Math.round(p.x)}, ${Math.round(p.y)}) is clear of the panel`).toBe(false);
     }
+    // Docked with the settings, over none of them: the two boxes do not overlap.
     const settings = (await app.page.locator('.lil-gui.menu').boundingBox())!;
-    expect(box.x + box.width, 'the panel stays left of the settings').toBeLessThan(settings.x);
+    const apart = box.x + box.width <= settings.x || settings.x + settings.width <= box.x || box.y + box.height <= settings.y || settings.y + settings.height <= box.y;
+    expect(apart, `the panel ${JSON.stringify(box)} and the settings ${JSON.stringify(settings)} do not overlap`).toBe(true);
     expect(await field(app, 'Position x').inputValue()).toBe('-5');
     expect(await field(app, 'Euler angle y').inputValue()).toBe('60');
     expect(await field(app, 'Quaternion w').inputValue()).toBe('0.866025');
@@ -165,7 +167,7 @@ describe('the lecture\'s key tools', () => {
     await dialog.waitFor({ state: 'hidden' });
     // The check of a program's output (Y) starts with the same keys.
     await app.press('y');
-    await app.waitFor(() => document.querySelector('.homework-panel:not([hidden])') !== null);
+    await app.waitFor(() => document.querySelector('.homework-panel:not([hidden])') !== null, null, 60_000); // its code loads now
     await app.page.locator('.homework-panel').getByRole('button', { name: 'Keys for the C++ program…', exact: true }).click();
     await dialog.waitFor({ state: 'visible' });
     expect(await dialog.getByLabel('1. A function that fills vector<Keyframe> keyframes').inputValue()).toContain('void SetKeyframesFromStudio()');

@@ -163,7 +163,8 @@ export class EditorApp {
 
     // The lecture's key tools: the keys at t = 1 … n, the selected key's numbers, the keys for the C++ program.
     const lecture = new LectureKeyTools({
-      store, keys, localizer, app, overlay, selected: () => editor.selected, notify: (text, kind) => toast.show(text, kind),
+      store, keys, localizer, app, place: (panel) => dock.add({ element: panel }), selected: () => editor.selected,
+      notify: (text, kind) => toast.show(text, kind),
     });
     registry.register(editorActions({
       store, editor, keys, playback, help, teaching, homework, keyTools: lecture,

@@ -76,7 +76,7 @@ export class KeyFields {
 
   /** `root`: the panel's element, made (and placed) before this code arrived; it is filled here. */
   constructor(readonly root: HTMLElement, private readonly localizer: Localizer, private readonly handlers: { edit(edit: Edit): boolean; close(): void }) {
-    this.closeButton = button('teach-panel-close', () => handlers.close());
+    this.closeButton = button('key-fields-close', () => handlers.close());
     this.closeButton.textContent = '×';
     const header = element('header', 'key-fields-header');
     header.append(this.heading, this.closeButton);

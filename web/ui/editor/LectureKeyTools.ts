@@ -12,8 +12,8 @@ export interface LectureKeyToolsDeps {
   readonly localizer: Localizer;
   /** Where the C++ dialog goes (it is modal, over everything). */
   readonly app: HTMLElement;
-  /** Where the number fields' panel goes until a layout docks `fieldsElement` elsewhere. */
-  readonly overlay: HTMLElement;
+  /** Puts the number fields' panel in the layout (docked with the other panels). */
+  place(panel: HTMLElement): void;
   readonly selected: () => number | null;
   notify(text: string, kind: 'error' | 'info'): void;
 }
@@ -34,7 +34,7 @@ export class LectureKeyTools {
 
   constructor(private readonly deps: LectureKeyToolsDeps) {
     this.fieldsElement.hidden = true;
-    deps.overlay.append(this.fieldsElement);
+    deps.place(this.fieldsElement);
   }
 
   get fieldsOpen(): boolean {

@@ -24,6 +24,8 @@ export interface HomeworkPanelDeps {
   readonly localizer: Localizer;
   notify(text: string, kind: 'error' | 'info'): void;
   seek(time: number): void;
+  /** Opens the keys for the C++ program. */
+  exportKeys(): void;
   close(): void;
 }
 
@@ -54,6 +56,7 @@ export class HomeworkPanel {
   private readonly closeButton: HTMLButtonElement;
   private readonly intro = element('p', 'hw-intro');
   private readonly openButton: HTMLButtonElement;
+  private readonly exportButton: HTMLButtonElement;
   private readonly picker: DocumentFilePicker;
   private readonly fileLine = element('p', 'hw-file');
   private readonly results = element('div', 'hw-results');
@@ -81,6 +84,7 @@ export class HomeworkPanel {
     header.append(this.heading, this.closeButton);
     this.picker = new DocumentFilePicker(this.root, (file) => void this.openFile(file), '.txt,.csv,.dat,.out,text/plain,text/csv');
     this.openButton = button('hw-button homework-open', () => this.picker.open());
+    this.exportButton = button('hw-button homework-export', () => deps.exportKeys());
     const figures = element('div', 'insp-block');
     this.figures = panelLines(figures, 5);
     const plots = element('div', 'hw-plots');
@@ -90,7 +94,7 @@ export class HomeworkPanel {
     for (const p of [this.positionPlot, this.anglePlot]) p.setWidth(PLOT_WIDTH);
     this.results.append(this.fileLine, figures, this.tolerance, this.diagnosisHeading, this.diagnosis, plots);
     this.results.hidden = true;
-    this.root.append(header, this.intro, this.openButton, this.results);
+    this.root.append(header, this.intro, this.exportButton, this.openButton, this.results);
     this.root.hidden = true;
     parent.append(this.root);
 
@@ -238,6 +242,7 @@ export class HomeworkPanel {
     this.closeButton.setAttribute('aria-label', t('homework.close'));
     this.intro.textContent = t('homework.intro');
     this.openButton.textContent = t('homework.open');
+    this.exportButton.textContent = t('menu.exportCpp');
     this.diagnosisHeading.textContent = t('homework.diagnosisTitle');
     this.positionPlot.setTitle(t('homework.plot.position'));
     this.anglePlot.setTitle(t('homework.plot.angle'));
