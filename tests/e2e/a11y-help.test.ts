@@ -21,6 +21,7 @@ describe('help', () => {
   it('is ordered by task, mouse and touch first, then keys, and every dt has its dd', async () => {
     const app = await App.open(browser());
     await app.useTool('help');
+    await app.screenshot('help-1280x800');
     const sections = await helpSections(app);
     expect(sections.map((s) => s.heading)).toEqual([
       'Add keys', 'Move and rotate keys', 'Choose the methods', 'Play', 'Look and learn', 'Save and share', 'More keys', 'Reading the trajectory',
