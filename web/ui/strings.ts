@@ -424,6 +424,8 @@ const STRINGS = {
   'homework.plot.angle': { ja: '向きの誤差 (度、点線は許容範囲)', en: 'Rotation angle error (degrees; dashed: the tolerance)' },
   'homework.readFailed': { ja: '{name} はプログラムの出力として読めません: {reason}', en: '{name} cannot be read as a program’s output: {reason}' },
   'homework.diagnoseFailed': { ja: '出力を診断できませんでした ({detail})。', en: 'The output could not be diagnosed ({detail}).' },
+  'homework.reading': { ja: '出力を読み込んでいます…', en: 'Reading the output…' },
+  'homework.diagnosing': { ja: '診断しています…', en: 'Diagnosing…' },
   'homework.diagnosis.match': { ja: '現在の補間方法と一致しています (許容範囲内)。', en: 'It matches the current methods, within the tolerance.' },
   'homework.diagnosis.matrix-transposed': { ja: '行列を行優先で書いています (平行移動が m3, m7, m11 に入っています)。glMultMatrixf は列優先なので、mat[列 × 4 + 行] の順に書いてください。', en: 'The matrix is written row by row (the translation is in m3, m7, m11). glMultMatrixf takes it column by column: write mat[column × 4 + row].' },
   'homework.diagnosis.rotation-inverted': { ja: '回転の部分だけが転置されています (逆向きの回転になります)。平行移動は正しく m12, m13, m14 にあるので、回転行列を mat に書くところの行と列の添字を確かめてください。', en: 'Only the rotation is transposed (it turns the other way); the translation is right, in m12, m13, m14. Check the row and column indices where the rotation matrix goes into mat.' },

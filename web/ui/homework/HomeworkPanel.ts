@@ -59,6 +59,8 @@ export class HomeworkPanel {
   private readonly exportButton: HTMLButtonElement;
   private readonly picker: DocumentFilePicker;
   private readonly fileLine = element('p', 'hw-file');
+  /** What a long read or diagnosis is doing (200,000 lines take seconds). */
+  private readonly status = element('p', 'hw-status');
   private readonly results = element('div', 'hw-results');
   private readonly figures: PanelLine[];
   private readonly tolerance = element('p', 'hw-tolerance');
@@ -94,8 +96,10 @@ export class HomeworkPanel {
     for (const p of [this.positionPlot, this.anglePlot]) p.setWidth(PLOT_WIDTH);
     this.results.append(this.fileLine, figures, this.tolerance, this.diagnosisHeading, this.diagnosis, plots);
     this.results.hidden = true;
-    this.root.append(header, this.intro, this.exportButton, this.openButton, this.results);
+    this.root.append(header, this.intro, this.exportButton, this.openButton, this.status, this.results);
     this.root.hidden = true;
+    this.status.setAttribute('role', 'status');
+    this.status.hidden = true;
     parent.append(this.root);
 
     const stage = deps.scene.stage;
@@ -127,10 +131,14 @@ export class HomeworkPanel {
     let output: HomeworkOutput;
     try {
       if (file.size > MAX_OUTPUT_CHARS) throw new HomeworkParseError('tooLarge', 0);
-      output = parseHomeworkOutput(await file.text());
+      const text = await file.text();
+      await this.busy('homework.reading');
+      output = parseHomeworkOutput(text);
     } catch (error) {
       this.deps.notify(l.t('homework.readFailed', { name: file.name, reason: parseErrorText(l, error) }), 'error');
       return false;
+    } finally {
+      this.status.hidden = true;
     }
     this.output = output;
     this.fileName = file.name;
@@ -140,7 +148,7 @@ export class HomeworkPanel {
       out[offset + 1] = this.p[1];
       out[offset + 2] = this.p[2];
     });
-    this.diagnose();
+    await this.diagnose();
     this.overlay.setVisible(this.visible);
     this.shownTime = NaN;
     this.deps.scene.stage.invalidate();
@@ -174,21 +182,31 @@ export class HomeworkPanel {
   private documentChanged(): void {
     if (!this.output || this.deps.store.document.track === this.reportTrack) return;
     clearTimeout(this.timer);
-    this.timer = window.setTimeout(() => this.diagnose(), REDIAGNOSE_MS);
+    this.timer = window.setTimeout(() => void this.diagnose(), REDIAGNOSE_MS);
   }
 
-  private diagnose(): void {
+  private async diagnose(): Promise<void> {
     const output = this.output;
     if (!output) return;
     const track = this.deps.store.document.track;
     this.reportTrack = track;
     try {
+      await this.busy('homework.diagnosing');
       this.report = diagnoseHomework(track, output);
     } catch (error) {
       this.deps.notify(this.deps.localizer.t('homework.diagnoseFailed', { detail: error instanceof Error ? error.message : String(error) }), 'error');
       return;
+    } finally {
+      this.status.hidden = true;
     }
     this.showReport();
+  }
+
+  /** Says what is being done, and waits until the page has shown it (the work then blocks the page for a while). */
+  private busy(id: 'homework.reading' | 'homework.diagnosing'): Promise<void> {
+    setText(this.status, this.deps.localizer.t(id));
+    this.status.hidden = false;
+    return new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
   }
 
   private showReport(): void {
