@@ -131,6 +131,7 @@ describe('readable teaching views', () => {
     expect(views.plots.naiveNote).toMatch(/^Keys 2 → 3: q2·q3 = \u2212\d\.\d\d — Negative/);
     expect(await page.locator('.naive-note').isVisible()).toBe(true);
     expect(await page.locator('.compare-tag', { hasText: 'No sign check' }).isVisible()).toBe(true);
+    expect(await page.locator('.compare-extra', { hasText: 'No sign check' }).isVisible(), 'the legend names it').toBe(true);
     await page.screenshot({ path: '/tmp/teach-readable-negated.png' });
     expect(errors).toEqual([]);
     await page.context().close();

@@ -34,7 +34,7 @@ export class CompareTrajectories {
   /** Draws `method`'s path wider than the rest (the object follows it). */
   setCurrent(current: PositionMethod): void {
     for (const [method, line] of this.lines) {
-      line.material.linewidth = method === current ? 6.5 : 4;
+      line.setWidth(method === current ? 6.5 : 4);
       line.line.renderOrder = method === current ? 1 : 0;
     }
   }

@@ -32,6 +32,8 @@ export class FatPolyline {
   /** Every line made, so presentation mode widens them all (they live as long as the page). */
   private static readonly all = new Set<FatPolyline>();
   private static presenting = false;
+  /** The width asked for (CSS pixels), before presentation mode widens it. */
+  private width: number;
 
   /** Widens every line (at least PRESENTING_MIN_WIDTH) while presenting, or back. */
   static setPresenting(on: boolean): void {
@@ -39,7 +41,8 @@ export class FatPolyline {
     for (const line of FatPolyline.all) line.applyWidth();
   }
 
-  constructor(private readonly style: FatPolylineStyle) {
+  constructor(style: FatPolylineStyle) {
+    this.width = style.width;
     this.material = new LineMaterial({
       color: style.color,
       linewidth: style.width,
@@ -55,8 +58,14 @@ export class FatPolyline {
     this.applyWidth();
   }
 
+  /** Draws the line `width` CSS pixels wide (wider while presenting). */
+  setWidth(width: number): void {
+    this.width = width;
+    this.applyWidth();
+  }
+
   private applyWidth(): void {
-    const w = this.style.width;
+    const w = this.width;
     this.material.linewidth = FatPolyline.presenting ? Math.max(PRESENTING_MIN_WIDTH, w * PRESENTING_SCALE) : w;
   }
 

@@ -1,5 +1,5 @@
 import { ORIENTATION_METHODS, POSITION_METHODS, type OrientationMethod, type PositionMethod } from '../../core/types';
-import { ORIENTATION_STYLES, POSITION_STYLES, type MethodStyle } from '../../scene/methodStyles';
+import { NAIVE_SLERP_STYLE, ORIENTATION_STYLES, POSITION_STYLES, type MethodStyle } from '../../scene/methodStyles';
 import type { TeachFields } from '../../state/TeachState';
 import { button, element } from '../dom';
 import type { Localizer } from '../strings';
@@ -21,6 +21,9 @@ export class ComparePanel {
   private readonly positionLabel = element('span', 'compare-row-label');
   private readonly orientationLabel = element('span', 'compare-row-label');
   private readonly closeButton: HTMLButtonElement;
+  /** Naive slerp's entry (the q and −q example): named, not a toggle (the example shows it). */
+  private readonly naive = element('span', 'compare-chip orientation compare-extra');
+  private readonly naiveName = element('span', 'compare-chip-name');
   private readonly chips: { kind: 'position' | 'orientation'; method: string; button: HTMLButtonElement; name: HTMLElement }[] = [];
 
   constructor(parent: HTMLElement, private readonly localizer: Localizer, handlers: ComparePanelHandlers) {
@@ -32,6 +35,10 @@ export class ComparePanel {
     const orientations = element('div', 'compare-row');
     orientations.append(this.orientationLabel);
     for (const method of ORIENTATION_METHODS) orientations.append(this.chip('orientation', method, ORIENTATION_STYLES[method], () => handlers.toggleOrientation(method)));
+    this.naive.style.setProperty('--method-color', NAIVE_SLERP_STYLE.css);
+    this.naive.append(lineSwatch(NAIVE_SLERP_STYLE.css, NAIVE_SLERP_STYLE.plotDash), element('span', `method-shape shape-${NAIVE_SLERP_STYLE.shape}`), this.naiveName);
+    this.naive.hidden = true;
+    orientations.append(this.naive);
     const footer = element('div', 'compare-footer');
     footer.append(this.hint, this.closeButton);
     this.root.append(positions, orientations, footer);
@@ -43,6 +50,7 @@ export class ComparePanel {
   /** Shows the panel in compare mode, each toggle pressed when its method is shown; marks the current methods. */
   setState(fields: TeachFields, current: { position: PositionMethod; orientation: OrientationMethod }): void {
     this.root.hidden = !fields.compare;
+    this.naive.hidden = !fields.naiveSlerp;
     for (const c of this.chips) {
       const hidden = c.kind === 'position' ? fields.hiddenPositions.includes(c.method as PositionMethod) : fields.hiddenOrientations.includes(c.method as OrientationMethod);
       c.button.setAttribute('aria-pressed', String(!hidden));
@@ -66,6 +74,7 @@ export class ComparePanel {
     this.hint.textContent = t('compare.hint');
     this.positionLabel.textContent = t('compare.position');
     this.orientationLabel.textContent = t('compare.orientation');
+    this.naiveName.textContent = t('orientation.slerp-naive');
     this.closeButton.title = t('compare.close');
     this.closeButton.setAttribute('aria-label', t('compare.close'));
     for (const c of this.chips) {
