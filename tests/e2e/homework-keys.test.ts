@@ -86,6 +86,10 @@ describe('the lecture\'s key tools', () => {
     expect(await field(app, 'Position x').inputValue()).toBe('-5');
     expect(await field(app, 'Euler angle y').inputValue()).toBe('60');
     expect(await field(app, 'Quaternion w').inputValue()).toBe('0.866025');
+    // Every value is shown whole: no field's text is wider than the field.
+    const cut = await app.page.evaluate(() => [...document.querySelectorAll<HTMLInputElement>('.key-field')]
+      .filter((f) => f.scrollWidth > f.clientWidth).map((f) => `${f.getAttribute('aria-label')} ${f.value}`));
+    expect(cut).toEqual([]);
     await app.screenshot('homework-keys-fields');
 
     const before = await app.keyOnScreen(0);
