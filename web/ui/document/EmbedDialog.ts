@@ -2,7 +2,7 @@ import { CopyField } from './CopyField';
 import { Dialog } from './Dialog';
 import { element } from '../dom';
 import { embedQuery } from '../embed/embedOptions';
-import type { Localizer } from '../strings';
+import type { Localizer, StringId } from '../strings';
 
 export const DEFAULT_EMBED_SIZE = { width: 640, height: 360 } as const;
 const MIN_SIZE = 160;
@@ -33,32 +33,34 @@ export function iframeSnippet(src: string, width: number, height: number, title:
   return `<iframe src="${attribute(src)}" width="${width}" height="${height}" title="${attribute(title)}" style="${style}" loading="lazy" allowfullscreen></iframe>`;
 }
 
+/** Each of the dialog's fields and its words. */
+const FIELD_WORDS = { width: 'embed.width', height: 'embed.height', menu: 'embed.menu', times: 'embed.times', badge: 'embed.badge' } as const;
+
+/** A labelled field: the label holds its words and the control (before the words for a check box). */
+function field<T extends HTMLInputElement>(control: T, check = false): { control: T; label: HTMLLabelElement; text: HTMLSpanElement } {
+  const label = element('label', check ? 'kf-field kf-field-check' : 'kf-field');
+  const text = element('span');
+  if (check) label.append(control, text);
+  else label.append(text, control);
+  return { control, label, text };
+}
+
 /** The ready <iframe> snippet for the course website: size, whether viewers may switch the methods, the key labels and the badge. */
 export class EmbedDialog {
   private readonly dialog: Dialog;
   private readonly intro = element('p', 'kf-dialog-text');
-  private readonly width = element('input', 'kf-size');
-  private readonly height = element('input', 'kf-size');
-  private readonly menu = element('input', 'kf-check');
-  private readonly times = element('input', 'kf-check');
-  private readonly badge = element('input', 'kf-check');
-  private readonly timesLabel = element('label', 'kf-field kf-field-check');
-  private readonly badgeLabel = element('label', 'kf-field kf-field-check');
-  private readonly timesText = element('span');
-  private readonly badgeText = element('span');
-  private readonly widthLabel = element('label', 'kf-field');
-  private readonly heightLabel = element('label', 'kf-field');
-  private readonly menuLabel = element('label', 'kf-field kf-field-check');
-  private readonly widthText = element('span');
-  private readonly heightText = element('span');
-  private readonly menuText = element('span');
+  private readonly width = field(element('input', 'kf-size'));
+  private readonly height = field(element('input', 'kf-size'));
+  private readonly menu = field(element('input', 'kf-check'), true);
+  private readonly times = field(element('input', 'kf-check'), true);
+  private readonly badge = field(element('input', 'kf-check'), true);
   private readonly snippet: CopyField;
   private source: ((query: string) => string) | null = null;
 
   constructor(parent: HTMLElement, private readonly localizer: Localizer) {
     this.dialog = new Dialog(parent, localizer, 'embed.title', 'embed-dialog');
     this.snippet = new CopyField(localizer, true, 'embed.snippetLabel');
-    for (const [input, size] of [[this.width, DEFAULT_EMBED_SIZE.width], [this.height, DEFAULT_EMBED_SIZE.height]] as const) {
+    for (const [input, size] of [[this.width.control, DEFAULT_EMBED_SIZE.width], [this.height.control, DEFAULT_EMBED_SIZE.height]] as const) {
       input.type = 'number';
       input.min = String(MIN_SIZE);
       input.max = String(MAX_SIZE);
@@ -66,18 +68,13 @@ export class EmbedDialog {
       input.value = String(size);
       input.addEventListener('input', () => this.update());
     }
-    for (const check of [this.menu, this.times, this.badge]) {
-      check.type = 'checkbox';
-      check.addEventListener('change', () => this.update());
+    for (const { control } of [this.menu, this.times, this.badge]) {
+      control.type = 'checkbox';
+      control.addEventListener('change', () => this.update());
     }
-    this.badge.checked = true;
-    this.widthLabel.append(this.widthText, this.width);
-    this.heightLabel.append(this.heightText, this.height);
-    this.menuLabel.append(this.menu, this.menuText);
-    this.timesLabel.append(this.times, this.timesText);
-    this.badgeLabel.append(this.badge, this.badgeText);
+    this.badge.control.checked = true;
     const options = element('div', 'kf-embed-options');
-    options.append(this.widthLabel, this.heightLabel, this.menuLabel, this.timesLabel, this.badgeLabel);
+    options.append(...[this.width, this.height, this.menu, this.times, this.badge].map((f) => f.label));
     this.dialog.body.append(this.intro, options, this.snippet.root);
     localizer.bind(() => this.relabel());
   }
@@ -95,20 +92,16 @@ export class EmbedDialog {
 
   private update(): void {
     if (!this.source) return;
-    const w = pixels(this.width.value, DEFAULT_EMBED_SIZE.width);
-    const h = pixels(this.height.value, DEFAULT_EMBED_SIZE.height);
-    const query = embedQuery({ menu: this.menu.checked, times: this.times.checked, badge: this.badge.checked, language: null });
+    const w = pixels(this.width.control.value, DEFAULT_EMBED_SIZE.width);
+    const h = pixels(this.height.control.value, DEFAULT_EMBED_SIZE.height);
+    const checked = (f: { control: HTMLInputElement }) => f.control.checked;
+    const query = embedQuery({ menu: checked(this.menu), times: checked(this.times), badge: checked(this.badge), language: null });
     this.snippet.setValue(iframeSnippet(this.source(query), w, h, this.localizer.t('embed.frameTitle')));
   }
 
   private relabel(): void {
-    const t = this.localizer.t.bind(this.localizer);
-    this.intro.textContent = t('embed.intro');
-    this.widthText.textContent = t('embed.width');
-    this.heightText.textContent = t('embed.height');
-    this.menuText.textContent = t('embed.menu');
-    this.timesText.textContent = t('embed.times');
-    this.badgeText.textContent = t('embed.badge');
+    this.intro.textContent = this.localizer.t('embed.intro');
+    for (const [name, id] of Object.entries(FIELD_WORDS) as [keyof typeof FIELD_WORDS, StringId][]) this[name].text.textContent = this.localizer.t(id);
     this.update();
   }
 }
