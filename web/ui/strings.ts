@@ -399,6 +399,7 @@ const STRINGS = {
   'inspector.position': { ja: '位置', en: 'Position' },
   'inspector.orientation': { ja: '向き', en: 'Orientation' },
   'inspector.negated': { ja: '< 0 なので −q1 を使う (短い方の弧)', en: '< 0: −q1 is used (the shorter arc)' },
+  'inspector.copyLabel': { ja: 'C の配列として書いた mat[16]', en: 'mat[16] written as a C array' },
   'inspector.mat': { ja: 'mat[16] (列優先: glMultMatrixf に渡す並び)', en: 'mat[16] (column-major, as glMultMatrixf takes it)' },
   'inspector.step': { ja: '間隔 Δ (秒)', en: 'Step Δ (s)' },
   'inspector.csv': { ja: '参照値を CSV に保存', en: 'Save reference samples (CSV)' },

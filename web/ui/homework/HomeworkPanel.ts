@@ -100,6 +100,8 @@ export class HomeworkPanel {
     this.root.hidden = true;
     this.status.setAttribute('role', 'status');
     this.status.hidden = true;
+    this.heading.id = 'homework-title';
+    this.root.setAttribute('aria-labelledby', this.heading.id);
     parent.append(this.root);
 
     const stage = deps.scene.stage;

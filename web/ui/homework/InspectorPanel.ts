@@ -80,7 +80,7 @@ export class InspectorPanel {
         grid.append(cell);
       }
     }
-    this.copy = new CopyField(deps.localizer, false);
+    this.copy = new CopyField(deps.localizer, false, 'inspector.copyLabel');
     this.copy.root.classList.add('insp-copy');
     this.stepInput.type = 'number';
     this.stepInput.min = '0.001';
@@ -93,6 +93,9 @@ export class InspectorPanel {
     csv.append(this.stepLabel, this.csvButton);
     this.root.append(header, this.timeLine, this.note, this.segmentHeading, segment, this.positionHeading, position,
       this.orientationHeading, orientation, this.matHeading, grid, this.copy.root, csv);
+    // The panel is named by its title (two asides are open at once).
+    this.heading.id = 'inspector-title';
+    this.root.setAttribute('aria-labelledby', this.heading.id);
     this.root.hidden = true;
     parent.append(this.root);
     deps.localizer.bind(() => this.relabel());
