@@ -140,6 +140,11 @@ describe('the lecture\'s key tools', () => {
     await timelineField.press('Enter');
     await app.waitFor((h) => h.document().track.keys[1].time === 2.5);
     expect(await field(app, 'Time').inputValue()).toBe('2.5');
+    // The Euler angles are in the document's order: key 2 was made as yaw 100°, pitch −10°, roll 30° in YXZ.
+    await app.press('0'); // XYZ → YXZ (the timeline's field let go of the keyboard on Enter)
+    await app.waitFor((h) => h.document().track.eulerOrder === 'YXZ');
+    await app.page.locator('.key-fields').getByText('Euler (YXZ, °)', { exact: true }).waitFor();
+    expect(await Promise.all(['x', 'y', 'z'].map((a) => field(app, `Euler angle ${a}`).inputValue()))).toEqual(['-10', '100', '30']);
     await app.finish();
   }, 150_000);
 

@@ -73,6 +73,8 @@ export class KeyFields {
   /** The selected key's Euler angles in degrees, unrounded, so that typing one angle keeps the other two exactly. */
   private euler: Vec3 = [0, 0, 0];
   private quaternion: Quat = [0, 0, 0, 1];
+  /** The key number and Euler order the words were last written for (a drag step then writes none). */
+  private labelled = '';
 
   /** `root`: the panel's element, made (and placed) before this code arrived; it is filled here. */
   constructor(readonly root: HTMLElement, private readonly localizer: Localizer, private readonly handlers: { edit(edit: Edit): boolean; close(): void }) {
@@ -128,7 +130,7 @@ export class KeyFields {
     const keyChanged = selected !== this.selected;
     this.track = track;
     this.selected = selected !== null && selected < track.keys.length ? selected : null;
-    this.render(keyChanged);
+    if (this.isOpen) this.render(keyChanged); // opening renders anew
   }
 
   private get key() {
@@ -149,7 +151,7 @@ export class KeyFields {
       if (force) field.dirty = false;
       if (!field.dirty) field.input.value = key ? fieldText(this.value(field), field.decimals) : '';
     }
-    this.relabel();
+    if (`${this.selected}|${order}` !== this.labelled) this.relabel();
   }
 
   private value(field: Field): number {
@@ -216,6 +218,7 @@ export class KeyFields {
     const t = this.localizer.t.bind(this.localizer);
     const n = this.selected === null ? 0 : this.selected + 1;
     const order = this.track ? resolvedMethods(this.track).eulerOrder : 'XYZ';
+    this.labelled = `${this.selected}|${order}`;
     this.heading.textContent = n ? t('keyFields.title', { n }) : t('keyFields.titleNone');
     this.root.setAttribute('aria-label', this.heading.textContent);
     this.closeButton.title = t('dialog.close');
