@@ -138,4 +138,26 @@ describe('glTF export and models', () => {
     expect(changedFraction(again, await app.screenshot(), regions[0]), 'the bad files kept the model').toBeLessThan(0.05);
     await app.finish();
   }, 180_000);
+  it('Open motion from glTF puts a file\'s motion in as keys, one undoable step', async () => {
+    const app = await App.open(browser());
+    await app.press('3'); // Bézier
+    await app.waitFor((h) => h.document().track.position === 'bezier');
+    const bezier = await app.document();
+    const exported = await download(app, '.glb');
+    await app.page.keyboard.press('Escape');
+    await app.press('2'); // Hermite again
+    await app.waitFor((h) => h.document().track.position === 'hermite');
+    const [chooser] = await Promise.all([
+      app.page.waitForEvent('filechooser', { timeout: 15_000 }),
+      app.page.getByRole('button', { name: 'Open motion from glTF…' }).click(),
+    ]);
+    await chooser.setFiles({ name: 'keyframes.glb', mimeType: 'model/gltf-binary', buffer: exported.bytes });
+    await app.expectToast('info', 'Opened the motion of “keyframes.glb”: 5 keys; position Bézier, exact; orientation Quaternion slerp, exact (Ctrl+Z undoes it).', 30_000);
+    const opened = await app.document();
+    expect(opened.track.position).toBe('bezier');
+    opened.track.keys.forEach((k, i) => k.position.forEach((v, c) => expect(v).toBeCloseTo(bezier.track.keys[i].position[c], 5)));
+    await app.toolButton('undo').click();
+    await app.waitFor((h) => h.document().track.position === 'hermite');
+    await app.finish();
+  }, 180_000);
 });

@@ -168,9 +168,9 @@ describe('views made from the registry', () => {
 
   it('the menu lists its actions by their menu labels and performs them', () => {
     const { registry, performed } = appRegistry();
-    expect(MENU_ACTIONS.map((id) => menuEntryName(registry, id, english))).toEqual(['Load a model (OBJ / glTF)…', 'Back to the airplane', 'Export glTF (.glb / .gltf)…']);
+    expect(MENU_ACTIONS.map((id) => menuEntryName(registry, id, english))).toEqual(['Load a model (OBJ / glTF)…', 'Back to the airplane', 'Export glTF (.glb / .gltf)…', 'Open motion from glTF…']);
     for (const id of MENU_ACTIONS) registry.perform(id);
-    expect(performed).toEqual(['openModelPicker', 'showDefaultModel', 'openExport']);
+    expect(performed).toEqual(['openModelPicker', 'showDefaultModel', 'openExport', 'openMotion']);
   });
 
   it('the report folder lists the lecture\'s key tools and performs them', () => {

@@ -13,7 +13,7 @@ export interface GltfJson {
   nodes?: { name?: string; children?: number[]; translation?: number[]; rotation?: number[]; scale?: number[]; matrix?: number[]; mesh?: number; [k: string]: unknown }[];
   scenes?: { nodes?: number[]; [k: string]: unknown }[];
   scene?: number;
-  animations?: { name?: string; channels: { sampler: number; target: { node?: number; path: string } }[]; samplers: { input: number; output: number; interpolation?: string }[] }[];
+  animations?: { name?: string; channels: { sampler: number; target: { node?: number; path: string } }[]; samplers: { input: number; output: number; interpolation?: string }[]; extras?: Record<string, unknown> }[];
   extensionsUsed?: string[];
   extensionsRequired?: string[];
   images?: { uri?: string; bufferView?: number; [k: string]: unknown }[];

@@ -40,6 +40,8 @@ export function withMotion(asset: GltfAsset, node: number, motion: GltfMotion, n
     name,
     channels: [{ sampler: 0, target: { node, path: 'translation' } }, { sampler: 1, target: { node, path: 'rotation' } }],
     samplers: [sampler(translation, 0), sampler(rotation, 2)],
+    // The methods, so that opening the file here again picks the same one where several give this curve.
+    extras: { keyframeStudio: motion.report.methods },
   });
   const target = json.nodes![node];
   delete target.matrix;

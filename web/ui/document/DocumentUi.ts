@@ -42,7 +42,13 @@ export class DocumentUi {
     this.share = new ShareDialog(p.app, p.localizer);
     this.embed = new EmbedDialog(p.app, p.localizer);
     const files = new DocumentFilePicker(p.app, (file) => void this.session.openFile(file));
-    this.gltf = new GltfTools({ parent: p.app, localizer: p.localizer, toast: p.toast, track: () => p.store.document.track, model: p.currentModel });
+    this.gltf = new GltfTools({ parent: p.app, localizer: p.localizer, toast: p.toast, track: () => p.store.document.track, model: p.currentModel,
+      replaceTrack: (track) => {
+        if (!p.store.apply({ type: 'replaceDocument', document: { ...p.store.document, track } })) return false;
+        p.playback.seek(p.startTime());
+        return true;
+      },
+    });
     this.actions = documentActions({ history: p.history, session: this.session, files, share: this.share, embed: this.embed, gltf: this.gltf });
     const banner = new SlotBanner(p.overlay, p.localizer, () => this.session.backToMine());
     const showBanner = () => banner.setShown(this.session.canGoBack);

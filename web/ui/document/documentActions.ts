@@ -15,7 +15,7 @@ export interface DocumentActionDeps {
   readonly share: ShareDialog;
   readonly embed: EmbedDialog;
   /** The glTF export (its dialog loads on first use). */
-  readonly gltf: { openExport(): Promise<void> };
+  readonly gltf: { openExport(): Promise<void>; openMotion(): void };
 }
 
 function tool(icon: IconName, label: StringId, perform: () => void): Action {
@@ -33,5 +33,6 @@ export function documentActions(d: DocumentActionDeps): Actions<DocumentActionId
     share: tool('share', 'tool.share', () => void d.share.open({ url: session.shareUrl(), modelLeftOut: session.modelLeftOut })),
     embed: tool('embed', 'tool.embed', () => d.embed.open((query) => session.embedUrl(query))),
     exportGltf: { perform: () => void d.gltf.openExport(), label: (l) => l.t('tool.exportGltf'), menuLabel: 'menu.exportGltf' },
+    openGltfMotion: { perform: () => d.gltf.openMotion(), label: (l) => l.t('menu.openGltfMotion'), menuLabel: 'menu.openGltfMotion' },
   };
 }

@@ -1,7 +1,7 @@
 import { ORIENTATION_METHODS, POSITION_METHODS, type OrientationMethod, type PositionMethod } from '../../core/types';
 
 /** What the document tools do: undo, redo, save and open a file, share a link, embed. */
-export type DocumentActionId = 'undo' | 'redo' | 'save' | 'open' | 'share' | 'embed' | 'exportGltf';
+export type DocumentActionId = 'undo' | 'redo' | 'save' | 'open' | 'share' | 'embed' | 'exportGltf' | 'openGltfMotion';
 
 /** What the editor itself does. */
 export type EditorActionId =
@@ -99,6 +99,7 @@ export const BINDINGS = {
   share: [],
   embed: [],
   exportGltf: [letter('v')],
+  openGltfMotion: [],
 } satisfies Record<ActionId, readonly KeyBinding[]> as Readonly<Record<ActionId, readonly KeyBinding[]>>;
 
 /** Every action id, in the table's (the help's) order. */
