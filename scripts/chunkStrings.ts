@@ -23,6 +23,7 @@ export const WORD_CHUNKS: Readonly<Record<string, { readonly root: string; reado
   // Each of these loads on first use.
   teaching: { root: 'web/ui/teaching/TeachingViews.ts', words: ['basis', 'compare', 'construction', 'explain', 'mark', 'plots'] },
   exportDialog: { root: 'web/ui/export/ExportDialog.ts', words: ['export'] },
+  motionFile: { root: 'web/ui/export/motionFile.ts', words: ['motion'] },
   homework: { root: 'web/ui/homework/HomeworkPanel.ts', words: ['homework'] },
   inspector: { root: 'web/ui/homework/InspectorPanel.ts', words: ['inspector'] },
   cppExport: { root: 'web/ui/homework/CppExportDialog.ts', words: ['cpp'] },

@@ -1,3 +1,4 @@
+import 'virtual:strings/motionFile'; // in a build, the words this chunk shows (scripts/chunkStrings.ts)
 import { readGltfFile } from '../../scene/GltfModelLoader';
 import { GltfMotionError, importMotion, type ImportedMotion, type ImportReport } from '../../interchange/gltfMotionImport';
 import { modelErrorMessage } from '../messages';
