@@ -1,7 +1,7 @@
 // A student's UpdateModelMat in TypeScript, written like the lecture's keyframe_sample.cpp (seg_no search, the
 // local s, vecmath-style row-major Matrix3f, float outputs), with switches for the mistakes students make. It is
 // the tests' own implementation, independent of the app's reference and of its catalogue of mistakes.
-import type { EulerOrder, Key, OrientationMethod, PositionMethod, TangentMode } from '../../web/core/types';
+import type { EulerOrder, Key, LectureOrientationMethod, LectureTangentMode, PositionMethod } from '../../web/core/types';
 
 const f = Math.fround;
 type V3 = [number, number, number];
@@ -19,8 +19,8 @@ export interface Keyframe {
 /** What the student's program does; the mistakes are off unless named. */
 export interface StudentProgram {
   position: PositionMethod;
-  orientation: OrientationMethod;
-  tangents?: TangentMode;
+  orientation: LectureOrientationMethod;
+  tangents?: LectureTangentMode;
   eulerOrder?: EulerOrder;
   bezierBasis?: 'slides';
   bezierTime?: 'segment';
@@ -63,7 +63,7 @@ function combine(weights: readonly number[], points: readonly V3[]): V3 {
 }
 
 /** Hermite velocity of key i, per unit time (per unit s for the sample code's axis). */
-function velocity(keys: Keyframe[], i: number, mode: TangentMode): V3 {
+function velocity(keys: Keyframe[], i: number, mode: LectureTangentMode): V3 {
   const n = keys.length;
   const chord = (a: number, b: number): V3 => scale(1 / (keys[b].time - keys[a].time), sub(keys[b].pos, keys[a].pos));
   const next = i < n - 1 ? chord(i, i + 1) : chord(n - 2, n - 1);

@@ -4,8 +4,8 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import {
-  EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, TANGENT_MODES,
-  type EulerOrder, type Key, type OrientationMethod, type PositionMethod, type Quat, type TangentMode, type Track, type Vec3,
+  EULER_ORDERS, LECTURE_ORIENTATION_METHODS as ORIENTATION_METHODS, LECTURE_TANGENT_MODES as TANGENT_MODES, POSITION_METHODS,
+  type EulerOrder, type Key, type LectureOrientationMethod as OrientationMethod, type PositionMethod, type Quat, type LectureTangentMode as TangentMode, type Track, type Vec3,
 } from '../../web/core/types';
 import { diagnoseHomework } from '../../web/homework/diagnoseHomework';
 import type { DiagnosisCode, HomeworkReport } from '../../web/homework/homeworkTypes';

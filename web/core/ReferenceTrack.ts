@@ -195,7 +195,24 @@ export class ReferenceTrack {
       case 'next-difference': return this.nextDifferenceTangents();
       case 'sample-code-axis': return this.sampleCodeAxisTangents();
       case 'catmull-rom': return this.catmullRomTangents();
+      case 'clamped': return this.clampedTangents();
     }
+  }
+
+  /**
+   * Catmull-Rom limited per axis: 0 where a key is an extremum of the coordinate (its two segments'
+   * slopes a, b not of one sign), else at most 3·min(|a|, |b|), so each segment's cubic is monotone
+   * between its keys (Fritsch–Carlson). The end keys keep their segment's chord.
+   */
+  private clampedTangents(): vec3[] {
+    const tangents = this.catmullRomTangents();
+    const slopes = this.nextDifferenceTangents();
+    for (let i = 1; i < tangents.length - 1; i++) {
+      for (let axis = 0; axis < 3; axis++) {
+        tangents[i][axis] = clampedSlope(tangents[i][axis], slopes[i - 1][axis], slopes[i][axis]);
+      }
+    }
+    return tangents;
   }
 
   /** The lecture's first way: the difference to the next key over its duration (the last key: the last segment's). */
@@ -232,6 +249,13 @@ export class ReferenceTrack {
       return vec3.scale(forward, forward, vec3.length(chord));
     });
   }
+}
+
+/** Slope m limited to keep monotone between the neighbouring slopes a and b; 0 when they differ in sign or one is 0. */
+export function clampedSlope(m: number, a: number, b: number): number {
+  if (!(a * b > 0)) return 0;
+  const limit = 3 * Math.min(Math.abs(a), Math.abs(b));
+  return Math.abs(m) > limit ? Math.sign(m) * limit : m;
 }
 
 const AXES = { X: [1, 0, 0], Y: [0, 1, 0], Z: [0, 0, 1] } as const;

@@ -11,8 +11,11 @@ export interface Key {
 }
 
 export type PositionMethod = 'linear' | 'hermite' | 'bezier' | 'bspline' | 'bspline-interpolating';
-export type OrientationMethod = 'none' | 'euler' | 'slerp';
-export type TangentMode = 'catmull-rom' | 'forward-axis' | 'next-difference' | 'sample-code-axis';
+/** The lecture's own methods (the homework's catalogue); the full types add what animation tools add beyond it. */
+export type LectureOrientationMethod = 'none' | 'euler' | 'slerp';
+export type LectureTangentMode = 'catmull-rom' | 'forward-axis' | 'next-difference' | 'sample-code-axis';
+export type OrientationMethod = LectureOrientationMethod;
+export type TangentMode = LectureTangentMode | 'clamped';
 export type EulerOrder = 'XYZ' | 'YXZ' | 'ZXY' | 'ZYX' | 'YZX' | 'XZY';
 
 export interface Track {
@@ -28,7 +31,9 @@ export interface Track {
 /** Every method, in the order of the core's enums (the index is the wire code). */
 export const POSITION_METHODS: readonly PositionMethod[] = ['linear', 'hermite', 'bezier', 'bspline', 'bspline-interpolating'];
 export const ORIENTATION_METHODS: readonly OrientationMethod[] = ['none', 'euler', 'slerp'];
-export const TANGENT_MODES: readonly TangentMode[] = ['catmull-rom', 'forward-axis', 'next-difference', 'sample-code-axis'];
+export const TANGENT_MODES: readonly TangentMode[] = ['catmull-rom', 'forward-axis', 'next-difference', 'sample-code-axis', 'clamped'];
+export const LECTURE_TANGENT_MODES: readonly LectureTangentMode[] = ['catmull-rom', 'forward-axis', 'next-difference', 'sample-code-axis'];
+export const LECTURE_ORIENTATION_METHODS: readonly LectureOrientationMethod[] = ['none', 'euler', 'slerp'];
 export const EULER_ORDERS: readonly EulerOrder[] = ['XYZ', 'YXZ', 'ZXY', 'ZYX', 'YZX', 'XZY'];
 
 /** A pose: a column-major 4x4 matrix, the order of three.js `Matrix4.elements`. */

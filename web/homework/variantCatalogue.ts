@@ -4,7 +4,7 @@ import { mat3, type quat, type vec3 } from 'gl-matrix';
 import { v4 } from '../core/float64';
 import { ReferenceTrack } from '../core/ReferenceTrack';
 import {
-  EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, TANGENT_MODES, resolvedMethods, type Track,
+  EULER_ORDERS, LECTURE_ORIENTATION_METHODS, LECTURE_TANGENT_MODES, POSITION_METHODS, resolvedMethods, type Track,
 } from '../core/types';
 import type { Candidate } from './candidate';
 import type { DiagnosisCode } from './homeworkTypes';
@@ -38,7 +38,7 @@ export function positionCandidates(track: Track): Candidate[] {
   const list = [positionCandidate(null, referencePosition(track))];
   const moving = ref.keyCount > 1;
   if (position === 'hermite') {
-    for (const mode of TANGENT_MODES) {
+    for (const mode of LECTURE_TANGENT_MODES) {
       if (mode !== tangents) list.push(positionCandidate(`hermite-tangents:${mode}`, referencePosition({ ...track, tangents: mode })));
     }
   }
@@ -71,7 +71,7 @@ export function orientationCandidates(track: Track): Candidate[] {
       if (order !== eulerOrder) list.push(rotationCandidate(`euler-order:${order}`, referenceRotation({ ...track, eulerOrder: order })));
     }
   }
-  for (const method of ORIENTATION_METHODS) {
+  for (const method of LECTURE_ORIENTATION_METHODS) {
     if (method !== orientation) list.push(rotationCandidate(`orientation-method:${method}`, referenceRotation({ ...track, orientation: method })));
   }
   return list;

@@ -44,6 +44,7 @@ const STRINGS = {
   'tangents.forward-axis': { ja: 'キーの正面 (+Z)', en: 'Key front (+Z)' },
   'tangents.next-difference': { ja: '方法1: 次のキーとの差', en: 'To the next key' },
   'tangents.sample-code-axis': { ja: '方法2: キーの向き', en: 'Key axis (−Z)' },
+  'tangents.clamped': { ja: 'はみ出さない接線 (軸ごと)', en: 'No overshoot (per axis)' },
   'orientation.none': { ja: '補間なし', en: 'None' },
   'orientation.euler': { ja: 'オイラー角', en: 'Euler angles' },
   'orientation.slerp': { ja: '四元数 (球面線形補間)', en: 'Quaternion slerp' },

@@ -1,6 +1,9 @@
-// Hermite tangents: Catmull-Rom (the neighbours' chord), along each key's forward axis, the chord to the next
-// key (the lecture's first way) or the sample code's negated third rotation column (its second way).
+// Hermite tangents: Catmull-Rom (the neighbours' chord), Catmull-Rom limited so no segment overshoots, along
+// each key's forward axis, the chord to the next key (the lecture's first way) or the sample code's negated
+// third rotation column (its second way).
 #include "offline/compile_steps.h"
+
+#include <cmath>
 
 namespace kf {
 namespace {
@@ -12,6 +15,26 @@ void catmullRom(const RawKey* keys, int32_t n, Vec3* tangents) {
   tangents[0] = chord(keys[0], keys[1]);
   for (int32_t i = 1; i < n - 1; ++i) tangents[i] = chord(keys[i - 1], keys[i + 1]);
   tangents[n - 1] = chord(keys[n - 2], keys[n - 1]);
+}
+
+// One coordinate of an interior key's clamped tangent: 0 at an extremum (the neighbouring slopes a, b differ
+// in sign or one is 0), else m limited to 3·min(|a|, |b|), which keeps both segments' Hermite cubics
+// monotone (Fritsch–Carlson: each end's tangent at most 3 times its segment's slope).
+double clampedCoordinate(double m, double a, double b) {
+  if (!(a * b > 0)) return 0;
+  const double limit = 3 * std::fmin(std::fabs(a), std::fabs(b));
+  return std::fabs(m) > limit ? std::copysign(limit, m) : m;
+}
+
+// Catmull-Rom's tangents clamped per axis; the end keys keep their segment's chord (already within the limit).
+void clamped(const RawKey* keys, int32_t n, Vec3* tangents) {
+  catmullRom(keys, n, tangents);
+  for (int32_t i = 1; i < n - 1; ++i) {
+    const Vec3 a = chord(keys[i - 1], keys[i]);
+    const Vec3 b = chord(keys[i], keys[i + 1]);
+    const Vec3 m = tangents[i];
+    tangents[i] = {clampedCoordinate(m.x, a.x, b.x), clampedCoordinate(m.y, a.y, b.y), clampedCoordinate(m.z, a.z, b.z)};
+  }
 }
 
 // The lecture's first way: the difference to the next key (the last key: the last segment's).
@@ -39,6 +62,7 @@ void hermiteTangents(const RawKey* keys, const Quat* rotations, int32_t keyCount
     case TangentMode::ForwardAxis: forwardAxis(keys, rotations, keyCount, tangents); break;
     case TangentMode::NextDifference: nextDifference(keys, keyCount, tangents); break;
     case TangentMode::SampleCodeAxis: sampleCodeAxis(rotations, keyCount, tangents); break;
+    case TangentMode::Clamped: clamped(keys, keyCount, tangents); break;
     case TangentMode::CatmullRom:
     case TangentMode::Count: catmullRom(keys, keyCount, tangents); break;
   }
