@@ -16,7 +16,7 @@ export const WORD_CHUNKS: Readonly<Record<string, { readonly root: string; reado
     root: 'web/ui/editor/EditorApp.ts',
     words: [
       'action', 'app', 'back', 'banner', 'copy', 'dialog', 'export.loadFailed', 'file', 'gesture', 'help', 'hint',
-      'homework.loadFailed', 'keyTools', 'legend', 'link', 'menu', 'notice', 'preset', 'share', 'slot', 'storage', 'teach',
+      'homework.loadFailed', 'keyTools', 'video.loadFailed', 'legend', 'link', 'menu', 'notice', 'preset', 'share', 'slot', 'storage', 'teach',
       'theme', 'tool',
     ],
   },
@@ -28,6 +28,7 @@ export const WORD_CHUNKS: Readonly<Record<string, { readonly root: string; reado
   inspector: { root: 'web/ui/homework/InspectorPanel.ts', words: ['inspector'] },
   cppExport: { root: 'web/ui/homework/CppExportDialog.ts', words: ['cpp'] },
   keyFields: { root: 'web/ui/editor/KeyFields.ts', words: ['keyFields'] },
+  videoExport: { root: 'web/ui/export/VideoExportDialog.ts', words: ['video'] },
 };
 
 /** Words of a group above that the player or the crowd page shows too: they stay in the first load. */

@@ -19,7 +19,7 @@ function appRegistry(): { registry: ActionRegistry; performed: string[] } {
   const editorDeps = {
     store: { document: { track: { keys: [{}, {}], eulerOrder: 'XYZ' }, view: {} }, apply: (e: { type: string }) => performed.push(e.type) },
     editor: { value: DEFAULT_EDITOR_FIELDS, selected: null, set: () => performed.push('editor.set') },
-    keys: record, playback: record, teaching: record, keyTools: record, homework: record,
+    keys: record, playback: record, teaching: record, keyTools: record, homework: record, video: record,
     help: { isOpen: false, toggle: () => performed.push('help.toggle'), close: () => performed.push('help.close') },
     span: () => ({ start: 0, end: 1 }),
     openModelPicker: () => performed.push('openModelPicker'),
@@ -139,6 +139,7 @@ describe('views made from the registry', () => {
       ['B', 'How the curve is built (control points, de Casteljau, basis, formula)'],
       ['U', 'See what UpdateModelMat computes (segment, s, weights, q, mat[16])'], ['Y', 'Check your report: open your program’s output and compare it with the right motion'],
       ['R', 'Keys at t = 1, 2, …, n s (as in the sample program)'], ['N', 'Number fields for the selected key (time, position, rotation)'],
+      ['M', 'Export a video or GIF (for slides)'],
       ['F', 'Frame all keys'], ['X', 'Open the list of examples'], ['PageDown', 'Next example (a presenter’s clicker)'],
       ['PageUp', 'Previous example'], ['G', 'Presentation mode on/off (large text, thick lines)'], ['O', 'Load a model (OBJ or glTF)'],
       ['? / H', 'Show/hide this help'], ['Ctrl+Z', 'Undo'], ['Ctrl+Shift+Z / Ctrl+Y', 'Redo'], ['Ctrl+S', 'Save to a file (.json)'], ['Ctrl+O', 'Open a file (.json)'],
@@ -168,9 +169,9 @@ describe('views made from the registry', () => {
 
   it('the menu lists its actions by their menu labels and performs them', () => {
     const { registry, performed } = appRegistry();
-    expect(MENU_ACTIONS.map((id) => menuEntryName(registry, id, english))).toEqual(['Load a model (OBJ / glTF)…', 'Back to the airplane', 'Export glTF (.glb / .gltf)…', 'Open motion from glTF…']);
+    expect(MENU_ACTIONS.map((id) => menuEntryName(registry, id, english))).toEqual(['Load a model (OBJ / glTF)…', 'Back to the airplane', 'Export glTF (.glb / .gltf)…', 'Open motion from glTF…', 'Export video (MP4 / WebM) or GIF…']);
     for (const id of MENU_ACTIONS) registry.perform(id);
-    expect(performed).toEqual(['openModelPicker', 'showDefaultModel', 'openExport', 'openMotion']);
+    expect(performed).toEqual(['openModelPicker', 'showDefaultModel', 'openExport', 'openMotion', 'openExport']);
   });
 
   it('the report folder lists the lecture\'s key tools and performs them', () => {

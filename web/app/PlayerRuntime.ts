@@ -30,6 +30,7 @@ export class PlayerRuntime {
   private readonly frames = new Emitter<number>();
   private shownTime = NaN;
   private shownTrack: unknown = null;
+  private held = false;
 
   constructor(p: PlayerRuntimeParts) {
     this.store = p.store;
@@ -70,6 +71,20 @@ export class PlayerRuntime {
     this.poses.emit();
   }
 
+  /** Pauses and shows `time` as the frame loop would (the pose, then every frame listener) without drawing: a video's frame. */
+  showFrame(time: number): void {
+    this.playback.pause();
+    this.playback.seek(time);
+    this.pose();
+    this.frames.emit(time);
+  }
+
+  /** Stops or resumes the frame loop (a video export draws its frames itself meanwhile: no second drawing of each). */
+  hold(held: boolean): void {
+    this.held = held;
+    this.scene.stage.invalidate();
+  }
+
   /** Listens to every new pose (a timeline follows the playhead here). */
   onPose(listener: () => void): void {
     this.poses.on(listener);
@@ -89,6 +104,7 @@ export class PlayerRuntime {
     let last = performance.now();
     let first = true;
     this.scene.stage.renderer.setAnimationLoop((now: number) => {
+      if (this.held) return;
       const dt = Math.min(0.25, Math.max(0, (now - last) / 1000)); // no leap after a hidden tab
       last = now;
       const view = this.store.document.view;

@@ -36,6 +36,8 @@ export interface ActionDeps {
   readonly presentation: { toggle(): void; readonly active: boolean };
   /** The lecture's key tools: keys at t = 1 … n, the selected key's number fields, the keys for the C++ program. */
   readonly keyTools: { lectureTimes(): void; toggleFields(): void; readonly fieldsOpen: boolean; openCppExport(): void };
+  /** The video and GIF export (its dialog loads on first use). */
+  readonly video: { openExport(): Promise<void> };
 }
 
 /** The actions with a help text of their own, `action.<id>` in the strings. */
@@ -117,6 +119,7 @@ export function editorActions(d: ActionDeps): Actions<EditorActionId> {
     lectureTimes: { ...act('lectureTimes', () => d.keyTools.lectureTimes()), menuLabel: 'menu.lectureTimes' },
     toggleKeyFields: { ...act('toggleKeyFields', () => d.keyTools.toggleFields()), menuLabel: 'menu.keyFields', active: () => d.keyTools.fieldsOpen },
     exportCpp: { ...act('exportCpp', () => d.keyTools.openCppExport()), menuLabel: 'menu.exportCpp' },
+    exportVideo: { ...act('exportVideo', () => void d.video.openExport()), menuLabel: 'menu.exportVideo' },
     frameAll: act('frameAll', d.frameAll, { icon: 'frame', label: 'tool.frameAll' }),
     examples: act('examples', d.openExamples, { icon: 'examples', label: 'tool.examples' }),
     nextExample: act('nextExample', () => d.teaching.stepPreset(1)),

@@ -39,6 +39,7 @@ import { ExamplesMenu } from './ExamplesMenu';
 import { DisplayMenu } from './DisplayMenu';
 import { createDocumentModel } from '../../app/DocumentModel';
 import { PlayerRuntime } from '../../app/PlayerRuntime';
+import { VideoTools } from '../export/VideoTools';
 import type { installTestHook } from '../../app/TestHook';
 
 export interface EditorAppParts {
@@ -166,8 +167,27 @@ export class EditorApp {
       store, keys, localizer, app, place: (panel) => dock.add({ element: panel }), selected: () => editor.selected,
       notify: (text, kind) => toast.show(text, kind),
     });
+    // The video and GIF export films the view as shown, frame by frame; its code comes on first use.
+    const video = new VideoTools({
+      parent: app, localizer, toast,
+      source: () => {
+        const { time, playing } = playback;
+        return {
+          stage: scene.stage, start: runtime.startTime, end: runtime.endTime, track: store.document.track,
+          showFrame: (t) => {
+            runtime.hold(true);
+            runtime.showFrame(t);
+          },
+          restore: () => {
+            runtime.hold(false);
+            runtime.showFrame(time);
+            if (playing) runtime.play();
+          },
+        };
+      },
+    });
     registry.register(editorActions({
-      store, editor, keys, playback, help, teaching, homework, keyTools: lecture,
+      store, editor, keys, playback, help, teaching, homework, keyTools: lecture, video,
       span: () => ({ start: runtime.startTime, end: runtime.endTime }),
       openModelPicker: () => fileInput.open(),
       openExamples: () => examples.toggle(toolbar.anchorFor('examples')),
@@ -180,7 +200,7 @@ export class EditorApp {
         toast.show(localizer.t('model.default'), 'info');
       },
     }));
-    new KeyboardShortcuts(registry, () => (help.isOpen ? 'help' : documents.dialogOpen || lecture.dialogOpen ? 'dialog' : null));
+    new KeyboardShortcuts(registry, () => (help.isOpen ? 'help' : documents.dialogOpen || lecture.dialogOpen || video.dialogOpen ? 'dialog' : null));
     const toolbar = new Toolbar(overlay, localizer, registry);
     overlay.prepend(toolbar.root); // first in the keyboard's order
     history.subscribe(() => toolbar.refresh());

@@ -17,7 +17,7 @@ export interface MenuHandlers {
 }
 
 /** The actions the "Model" folder lists as buttons (named by their `menuLabel`). */
-export const MENU_ACTIONS: readonly ActionId[] = ['loadModel', 'defaultModel', 'exportGltf', 'openGltfMotion'];
+export const MENU_ACTIONS: readonly ActionId[] = ['loadModel', 'defaultModel', 'exportGltf', 'openGltfMotion', 'exportVideo'];
 /** The actions the "Report" folder lists (the lecture's homework). */
 export const HOMEWORK_MENU_ACTIONS: readonly ActionId[] = ['lectureTimes', 'toggleKeyFields', 'exportCpp', 'toggleInspector', 'toggleHomework'];
 

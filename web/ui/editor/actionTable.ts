@@ -14,7 +14,7 @@ export type EditorActionId =
   | 'toggleTrajectory' | 'toggleKeys' | 'toggleLabels'
   | 'toggleCompare' | 'togglePlots' | 'toggleConstruction'
   | 'toggleInspector' | 'toggleHomework'
-  | 'lectureTimes' | 'toggleKeyFields' | 'exportCpp'
+  | 'lectureTimes' | 'toggleKeyFields' | 'exportCpp' | 'exportVideo'
   | 'frameAll' | 'examples' | 'nextExample' | 'previousExample' | 'present'
   | 'loadModel' | 'defaultModel' | 'help';
 
@@ -84,6 +84,7 @@ export const BINDINGS = {
   lectureTimes: [letter('r')],
   toggleKeyFields: [letter('n')],
   exportCpp: [],
+  exportVideo: [letter('m')],
   frameAll: [letter('f')],
   examples: [letter('x')],
   nextExample: [key('PageDown')],
