@@ -106,4 +106,26 @@ describe('video and GIF export', () => {
     expect(await cspViolations(app)).toEqual([]);
     await app.finish();
   }, 90_000);
+
+  it('where the browser encodes no H.264, MP4 gives WebM (VP9) and says so', async () => {
+    const noH264 = `(() => {
+      const ask = VideoEncoder.isConfigSupported.bind(VideoEncoder);
+      VideoEncoder.isConfigSupported = (config) => config.codec.startsWith('avc') ? Promise.resolve({ supported: false, config }) : ask(config);
+    })();`;
+    const app = await App.open(browser(), { suffix: halfSecond(), initScript: `${RECORD_CSP_VIOLATIONS}\n${noH264}` });
+    await app.press('m');
+    const dialog = app.page.locator('dialog.video-dialog');
+    await dialog.waitFor({ state: 'visible', timeout: 60_000 });
+    await dialog.getByLabel('Frame rate').selectOption('24');
+    const [video] = await Promise.all([app.page.waitForEvent('download', { timeout: 60_000 }), dialog.getByRole('button', { name: 'Export' }).click()]);
+    const info = await videoInfo(await bytesOf(video));
+    const status = await dialog.locator('.video-status').textContent();
+    console.log(`fallback: ${video.suggestedFilename()}, ${info.codec}; ${status}`);
+    expect(video.suggestedFilename()).toBe('keyframes.webm');
+    expect(status).toMatch(/^This browser cannot encode H\.264, so the video is WebM \((VP9|VP8)\)\. Downloaded “keyframes\.webm”: VP[89], 13 frames, 1280 × 720, /);
+    expect({ frames: info.frames, width: info.width, height: info.height, codec: info.codec }).toMatchObject({ frames: 13, width: 1280, height: 720 });
+    expect(['vp9', 'vp8']).toContain(info.codec);
+    expect(await cspViolations(app)).toEqual([]);
+    await app.finish();
+  }, 90_000);
 });
