@@ -16,19 +16,23 @@ export const WORD_CHUNKS: Readonly<Record<string, { readonly root: string; reado
     root: 'web/ui/editor/EditorApp.ts',
     words: [
       'action', 'app', 'back', 'banner', 'copy', 'dialog', 'export.loadFailed', 'file', 'gesture', 'help', 'hint',
-      'homework.loadFailed', 'keyTools', 'video.loadFailed', 'legend', 'link', 'menu', 'notice', 'preset', 'share', 'slot', 'storage', 'teach',
+      'homework.loadFailed', 'keyTools', 'video.loadFailed', 'legend', 'link', 'menu', 'notice', 'preset', 'slot', 'storage', 'teach',
       'theme', 'tool',
     ],
   },
   // Each of these loads on first use.
+  shareEmbed: {
+    root: 'web/ui/document/shareEmbedDialogs.ts',
+    words: ['share', 'embed.badge', 'embed.frameTitle', 'embed.height', 'embed.intro', 'embed.menu', 'embed.snippetLabel', 'embed.times', 'embed.title', 'embed.width'],
+  },
   teaching: { root: 'web/ui/teaching/TeachingViews.ts', words: ['basis', 'compare', 'construction', 'explain', 'mark', 'plots'] },
   exportDialog: { root: 'web/ui/export/ExportDialog.ts', words: ['export'] },
   motionFile: { root: 'web/ui/export/motionFile.ts', words: ['motion'] },
+  videoExport: { root: 'web/ui/export/VideoExportDialog.ts', words: ['video'] },
   homework: { root: 'web/ui/homework/HomeworkPanel.ts', words: ['homework'] },
   inspector: { root: 'web/ui/homework/InspectorPanel.ts', words: ['inspector'] },
   cppExport: { root: 'web/ui/homework/CppExportDialog.ts', words: ['cpp'] },
   keyFields: { root: 'web/ui/editor/KeyFields.ts', words: ['keyFields'] },
-  videoExport: { root: 'web/ui/export/VideoExportDialog.ts', words: ['video'] },
 };
 
 /** Words of a group above that the player or the crowd page shows too: they stay in the first load. */

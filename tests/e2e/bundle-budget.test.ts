@@ -76,11 +76,11 @@ describe('bundle budget', () => {
     for (const id of common) expect(holds(firstLoads[0], id), `${id} is in every first load`).toBe(true);
   });
 
-  it('only the editor loads the key gizmo (three\'s TransformControls): the player and the crowd page never edit keys', () => {
-    const hasGizmo = (page: string) => firstLoad(page).some((f) => readFileSync(join(dist, f), 'utf8').includes('isTransformControlsGizmo'));
-    expect(hasGizmo(PAGES.editor)).toBe(true);
-    expect(hasGizmo(PAGES.embed)).toBe(false);
-    expect(hasGizmo(PAGES.crowd)).toBe(false);
+  it('the key gizmo (three\'s TransformControls) is in no first load: the editor fetches it after its first frame, the player and the crowd page never', () => {
+    const hasGizmo = (files: readonly string[]) => files.some((f) => readFileSync(join(dist, f), 'utf8').includes('isTransformControlsGizmo'));
+    for (const page of Object.values(PAGES)) expect(hasGizmo(firstLoad(page)), page).toBe(false);
+    expect(manifest[PAGES.editor].dynamicImports, 'the editor\'s lazy chunks').toContain('web/scene/KeyGizmo.ts');
+    expect(hasGizmo([manifest['web/scene/KeyGizmo.ts'].file])).toBe(true);
   });
 
   it('the teaching views and KaTeX\'s fonts are fetched only when asked for: the code with the first C, a font with the first formula (B)', async () => {
@@ -93,9 +93,9 @@ describe('bundle budget', () => {
     const settled = () => page.waitForFunction(() => !window.__keyframeStudio!.teachingLoading());
 
     // Every page's JS at start is the manifest's figure: nothing more is fetched on the way to the first frame
-    // (the offline worker's registration comes after it, in a chunk of its own).
-    const offline = manifest['web/ui/offline/offlineWorker.ts'].file;
-    const startJs = requests.filter((r) => r.endsWith('.js') && !r.endsWith(offline)).map((r) => r.slice(r.indexOf('assets/')));
+    // (the offline worker's registration and the key gizmo come after it, each in a chunk of its own).
+    const afterFirstFrame = [manifest['web/ui/offline/offlineWorker.ts'].file, manifest['web/scene/KeyGizmo.ts'].file];
+    const startJs = requests.filter((r) => r.endsWith('.js') && !afterFirstFrame.some((f) => r.endsWith(f))).map((r) => r.slice(r.indexOf('assets/')));
     expect(new Set(startJs)).toEqual(new Set(firstLoad(PAGES.editor)));
     expect(fetched(teachingJs)).toBe(false);
     expect(requests.filter(katexFont)).toEqual([]);

@@ -72,11 +72,11 @@ describe('Content-Security-Policy', () => {
       .not.toBe('');
     await app.chooseInMenu('Position', 'Hermite');
     await app.press('i');
-    await app.toolButton('share').click();
+    await app.useTool('share');
     await app.press('Escape');
-    await app.toolButton('embed').click();
+    await app.useTool('embed');
     await app.press('Escape');
-    await app.toolButton('help').click();
+    await app.useTool('help');
     await app.press('Escape');
     for (const key of ['c', 'p', 'b', 'c', 'p', 'b']) await app.press(key); // the teaching views, on and off
     await app.page.locator('input.model-file-input').setInputFiles([

@@ -81,14 +81,14 @@ export class KeyPicker {
   }
 
   private onDown(e: PointerEvent): void {
-    // The gizmo's own listener ran first (it was attached earlier) and knows whether it took the press.
+    // The gizmo's listener may run after this one (its code loads after the first frame), so pointerup asks again.
     this.press = e.button === 0 && e.isPrimary && !this.gizmoBusy() ? { x: e.clientX, y: e.clientY, id: e.pointerId } : null;
   }
 
   private onUp(e: PointerEvent): void {
     const press = this.press;
     this.press = null;
-    if (!press || press.id !== e.pointerId || e.button !== 0) return;
+    if (!press || press.id !== e.pointerId || e.button !== 0 || this.gizmoBusy()) return;
     if (Math.hypot(e.clientX - press.x, e.clientY - press.y) > CLICK_TOLERANCE) return;
     const key = this.keyAt(e.clientX, e.clientY);
     if (key !== null) return this.handlers.onKey(key);

@@ -1,6 +1,6 @@
 import type { Track } from '../core/types';
 import type { EditorFields } from '../state/EditorState';
-import { KeyGizmo, type GizmoHandlers } from './KeyGizmo';
+import type { GizmoHandlers, KeyGizmo } from './KeyGizmo';
 import { KeyPicker, type PickHandlers } from './KeyPicker';
 import type { StudioScene } from './StudioScene';
 
@@ -8,28 +8,57 @@ export type KeyToolHandlers = GizmoHandlers & PickHandlers;
 
 /**
  * The editor's hands on the scene: the gizmo on the selected key and the picker for clicks. Composed onto
- * a StudioScene by the editor only, so the embedded player never loads three's TransformControls.
+ * a StudioScene by the editor only, so the embedded player never loads three's TransformControls; the
+ * editor fetches the gizmo's code after its first frame (or at the first selection, if that comes first).
  */
 export class KeyTools {
-  readonly gizmo: KeyGizmo;
   readonly picker: KeyPicker;
+  private gizmo: KeyGizmo | null = null;
+  private loading: Promise<void> | null = null;
+  private shown: { track: Track; editor: EditorFields } | null = null;
 
-  constructor(private readonly scene: StudioScene, handlers: KeyToolHandlers) {
-    const stage = scene.stage;
-    // The gizmo listens to the canvas before the picker, so the picker can tell a gizmo press.
-    this.gizmo = new KeyGizmo(stage, handlers);
-    this.picker = new KeyPicker(stage, scene.markers, () => this.gizmo.busy, () => scene.modelRestingHeight, handlers);
-    this.gizmo.controls.addEventListener('change', () => stage.invalidate());
+  constructor(
+    private readonly scene: StudioScene,
+    private readonly handlers: KeyToolHandlers,
+    /** The gizmo's code could not be fetched (offline before it was cached); the next selection tries again. */
+    private readonly onLoadFailed: (error: unknown) => void,
+  ) {
+    this.picker = new KeyPicker(scene.stage, scene.markers, () => this.gizmo?.busy ?? false, () => scene.modelRestingHeight, handlers);
+  }
+
+  /** Fetches and builds the gizmo (once); resolves when it stands on the shown selection, or after a refusal. */
+  load(): Promise<void> {
+    this.loading ??= import('./KeyGizmo').then(({ KeyGizmo }) => {
+      const stage = this.scene.stage;
+      this.gizmo = new KeyGizmo(stage, this.handlers);
+      this.gizmo.controls.addEventListener('change', () => stage.invalidate());
+      if (this.shown) this.show(this.shown.track, this.shown.editor);
+    }, (error: unknown) => {
+      this.loading = null;
+      this.onLoadFailed(error);
+    });
+    return this.loading;
   }
 
   /** Puts the gizmo on the selected key of `track` in the editor's mode, space and snap. */
   show(track: Track, editor: EditorFields): void {
+    this.shown = { track, editor };
     const selected = editor.selected !== null && editor.selected < track.keys.length ? editor.selected : null;
-    this.gizmo.setMode(editor.gizmoMode);
-    this.gizmo.setSpace(editor.gizmoSpace);
-    this.gizmo.setSnap(editor.snap);
-    this.gizmo.attach(selected, selected !== null ? track.keys[selected] : null);
     this.picker.setKeys(track.keys);
+    const gizmo = this.gizmo;
+    if (!gizmo) {
+      if (selected !== null) void this.load();
+      return;
+    }
+    gizmo.setMode(editor.gizmoMode);
+    gizmo.setSpace(editor.gizmoSpace);
+    gizmo.setSnap(editor.snap);
+    gizmo.attach(selected, selected !== null ? track.keys[selected] : null);
     this.scene.stage.invalidate();
+  }
+
+  /** The translate arrow head of `axis` on screen, or null (no selection, rotating, or the gizmo not loaded yet). */
+  translateHandleScreenPosition(axis: 'X' | 'Y' | 'Z'): { x: number; y: number } | null {
+    return this.gizmo?.translateHandleScreenPosition(axis) ?? null;
   }
 }

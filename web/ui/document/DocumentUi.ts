@@ -6,9 +6,8 @@ import type { DocumentActionId } from '../editor/actionTable';
 import { documentActions } from './documentActions';
 import { DocumentFilePicker } from './DocumentFileIo';
 import { DocumentSession, type SessionDeps } from './DocumentSession';
-import { EmbedDialog } from './EmbedDialog';
+import { DocumentDialogs } from './DocumentDialogs';
 import { GltfTools } from '../export/GltfTools';
-import { ShareDialog } from './ShareDialog';
 import { SlotBanner } from './SlotBanner';
 
 export interface DocumentUiParts extends Omit<SessionDeps, 'showBuiltinModel'> {
@@ -26,8 +25,7 @@ export class DocumentUi {
   readonly session: DocumentSession;
   /** For the toolbar and the keys (web/ui/editor/ActionRegistry.ts). */
   readonly actions: Actions<DocumentActionId>;
-  private readonly share: ShareDialog;
-  private readonly embed: EmbedDialog;
+  private readonly dialogs: DocumentDialogs;
   private readonly gltf: GltfTools;
 
   constructor(p: DocumentUiParts) {
@@ -39,8 +37,8 @@ export class DocumentUi {
         return model !== null;
       },
     }, p.start);
-    this.share = new ShareDialog(p.app, p.localizer);
-    this.embed = new EmbedDialog(p.app, p.localizer);
+    this.dialogs = new DocumentDialogs(p.app, p.localizer, (error) =>
+      p.toast.show(p.localizer.t('dialog.loadFailed', { detail: error instanceof Error ? error.message : String(error) }), 'error'));
     const files = new DocumentFilePicker(p.app, (file) => void this.session.openFile(file));
     this.gltf = new GltfTools({ parent: p.app, localizer: p.localizer, toast: p.toast, track: () => p.store.document.track, model: p.currentModel,
       replaceTrack: (track) => {
@@ -49,7 +47,7 @@ export class DocumentUi {
         return true;
       },
     });
-    this.actions = documentActions({ history: p.history, session: this.session, files, share: this.share, embed: this.embed, gltf: this.gltf });
+    this.actions = documentActions({ history: p.history, session: this.session, files, dialogs: this.dialogs, gltf: this.gltf });
     const banner = new SlotBanner(p.overlay, p.localizer, () => this.session.backToMine());
     const showBanner = () => banner.setShown(this.session.canGoBack);
     this.session.onSlotChanged(showBanner);
@@ -58,6 +56,6 @@ export class DocumentUi {
 
   /** True while the share or the embed dialog is open (the app's keys wait). */
   get dialogOpen(): boolean {
-    return this.share.isOpen || this.embed.isOpen || this.gltf.dialogOpen;
+    return this.dialogs.isOpen || this.gltf.dialogOpen;
   }
 }

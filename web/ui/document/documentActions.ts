@@ -4,16 +4,15 @@ import type { DocumentActionId } from '../editor/actionTable';
 import type { IconName } from '../icons';
 import type { Localizer, StringId } from '../strings';
 import type { DocumentSession } from './DocumentSession';
-import type { EmbedDialog } from './EmbedDialog';
-import type { ShareDialog } from './ShareDialog';
+import type { DocumentDialogs } from './DocumentDialogs';
 
 export interface DocumentActionDeps {
   readonly history: UndoHistory;
   readonly session: DocumentSession;
   /** The .json file picker. */
   readonly files: { open(): void };
-  readonly share: ShareDialog;
-  readonly embed: EmbedDialog;
+  /** The share and embed dialogs (their code loads on first use). */
+  readonly dialogs: DocumentDialogs;
   /** The glTF export (its dialog loads on first use). */
   readonly gltf: { openExport(): Promise<void>; openMotion(): void };
 }
@@ -30,8 +29,8 @@ export function documentActions(d: DocumentActionDeps): Actions<DocumentActionId
     redo: { ...tool('redo', 'tool.redo', () => history.redo()), enabled: () => history.canRedo, fieldsKeep: 'text' },
     save: { ...tool('save', 'tool.save', () => session.saveFile()), fieldsKeep: 'none' },
     open: { ...tool('open', 'tool.open', () => d.files.open()), fieldsKeep: 'none' },
-    share: tool('share', 'tool.share', () => void d.share.open({ url: session.shareUrl(), modelLeftOut: session.modelLeftOut })),
-    embed: tool('embed', 'tool.embed', () => d.embed.open((query) => session.embedUrl(query))),
+    share: tool('share', 'tool.share', () => void d.dialogs.share(() => ({ url: session.shareUrl(), modelLeftOut: session.modelLeftOut }))),
+    embed: tool('embed', 'tool.embed', () => void d.dialogs.embed((query) => session.embedUrl(query))),
     exportGltf: { perform: () => void d.gltf.openExport(), label: (l) => l.t('tool.exportGltf'), menuLabel: 'menu.exportGltf' },
     openGltfMotion: { perform: () => d.gltf.openMotion(), label: (l) => l.t('menu.openGltfMotion'), menuLabel: 'menu.openGltfMotion' },
   };

@@ -94,7 +94,7 @@ export class EditorApp {
         hint.done();
       },
       onNothing: () => keys.select(null),
-    });
+    }, (error) => toast.show(localizer.t('keyTools.gizmoLoadFailed', { detail: errorDetail(error) }), 'error'));
     const defaultModel = () => createBuiltinModel(DEFAULT_MODEL)!;
     scene.setModel(defaultModel());
 
@@ -272,7 +272,7 @@ export class EditorApp {
       savedDocument: () => documents.session.current,
       selectedKey: () => editor.selected,
       language: () => localizer.language,
-      gizmoHandleScreenPosition: (axis) => tools.gizmo.translateHandleScreenPosition(axis),
+      gizmoHandleScreenPosition: (axis) => tools.translateHandleScreenPosition(axis),
       playheadScreenPosition: () => timeline.playheadScreenPosition(),
       timelineTimeToScreenX: (t) => timeline.timeToScreenX(t),
       timelineKeyScreenPosition: (i) => timeline.keyScreenPosition(i),
@@ -285,7 +285,8 @@ export class EditorApp {
     // A newcomer sees motion at once; info messages shown while loading start their time with the first frame.
     runtime.run(() => {
       toast.firstFrameDrawn();
-      hook.resolve();
+      // The gizmo's code comes after the first frame; the app is ready for a test once it can drag.
+      void tools.load().then(() => hook.resolve());
     });
   }
 }
