@@ -35,7 +35,7 @@ describe('the look', () => {
     // The sky above the horizon is the plain background; the floor in front is lit and gridded.
     const sky = meanColour(shot, { x: 20, y: 170, width: 200, height: 40 }); // left of the notes under the toolbar
     expect(sky.map(Math.round), 'the background colour #161a21').toEqual([0x16, 0x1a, 0x21].map((v) => expect.closeTo(v, 0)));
-    const floor = around(await app.read((h) => h.groundToScreen(-1, 5)), 40);
+    const floor = around(await app.read((h) => h.groundToScreen(-1, 1)), 40); // under the keys, which the view frames
     expect(distinctColours(shot, floor, 64), 'the floor with its grid lines').toBeGreaterThan(4);
     expect(Math.max(...meanColour(shot, floor).map((v, i) => Math.abs(v - sky[i]))), 'the floor is not the background').toBeGreaterThan(4);
     const model = around(await app.objectOnScreen(), 40);
@@ -45,8 +45,11 @@ describe('the look', () => {
     const between = [1.5, 2.5, 3.5, 4.5].filter((t) => Math.abs(t - time) > 0.4);
     const curve = await app.worldsOnScreen((await app.read((h, ts) => ts.map((t) => h.sampleCore(t)), between)).map((m) => [m[12], m[13], m[14]] as const));
     const cyan = (r: number, g: number, b: number) => b > 170 && g > 140 && b - r > 50;
-    curve.forEach((p, i) => expect(countPixels(shot, around(p, 4), cyan), `curve pixels at t = ${between[i]}`).toBeGreaterThan(3));
-    expect(countPixels(shot, { x: 260, y: 125, width: 200, height: 40 }, cyan), 'no curve colour in the empty sky').toBe(0);
+    // A key's label may stand over the curve (the labels are not part of the 3D view): such points are left out.
+    const labels = await app.page.evaluate(() => [...document.querySelectorAll('.key-label')].map((e) => e.getBoundingClientRect().toJSON() as DOMRect));
+    const underLabel = (p: { x: number; y: number }) => labels.some((r) => p.x > r.left - 4 && p.x < r.right + 4 && p.y > r.top - 4 && p.y < r.bottom + 4);
+    curve.forEach((p, i) => underLabel(p) || expect(countPixels(shot, around(p, 4), cyan), `curve pixels at t = ${between[i]}`).toBeGreaterThan(3));
+    expect(countPixels(shot, { x: 20, y: 170, width: 200, height: 40 }, cyan), 'no curve colour in the empty sky').toBe(0);
     await app.finish();
   });
 

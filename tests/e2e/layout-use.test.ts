@@ -83,10 +83,20 @@ describe('layout in use', () => {
     await page.context().close();
   }, 120_000);
 
-  it('a link with ?present opens in presentation mode', async () => {
+  it('a link with ?present opens in presentation mode; the light theme is a preference that stays, not a document field', async () => {
     const { page, errors } = await openAt(browser(), { name: 'projector', width: 1920, height: 1080 }, '?present');
     expect(await page.evaluate(() => document.documentElement.classList.contains('presenting'))).toBe(true);
     expect(await page.locator('.tool-present').getAttribute('aria-pressed')).toBe('true');
+    expect(await page.locator('.lil-gui.menu').getAttribute('class')).toContain('lil-closed'); // out of the way
+    const saved = await page.evaluate(() => JSON.stringify(window.__keyframeStudio!.document()));
+    await page.locator('.lil-gui.menu > .lil-title').click();
+    await page.getByLabel('Theme', { exact: true }).selectOption({ label: 'Lit room (light)' });
+    await expect.poll(() => page.evaluate(() => document.documentElement.dataset.theme)).toBe('light');
+    expect(await page.evaluate(() => JSON.stringify(window.__keyframeStudio!.document()))).toBe(saved); // keys, methods, view options
+    await page.reload();
+    await page.waitForFunction(() => window.__keyframeStudio?.ready === true, null, { timeout: 60_000 });
+    expect(await page.evaluate(() => document.documentElement.dataset.theme)).toBe('light');
+    await page.screenshot({ path: 'test-results/e2e/layout-light-1920x1080.png' });
     expect(errors).toEqual([]);
     await page.context().close();
   }, 120_000);

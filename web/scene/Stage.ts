@@ -39,6 +39,8 @@ export class Stage {
   private readonly drawListeners: (() => void)[] = [];
   /** Listeners for a new free area (after the projection follows it). */
   private readonly freeAreaListeners: (() => void)[] = [];
+  /** True while the camera frames the keys for the app (frame-all, the start): a new free area frames them again. Moving the camera or placing it from a document ends it. */
+  framing = false;
   /** The part of the canvas no panel covers, where the view is centred and framed; null: the whole canvas. */
   private free: ScreenArea | null = null;
   private readonly projected = new Vector3();
@@ -70,6 +72,7 @@ export class Stage {
     this.orbit.maxDistance = 60;
     this.orbit.update();
     this.orbit.addEventListener('change', () => this.invalidate());
+    this.orbit.addEventListener('start', () => (this.framing = false));
 
     this.addLights();
     this.ground = this.addGround();
@@ -148,6 +151,14 @@ export class Stage {
     out.x = rect.left + ((p.x + 1) / 2) * rect.width;
     out.y = rect.top + ((1 - p.y) / 2) * rect.height;
     return out;
+  }
+
+  /** Canvas CSS pixels of a world point into `out`; false when it is behind the camera. */
+  worldToCanvas(x: number, y: number, z: number, out: { x: number; y: number }): boolean {
+    const p = this.projected.set(x, y, z).project(this.camera);
+    out.x = ((p.x + 1) / 2) * this.width;
+    out.y = ((1 - p.y) / 2) * this.height;
+    return p.z < 1;
   }
 
   /** Normalised device coordinates of a pointer event over the canvas into `out`. */

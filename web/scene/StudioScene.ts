@@ -25,9 +25,9 @@ export class StudioScene {
   private shownTrack: Track | null = null;
   /** The shown track compiled in the core (given with the document), which poses the object. */
   private compiled: CompiledTrack | null = null;
-  /** The keys last shown, and whether the camera still frames them (no orbit, pan or zoom since): then a new free area frames them again. */
+  /** The keys last shown (a new free area frames them again while `stage.framing` holds). */
   private keys: readonly Key[] = [];
-  private framed = false;
+  private readonly onScreen = { x: 0, y: 0 };
   private readonly position: number[] = [0, 0, 0];
   private readonly target: number[] = [0, 0, 0];
 
@@ -40,8 +40,7 @@ export class StudioScene {
       this.markers.sortFrom(this.stage.camera.position);
       this.markers.declutter(this.stage.camera, this.stage.width, this.stage.height);
     });
-    this.stage.orbit.addEventListener('start', () => (this.framed = false));
-    this.stage.onFreeAreaChange(() => this.framed && this.frameAll(this.keys));
+    this.stage.onFreeAreaChange(() => this.stage.framing && !this.keysFit(this.keys) && this.frameAll(this.keys));
   }
 
   /** How high a key's origin sits when the model rests on the floor. */
@@ -112,8 +111,19 @@ export class StudioScene {
     const distance = camera.position.distanceTo(orbit.target);
     if (distance > orbit.maxDistance) camera.position.sub(orbit.target).multiplyScalar(orbit.maxDistance / distance).add(orbit.target);
     orbit.update();
-    this.framed = true;
+    this.stage.framing = true;
     this.stage.invalidate();
+  }
+
+  /** Whether every key and its label is on screen inside the free area, a margin in from its edges. */
+  private keysFit(keys: readonly Key[]): boolean {
+    const f = this.stage.freeArea;
+    const margin = Math.min(f.width, f.height) * 0.06;
+    const inside = (x: number, y: number, z: number): boolean => {
+      const p = this.onScreen;
+      return this.stage.worldToCanvas(x, y, z, p) && p.x >= f.x + margin && p.x <= f.x + f.width - margin && p.y >= f.y + margin && p.y <= f.y + f.height - margin;
+    };
+    return keys.every(({ position: [x, y, z] }) => inside(x, y, z) && inside(x, y + LABEL_HEIGHT, z));
   }
 }
 

@@ -19,6 +19,7 @@ export function readCamera(stage: Stage): CameraView | undefined {
 export function writeCamera(stage: Stage, view: CameraView): void {
   stage.camera.position.fromArray(view.position);
   stage.orbit.target.fromArray(view.target);
+  stage.framing = false; // the document's own view: kept as it is when panels open or close
   stage.orbit.update();
   stage.invalidate();
 }
