@@ -95,6 +95,7 @@ describe('video and GIF export', () => {
     await dialog.getByLabel('Size').selectOption({ label: '1920 × 1080' });
     await dialog.getByRole('button', { name: 'Export' }).click();
     await expect.poll(() => status.textContent(), { timeout: 30_000 }).toMatch(/^Frame [2-9] of 31$/);
+    expect(await dialog.getByRole('progressbar', { name: 'Export progress' }).isVisible()).toBe(true);
     await dialog.getByRole('button', { name: 'Cancel' }).click();
     await expect.poll(() => status.textContent(), { timeout: 10_000 }).toBe('Export cancelled; nothing was downloaded.');
     expect(await dialog.getByRole('button', { name: 'Export' }).isEnabled()).toBe(true);

@@ -114,6 +114,7 @@ export class VideoExportDialog {
     this.badgeLabel.lastChild!.textContent = t('video.badge');
     this.start.textContent = t('video.start');
     this.cancel.textContent = t('video.cancel');
+    this.bar.setAttribute('aria-label', t('video.progressName'));
     this.fillOptions();
   }
 
