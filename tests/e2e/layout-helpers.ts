@@ -62,16 +62,13 @@ export function layoutProblems(page: Page, phone: boolean): Promise<string[]> {
     const name = (e: Element | null): string => (e ? `<${e.tagName.toLowerCase()} class="${e.getAttribute('class') ?? ''}">` : 'nothing');
     const inside = (r: DOMRect, x: number, y: number): boolean => x >= r.left && x <= r.right && y >= r.top && y <= r.bottom;
     const shown = (e: Element): boolean => e.getClientRects().length > 0 && getComputedStyle(e).visibility !== 'hidden';
-    /** What is seen of `e`: its box cut by every scrolling or clipping box around it (a panel scrolled up in the dock). */
+    /** What is seen of `e`: inside the dock (it scrolls), only the part within the dock's box. */
+    const dock = document.querySelector('.dock')?.getBoundingClientRect();
     const seen = (e: Element): DOMRect => {
-      let r = e.getBoundingClientRect();
-      for (let a = e.parentElement; a; a = a.parentElement) {
-        if (getComputedStyle(a).overflow === 'visible') continue;
-        const c = a.getBoundingClientRect();
-        const [left, top] = [Math.max(r.left, c.left), Math.max(r.top, c.top)];
-        r = new DOMRect(left, top, Math.max(0, Math.min(r.right, c.right) - left), Math.max(0, Math.min(r.bottom, c.bottom) - top));
-      }
-      return r;
+      const r = e.getBoundingClientRect();
+      if (!dock || !e.parentElement?.closest('.dock')) return r;
+      const top = Math.max(r.top, dock.top);
+      return new DOMRect(r.left, top, r.width, Math.max(0, Math.min(r.bottom, dock.bottom) - top));
     };
     const ui = [...document.querySelectorAll('.toolbar, .dock > *, .dock-info > *, .timeline, .toast, .popup-menu')]
       .filter(shown).map((e) => [e, seen(e)] as const).filter(([, r]) => r.width > 0 && r.height > 0);
