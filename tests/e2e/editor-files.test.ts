@@ -40,8 +40,9 @@ const text = (name: string, content: string): FileSpec => ({ name, bytes: [...Bu
 const BAD_FILES: readonly { file: FileSpec; message: string }[] = [
   { file: text('notes.obj', '# only words here\nhello world\n'), message: '“notes.obj” has no vertices (“v” lines). The model was not changed.' },
   { file: { name: 'model.obj', bytes: [0x7f, 0x45, 0x4c, 0x46, 0, 0, 0, 1, 2, 3, 0, 0] }, message: '“model.obj” is not a text OBJ file. The model was not changed.' },
-  { file: text('flat.obj', 'v 0 0 0\nv 1 0 0\nv 0 1 0\n'), message: '“flat.obj” has no faces to show. The model was not changed.' },
+  // Chosen in the model's picker (even places are chosen, odd ones dropped: a dropped .txt is read as a program's output).
   { file: text('readme.txt', 'v 0 0 0\n'), message: 'No .obj file was given. The model was not changed.' },
+  { file: text('flat.obj', 'v 0 0 0\nv 1 0 0\nv 0 1 0\n'), message: '“flat.obj” has no faces to show. The model was not changed.' },
 ];
 
 const browser = useBrowser();
@@ -110,6 +111,9 @@ describe('model files', () => {
       else await dropFile(app, file);
       await expectMessage(app, 'error', message);
     }
+    // A dropped .txt goes to the report check, which says why it is no program output.
+    await dropFile(app, text('readme.txt', 'v 0 0 0\n'));
+    await expectMessage(app, 'error', 'readme.txt cannot be read as a program’s output: Line 1: “v” is not a number.');
     await dropFile(app, BAD_FILES[0].file);
     await app.expectToast('error', BAD_FILES[0].message);
     const after = await app.screenshot('files-1-bad-file-message');

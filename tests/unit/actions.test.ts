@@ -28,7 +28,8 @@ function appRegistry(): { registry: ActionRegistry; performed: string[] } {
     snapChanged: () => performed.push('snapChanged'),
   } as unknown as ActionDeps;
   const history = { canUndo: false, canRedo: true, undo: () => performed.push('undo'), redo: () => performed.push('redo') };
-  const documentDeps = { history, session: record, files: record, share: record, embed: record, gltf: record } as unknown as DocumentActionDeps;
+  const dialogs = { share: (info: () => unknown) => (performed.push('dialogs.share'), info()), embed: () => performed.push('dialogs.embed') };
+  const documentDeps = { history, session: record, files: record, dialogs, gltf: record } as unknown as DocumentActionDeps;
   const registry = new ActionRegistry();
   registry.register(editorActions(editorDeps));
   registry.register(documentActions(documentDeps));
@@ -164,7 +165,7 @@ describe('views made from the registry', () => {
     expect(toolWords(registry, 'share', english)).toEqual({ label: 'Share', tooltip: 'Share' });
     expect(['undo', 'redo', 'duplicateKey', 'deleteKey'].map((id) => registry.get(id as ActionId).enabled?.())).toEqual([false, true, false, false]);
     registry.perform('share');
-    expect(performed).toEqual(['shareUrl', 'open']);
+    expect(performed).toEqual(['dialogs.share', 'shareUrl']);
   });
 
   it('the menu lists its actions by their menu labels and performs them', () => {

@@ -156,11 +156,12 @@ export class EditorApp {
         playback.seek(time);
       },
     });
-    const openFiles = async (files: File[]): Promise<void> => {
-      const rest = await homework.claimOutputs(files);
+    // The model's picker asked for a model: only a drop can be a program's output.
+    const openFiles = async (files: File[], via: 'picker' | 'drop'): Promise<void> => {
+      const rest = via === 'drop' ? await homework.claimOutputs(files) : files;
       if (rest.length > 0) await documents.session.openFiles(rest, (models) => void importModel(models));
     };
-    const fileInput = new ModelFileInput(app, localizer, (files) => void openFiles(files));
+    const fileInput = new ModelFileInput(app, localizer, (files, via) => void openFiles(files, via));
 
     // The lecture's key tools: the keys at t = 1 … n, the selected key's numbers, the keys for the C++ program.
     const lecture = new LectureKeyTools({

@@ -1,13 +1,13 @@
 import { element } from '../dom';
 import type { Localizer } from '../strings';
 
-/** Model files from the file picker or dropped anywhere on the page. */
+/** Files of the model's picker, or dropped anywhere on the page (a drop may be a document or a program's output too). */
 export class ModelFileInput {
   private readonly input = element('input', 'model-file-input');
   private readonly dropHint = element('div', 'drop-hint');
   private dragDepth = 0;
 
-  constructor(parent: HTMLElement, localizer: Localizer, onFiles: (files: File[]) => void) {
+  constructor(parent: HTMLElement, localizer: Localizer, onFiles: (files: File[], via: 'picker' | 'drop') => void) {
     this.input.type = 'file';
     this.input.multiple = true;
     this.input.accept = '.obj,.mtl,.png,.jpg,.jpeg,.bmp,.gif,.webp,.glb,.gltf';
@@ -15,7 +15,7 @@ export class ModelFileInput {
     this.input.addEventListener('change', () => {
       const files = [...(this.input.files ?? [])];
       this.input.value = ''; // the same file again still fires 'change'
-      if (files.length) onFiles(files);
+      if (files.length) onFiles(files, 'picker');
     });
     this.dropHint.hidden = true;
     parent.append(this.input, this.dropHint);
@@ -42,7 +42,7 @@ export class ModelFileInput {
       this.dragDepth = 0;
       this.dropHint.hidden = true;
       const files = [...(e.dataTransfer?.files ?? [])];
-      if (files.length) onFiles(files);
+      if (files.length) onFiles(files, 'drop');
     });
   }
 
