@@ -70,7 +70,6 @@ export class InspectorPanel {
     this.position = panelLines(position, 5);
     this.orientation = panelLines(orientation, 7);
     const grid = element('div', 'insp-mat');
-    grid.setAttribute('role', 'table');
     // Drawn as the matrix reads (row r, column c); each cell names its place in the array, mat[4c + r].
     for (let r = 0; r < 4; r++) {
       for (let c = 0; c < 4; c++) {
