@@ -6,6 +6,7 @@ import { installTestHook } from './app/TestHook';
 import { pageMode } from './pageMode';
 import { detectLanguage, Localizer, type StringId } from './ui/strings';
 import { showUnsupportedPage } from './ui/UnsupportedPage';
+import { errorDetail } from './core/errorDetail';
 
 const hook = installTestHook();
 const app = document.getElementById('app')!;
@@ -15,7 +16,7 @@ start().catch((error: unknown) => fail('unsupported.startFailed', error));
 /** Replaces the page by a message saying why the app could not start. */
 function fail(id: StringId, error: unknown): void {
   console.error(error);
-  const detail = error instanceof Error ? error.message : String(error);
+  const detail = errorDetail(error);
   showUnsupportedPage(app, [{ id, params: { detail } }], 'unsupported.startTitle', 'unsupported.reload');
   hook.reject(error);
 }

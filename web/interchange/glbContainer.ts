@@ -1,3 +1,5 @@
+import { errorDetail } from '../core/errorDetail';
+
 /** A glTF asset in memory: its JSON and its one binary buffer. */
 export interface GltfAsset {
   readonly json: GltfJson;
@@ -65,7 +67,7 @@ export function parseJson(text: string): GltfJson {
   try {
     json = JSON.parse(text);
   } catch (error) {
-    throw new GltfFormatError(error instanceof Error ? error.message : String(error));
+    throw new GltfFormatError(errorDetail(error));
   }
   if (typeof json !== 'object' || json === null || typeof (json as GltfJson).asset?.version !== 'string') {
     throw new GltfFormatError('no glTF "asset"');

@@ -6,6 +6,7 @@ import { gltfScene } from './gltfScene';
 import { ModelLoadError } from './ModelLoadError';
 import { GLTF_FILE } from './modelFileNames';
 import type { LoadedModel } from './ObjModelLoader';
+import { errorDetail } from '../core/errorDetail';
 
 const MAX_FILE_BYTES = 64 * 1024 * 1024;
 /** Extensions whose data needs a decoder this app does not ship. */
@@ -32,7 +33,7 @@ export async function readGltfFile(file: File): Promise<GltfAsset> {
     return embeddedToBinary(json);
   } catch (error) {
     if (error instanceof ModelLoadError) throw error;
-    throw new ModelLoadError('gltfBroken', { name, detail: error instanceof Error ? error.message : String(error) });
+    throw new ModelLoadError('gltfBroken', { name, detail: errorDetail(error) });
   }
 }
 
@@ -76,7 +77,7 @@ export class GltfModelLoader {
     try {
       scene = await gltfScene(asset);
     } catch (error) {
-      throw new ModelLoadError('gltfBroken', { name, detail: error instanceof Error ? error.message : String(error) });
+      throw new ModelLoadError('gltfBroken', { name, detail: errorDetail(error) });
     }
     const animated = (asset.json.animations?.length ?? 0) > 0;
     if (!hasFaces(scene)) throw new ModelLoadError('empty', { name });

@@ -3,6 +3,7 @@ import { MTLLoader } from 'three/examples/jsm/loaders/MTLLoader.js';
 import { OBJLoader } from 'three/examples/jsm/loaders/OBJLoader.js';
 import { fitModel, hasFaces } from './fitModel';
 import { ModelLoadError } from './ModelLoadError';
+import { errorDetail } from '../core/errorDetail';
 
 
 export interface LoadedModel {
@@ -45,7 +46,7 @@ export class ObjModelLoader {
       try {
         parsed = loader.parse(text);
       } catch (error) {
-        throw new ModelLoadError('broken', { name, detail: error instanceof Error ? error.message : String(error) });
+        throw new ModelLoadError('broken', { name, detail: errorDetail(error) });
       }
       if (!hasFaces(parsed)) throw new ModelLoadError('empty', { name });
       const model = fitModel(parsed);

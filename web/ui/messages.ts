@@ -3,6 +3,7 @@ import { LARGEST_COORDINATE, LARGEST_KEY_TIME, SMALLEST_KEY_GAP } from '../core/
 import { EditRefused } from '../state/document/EditRefused';
 import { ModelLoadError } from '../scene/ModelLoadError';
 import { isStringId, type Localizer } from './strings';
+import { errorDetail } from '../core/errorDetail';
 
 /** The words for a refused edit: our own reasons, the core's TrackError codes, or anything else. */
 export function refusalMessage(localizer: Localizer, error: unknown): string {
@@ -13,11 +14,11 @@ export function refusalMessage(localizer: Localizer, error: unknown): string {
     const message = isStringId(id) ? localizer.t(id, { key: error.key + 1, prev: error.key, ...limits }) : error.message;
     return localizer.t('refusal.core', { message });
   }
-  return localizer.t('refusal.unknown', { message: error instanceof Error ? error.message : String(error) });
+  return localizer.t('refusal.unknown', { message: errorDetail(error) });
 }
 
 /** The words for a model file that could not be used. */
 export function modelErrorMessage(localizer: Localizer, error: unknown): string {
   if (error instanceof ModelLoadError) return localizer.t(`model.${error.reason}`, error.params);
-  return localizer.t('model.broken', { name: '?', detail: error instanceof Error ? error.message : String(error) });
+  return localizer.t('model.broken', { name: '?', detail: errorDetail(error) });
 }

@@ -9,6 +9,7 @@ import { DocumentSession, type SessionDeps } from './DocumentSession';
 import { DocumentDialogs } from './DocumentDialogs';
 import { GltfTools } from '../export/GltfTools';
 import { SlotBanner } from './SlotBanner';
+import { errorDetail } from '../../core/errorDetail';
 
 export interface DocumentUiParts extends Omit<SessionDeps, 'showBuiltinModel'> {
   readonly app: HTMLElement;
@@ -38,7 +39,7 @@ export class DocumentUi {
       },
     }, p.start);
     this.dialogs = new DocumentDialogs(p.app, p.localizer, (error) =>
-      p.toast.show(p.localizer.t('dialog.loadFailed', { detail: error instanceof Error ? error.message : String(error) }), 'error'));
+      p.toast.show(p.localizer.t('dialog.loadFailed', { detail: errorDetail(error) }), 'error'));
     const files = new DocumentFilePicker(p.app, (file) => void this.session.openFile(file));
     this.gltf = new GltfTools({ parent: p.app, localizer: p.localizer, toast: p.toast, track: () => p.store.document.track, model: p.currentModel,
       replaceTrack: (track) => {

@@ -41,6 +41,7 @@ import { createDocumentModel } from '../../app/DocumentModel';
 import { PlayerRuntime } from '../../app/PlayerRuntime';
 import { VideoTools } from '../export/VideoTools';
 import type { installTestHook } from '../../app/TestHook';
+import { errorDetail } from '../../core/errorDetail';
 
 export interface EditorAppParts {
   readonly core: Core;
@@ -53,10 +54,6 @@ export interface EditorAppParts {
   readonly crowdInvalid: boolean;
 }
 
-/** A failure's text for a message. */
-function errorDetail(error: unknown): string {
-  return error instanceof Error ? error.message : String(error);
-}
 
 /** The editor: wires the document store, the 3D scene and the UI together. */
 export class EditorApp {

@@ -5,6 +5,7 @@ import type { CppExportDialog } from '../homework/CppExportDialog';
 import { element } from '../dom';
 import type { Localizer } from '../strings';
 import type { KeyFields } from './KeyFields';
+import { errorDetail } from '../../core/errorDetail';
 
 export interface LectureKeyToolsDeps {
   readonly store: DocumentStore;
@@ -104,7 +105,7 @@ export class LectureKeyTools {
   /** A fetch failed (offline, a new version on the server): say so, and let the next try fetch again. */
   private failed(error: unknown, reset: () => void): null {
     reset();
-    this.deps.notify(this.deps.localizer.t('keyTools.loadFailed', { detail: error instanceof Error ? error.message : String(error) }), 'error');
+    this.deps.notify(this.deps.localizer.t('keyTools.loadFailed', { detail: errorDetail(error) }), 'error');
     return null;
   }
 }

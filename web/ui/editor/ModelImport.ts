@@ -4,6 +4,7 @@ import type { LoadedModel } from '../../scene/ObjModelLoader';
 import { modelErrorMessage } from '../messages';
 import type { Localizer } from '../strings';
 import type { Toast } from '../Toast';
+import { errorDetail } from '../../core/errorDetail';
 
 interface ModelLoader {
   load(files: readonly File[]): Promise<LoadedModel & { readonly animated?: boolean }>;
@@ -37,7 +38,7 @@ export class ModelImport {
       loader = await this.loader(kind);
     } catch (error) {
       this.loaders.delete(kind); // try again next time
-      toast.show(localizer.t('model.loaderFailed', { detail: error instanceof Error ? error.message : String(error) }), 'error');
+      toast.show(localizer.t('model.loaderFailed', { detail: errorDetail(error) }), 'error');
       return;
     }
     try {

@@ -10,6 +10,7 @@ import { button, element } from '../dom';
 import type { Localizer } from '../strings';
 import { exportReportLines } from './exportReportLines';
 import './export.css';
+import { errorDetail } from '../../core/errorDetail';
 
 /** What is exported: the shown model and the document's track. */
 export interface ExportSource {
@@ -104,6 +105,6 @@ export class ExportDialog {
     this.problem.hidden = false;
     this.problem.textContent = error instanceof GltfExportError
       ? t(`export.${error.reason}`, error.params)
-      : t('export.failed', { detail: error instanceof Error ? error.message : String(error) });
+      : t('export.failed', { detail: errorDetail(error) });
   }
 }

@@ -4,6 +4,7 @@ import { element } from '../dom';
 import type { Localizer } from '../strings';
 import type { Toast } from '../Toast';
 import type { ExportDialog } from './ExportDialog';
+import { errorDetail } from '../../core/errorDetail';
 
 export interface GltfToolsDeps {
   readonly parent: HTMLElement;
@@ -47,7 +48,7 @@ export class GltfTools {
       this.loaded = await this.dialog;
     } catch (error) {
       this.dialog = null; // try again next time
-      toast.show(localizer.t('export.loadFailed', { detail: error instanceof Error ? error.message : String(error) }), 'error');
+      toast.show(localizer.t('export.loadFailed', { detail: errorDetail(error) }), 'error');
       return;
     }
     this.loaded.open({ model: this.d.model(), track: this.d.track() });
@@ -64,7 +65,7 @@ export class GltfTools {
     try {
       motion = await import('./motionFile');
     } catch (error) {
-      toast.show(localizer.t('export.loadFailed', { detail: error instanceof Error ? error.message : String(error) }), 'error');
+      toast.show(localizer.t('export.loadFailed', { detail: errorDetail(error) }), 'error');
       return;
     }
     try {

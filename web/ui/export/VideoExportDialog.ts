@@ -14,6 +14,7 @@ import { methodWords } from '../methodWords';
 import type { Localizer } from '../strings';
 import './export.css';
 import './video.css';
+import { errorDetail } from '../../core/errorDetail';
 
 /** What a video is made of: the view, the animated span and a way to show any time in it. */
 export interface VideoSource {
@@ -186,7 +187,7 @@ export class VideoExportDialog {
       this.status.dataset.codec = choice?.codec ?? 'gif';
     } catch (error) {
       if (abort.signal.aborted) this.status.textContent = t('video.cancelled');
-      else this.showProblem(t('video.failed', { detail: error instanceof Error ? error.message : String(error) }));
+      else this.showProblem(t('video.failed', { detail: errorDetail(error) }));
     } finally {
       this.abort = null;
       grabber.dispose();

@@ -1,6 +1,7 @@
 import type { Localizer } from '../strings';
 import type { Toast } from '../Toast';
 import type { VideoExportDialog, VideoSource } from './VideoExportDialog';
+import { errorDetail } from '../../core/errorDetail';
 
 export interface VideoToolsDeps {
   readonly parent: HTMLElement;
@@ -29,7 +30,7 @@ export class VideoTools {
       this.loaded = await this.dialog;
     } catch (error) {
       this.dialog = null; // try again next time
-      toast.show(localizer.t('video.loadFailed', { detail: error instanceof Error ? error.message : String(error) }), 'error');
+      toast.show(localizer.t('video.loadFailed', { detail: errorDetail(error) }), 'error');
       return;
     }
     this.loaded.open(this.d.source());

@@ -4,6 +4,7 @@ import { GltfMotionError, importMotion, type ImportedMotion, type ImportReport }
 import { modelErrorMessage } from '../messages';
 import { ModelLoadError } from '../../scene/ModelLoadError';
 import type { Localizer } from '../strings';
+import { errorDetail } from '../../core/errorDetail';
 
 /** The motion of a .glb / .gltf file as a track (loaded on first use). */
 export async function readMotionFile(file: File): Promise<ImportedMotion> {
@@ -24,5 +25,5 @@ export function motionOpenedText(l: Localizer, name: string, report: ImportRepor
 export function motionErrorText(l: Localizer, name: string, error: unknown): string {
   if (error instanceof GltfMotionError) return l.t(`motion.${error.reason}`, { name });
   if (error instanceof ModelLoadError) return modelErrorMessage(l, error);
-  return l.t('model.gltfBroken', { name, detail: error instanceof Error ? error.message : String(error) });
+  return l.t('model.gltfBroken', { name, detail: errorDetail(error) });
 }

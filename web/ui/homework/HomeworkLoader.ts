@@ -5,6 +5,7 @@ import type { Localizer } from '../strings';
 import type { HomeworkSnapshot, InspectorSnapshot } from '../../app/TestHook';
 import type { HomeworkPanel } from './HomeworkPanel';
 import type { InspectorPanel } from './InspectorPanel';
+import { errorDetail } from '../../core/errorDetail';
 
 export interface HomeworkDeps {
   readonly store: DocumentStore;
@@ -142,7 +143,7 @@ export class HomeworkLoader {
       (error: unknown) => {
         p.pending = null;
         p.open = false;
-        this.deps.notify(this.deps.localizer.t('homework.loadFailed', { detail: error instanceof Error ? error.message : String(error) }), 'error');
+        this.deps.notify(this.deps.localizer.t('homework.loadFailed', { detail: errorDetail(error) }), 'error');
         return null;
       },
     );

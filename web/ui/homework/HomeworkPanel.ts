@@ -17,6 +17,7 @@ import { MotionPlot } from '../teaching/MotionPlot';
 import { panelLines, setText, writeLine, type PanelLine } from './panelLines';
 import '../teaching/teaching.css';
 import './homework.css';
+import { errorDetail } from '../../core/errorDetail';
 
 export interface HomeworkPanelDeps {
   readonly store: DocumentStore;
@@ -196,7 +197,7 @@ export class HomeworkPanel {
       await this.busy('homework.diagnosing');
       this.report = diagnoseHomework(track, output);
     } catch (error) {
-      this.deps.notify(this.deps.localizer.t('homework.diagnoseFailed', { detail: error instanceof Error ? error.message : String(error) }), 'error');
+      this.deps.notify(this.deps.localizer.t('homework.diagnoseFailed', { detail: errorDetail(error) }), 'error');
       return;
     } finally {
       this.status.hidden = true;
@@ -286,7 +287,7 @@ function parseErrorText(l: Localizer, error: unknown): string {
     if (isStringId(id)) return l.t(id, { line: error.line, detail: error.detail ?? '' });
     return error.message;
   }
-  return error instanceof Error ? error.message : String(error);
+  return errorDetail(error);
 }
 
 /** The sample whose time is nearest to `time` (times increase). */
