@@ -49,7 +49,7 @@ const RELATIONS: readonly ((random: Random, prev: Quat) => Quat)[] = [
   (random, p) => p.map((c) => c * 10 ** uniform(random, -3, 3)) as Quat, // the same rotation, another length
 ];
 
-/** A track of 1 to 20 keys: uneven times, positions at a random scene scale, adversarial rotations. */
+/** A track of 1 to 20 keys: uneven times, positions at a random scene scale, adversarial rotations, any TCB values (the ends of [−1, 1] often). */
 export function randomKeys(random: Random): { keys: Key[]; scale: number } {
   const count = random() < 0.5 ? 1 + Math.floor(random() * 5) : 1 + Math.floor(random() * 20);
   const sceneScale = 10 ** uniform(random, -2, 3);
@@ -59,7 +59,8 @@ export function randomKeys(random: Random): { keys: Key[]; scale: number } {
     const prev = keys[i - 1];
     const position: Vec3 = prev && random() < 0.1 ? [...prev.position] : [0, 0, 0].map(() => sceneScale * uniform(random, -1, 1)) as Vec3;
     const rotation = prev ? pick(random, RELATIONS)(random, prev.rotation) : randomQuat(random);
-    keys.push({ time, position, rotation });
+    const tcb = [0, 0, 0].map(() => (random() < 0.3 ? pick(random, [-1, 0, 1]) : uniform(random, -1, 1))) as Vec3;
+    keys.push({ time, position, rotation, tcb });
     time += 10 ** uniform(random, -3, 1);
   }
   const scale = Math.max(...keys.flatMap((k) => k.position.map(Math.abs))) + 1;

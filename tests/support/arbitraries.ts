@@ -57,5 +57,16 @@ export function trackArb(minKeys = 1, maxKeys = 12, uniform = false): fc.Arbitra
     orientation: fc.constantFrom(...ORIENTATION_METHODS),
     tangents: fc.constantFrom(...TANGENT_MODES),
     eulerOrder: fc.constantFrom(...EULER_ORDERS),
-  });
+  }).chain((track) => (track.tangents === 'tcb' ? withTcbArb(track) : fc.constant(track)));
+}
+
+const unitArb = fc.oneof(fc.constantFrom(-1, 0, 1), fc.double({ min: -1, max: 1, noNaN: true }));
+export const tcbArb: fc.Arbitrary<Vec3> = fc.tuple(unitArb, unitArb, unitArb);
+
+/** `track` with TCB values on some of its keys. */
+function withTcbArb(track: Track): fc.Arbitrary<Track> {
+  const perKey = track.keys.map(() => fc.option(tcbArb, { nil: undefined }));
+  return fc.tuple(...perKey).map((values) => ({
+    ...track, keys: track.keys.map((k, i) => (values[i] === undefined ? k : { ...k, tcb: values[i] })),
+  }));
 }

@@ -6,7 +6,7 @@ import { decodeHash, type LinkResult, MAX_DOCUMENT_BYTES, MAX_FILE_LENGTH, MAX_H
 import { ERROR_REASONS, type ErrorReason, type ReasonParams } from '../../web/state/persistence/documentReasons';
 import { MAX_KEYS, parseDocument } from '../../web/state/persistence/documentSchema';
 import { SMALLEST_KEY_GAP } from '../../web/core/trackLimits';
-import { TANGENT_MODES } from '../../web/core/types';
+import { LECTURE_TANGENT_MODES, TANGENT_MODES } from '../../web/core/types';
 import { reasonText } from '../../web/ui/documentMessages';
 import { isStringId, Localizer } from '../../web/ui/strings';
 import { DEFAULT_VIEW, MAX_PLAYBACK_SPEED, MIN_PLAYBACK_SPEED } from '../../web/state/document/StudioDocument';
@@ -43,7 +43,7 @@ const CASES: Case[] = [
   { name: 'v = 0', result: parse(doc({ v: 0 })), reason: 'notADocument', path: '' },
   { name: 'v = 1.5', result: parse(doc({ v: 1.5 })), reason: 'notADocument', path: '' },
   { name: 'an inherited v', result: parse(Object.create(doc())), reason: 'notADocument', path: '' },
-  { name: 'v = 2', result: parse({ v: 2, something: 'else' }), reason: 'newerVersion', path: 'v', params: { version: 2, supported: 1 } },
+  { name: 'v = 3', result: parse({ v: 3, something: 'else' }), reason: 'newerVersion', path: 'v', params: { version: 3, supported: 2 } },
   { name: 'no track', result: parse({ v: 1 }), reason: 'missingField', path: 'track', params: { field: 'track' } },
   { name: 'a key without time', result: parse(withTrack({ keys: [key(1), { position: [0, 0, 0], rotation: [0, 0, 0, 1] }] })), reason: 'missingField', path: 'track.keys[1].time', params: { key: 2, field: 'time' } },
   { name: 'no camera target', result: parse(doc({ camera: { position: [1, 2, 3] } })), reason: 'missingField', path: 'camera.target' },
@@ -55,6 +55,7 @@ const CASES: Case[] = [
   { name: 'a model from a file', result: parse(doc({ model: { kind: 'file', name: 'plane' } })), reason: 'badField', path: 'model.kind' },
   { name: 'a model name with a path', result: parse(doc({ model: { kind: 'builtin', name: '../x' } })), reason: 'badField', path: 'model.name' },
   { name: '1e999 (Infinity)', result: parse(JSON.parse('{"v":1,"track":{"keys":[{"time":1e999,"position":[0,0,0],"rotation":[0,0,0,1]}],"position":"linear","orientation":"none"}}')), reason: 'badNumber', path: 'track.keys[0].time', params: { key: 1 } },
+  { name: 'a tension above 1', result: parse({ ...doc({ v: 2 }), track: track({ keys: [key(1, { tcb: [1.5, 0, 0] })] }) }), reason: 'badTcb', path: 'track.keys[0].tcb', params: { key: 1 } },
   { name: 'a null time', result: parse(withKey(2, { time: null })), reason: 'badNumber', path: 'track.keys[2].time', params: { key: 3 } },
   { name: 'a string coordinate', result: parse(withKey(1, { position: [1, '2', 3] })), reason: 'badNumber', path: 'track.keys[1].position[1]' },
   { name: 'a NaN (from JS)', result: parse(withKey(0, { rotation: [0, NaN, 0, 1] })), reason: 'badNumber', path: 'track.keys[0].rotation[1]' },
@@ -123,8 +124,13 @@ describe('parseDocument accepts', () => {
     expect(r.ok && r.document.track.keys.map((k) => k.time)).toEqual(keys.map((k) => k.time));
   });
 
-  it.each(TANGENT_MODES)('version 1 with the tangent mode %s, unchanged', (tangents) => {
+  it.each(LECTURE_TANGENT_MODES)('version 1 with the tangent mode %s, unchanged', (tangents) => {
     const r = parseDocument(withTrack({ tangents }));
+    expect(r.ok && r.document.track.tangents).toBe(tangents);
+  });
+
+  it.each(TANGENT_MODES)('version 2 with the tangent mode %s, unchanged', (tangents) => {
+    const r = parseDocument({ ...withTrack({ tangents }), v: 2 });
     expect(r.ok && r.document.track.tangents).toBe(tangents);
   });
 

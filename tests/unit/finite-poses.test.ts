@@ -9,6 +9,7 @@ import { ReferenceTrack } from '../../web/core/ReferenceTrack';
 import { LARGEST_COORDINATE, LARGEST_KEY_TIME, SMALLEST_KEY_GAP } from '../../web/core/trackLimits';
 import type { Key, Quat, Track, Vec3 } from '../../web/core/types';
 import { parseDocument } from '../../web/state/persistence/documentSchema';
+import { CURRENT_VERSION } from '../../web/state/persistence/savedDocument';
 import { COMBINATIONS, trackOf, type Combination } from '../support/adversarialTracks';
 import { batchOn, batchPaths } from '../support/batchPaths';
 
@@ -123,7 +124,7 @@ const name = (c: Combination) => `${c.position}${c.tangents ? ` (${c.tangents})`
 describe.each(COMBINATIONS.map((c) => [name(c), c] as const))('%s', (_name, combination) => {
   it('gives finite poses and motion for every document the validator accepts', () => {
     fc.assert(fc.property(keysArb, (keys) => {
-      const result = parseDocument(JSON.parse(JSON.stringify({ v: 1, track: trackOf(keys, combination) })));
+      const result = parseDocument(JSON.parse(JSON.stringify({ v: CURRENT_VERSION, track: trackOf(keys, combination) })));
       const closest = Math.min(...keys.slice(1).map((k, i) => k.time - keys[i].time));
       if (!result.ok) {
         expect(['keysTooClose', 'timesNotIncreasing']).toContain(result.error.reason); // a gap below rounding merges the two times
@@ -149,7 +150,7 @@ describe.each(COMBINATIONS.map((c) => [name(c), c] as const))('%s', (_name, comb
       ];
       const tiny = keys.map((k, i) => ({ ...k, time: i * SMALLEST_KEY_GAP, position: k.position.map((x) => x * 1e-9) as Vec3 }));
       for (const track of [trackOf(keys, combination), trackOf(tiny, combination)]) {
-        expect(parseDocument({ v: 1, track }).ok).toBe(true);
+        expect(parseDocument({ v: CURRENT_VERSION, track }).ok).toBe(true);
         expectFinite(track);
       }
     }

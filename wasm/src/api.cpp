@@ -20,7 +20,7 @@ namespace {
 kf::Refusal lastRefusal = kf::kAccepted;
 
 // Bumped when a signature or a layout changes; the loader refuses a mismatching .wasm.
-constexpr int32_t kAbiVersion = 1;
+constexpr int32_t kAbiVersion = 2;
 
 }  // namespace
 
@@ -30,7 +30,7 @@ KF_EXPORT(kf_alloc) void* kf_alloc(int32_t bytes) { return bytes > 0 ? std::mall
 
 KF_EXPORT(kf_free) void kf_free(void* pointer) { std::free(pointer); }
 
-// keys: keyCount * 8 doubles [time, px, py, pz, qx, qy, qz, qw]; codes: indexes in types.ts's method lists.
+// keys: keyCount * 11 doubles [time, px, py, pz, qx, qy, qz, qw, tension, continuity, bias]; codes: indexes in types.ts's method lists.
 KF_EXPORT(kf_track_create)
 kf::Track* kf_track_create(const kf::RawKey* keys, int32_t keyCount, int32_t position, int32_t orientation,
                            int32_t tangents, int32_t eulerOrder) {

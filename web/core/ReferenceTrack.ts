@@ -20,8 +20,10 @@ export class ReferenceTrack {
   readonly times: number[];
   readonly positions: vec3[];
   readonly rotations: quat[];
-  /** Hermite tangents, one per key: per unit time, or per unit s with sample-code-axis (see tangentScale). */
+  /** Hermite tangents leaving each key: per unit time, or per unit s with sample-code-axis (see tangentScale). */
   readonly tangents: vec3[];
+  /** Hermite tangents arriving at each key: `tangents` itself except with 'tcb'. */
+  readonly incomingTangents: vec3[];
   /** B-spline control points P_{-1}..P_n (phantoms at both ends); solved ones for the interpolating B-spline. */
   readonly controlPoints: vec3[];
   /** Each key's Euler angles in the track's order. */
@@ -45,6 +47,7 @@ export class ReferenceTrack {
     this.positions = track.keys.map((k) => vec3.copy(v3(), k.position));
     this.rotations = track.keys.map((k) => normalizeKeyRotation(v4(), k.rotation));
     this.tangents = this.hermiteTangents(methods.tangents);
+    this.incomingTangents = methods.tangents === 'tcb' ? this.tcbTangents('incoming') : this.tangents;
     const solved = track.position === 'bspline-interpolating' ? solveInterpolatingBSpline(this.positions) : this.positions;
     this.controlPoints = bsplineWithPhantoms(solved);
     this.eulers = this.rotations.map((q) => quatToEuler(v3(), q, this.eulerOrder) as vec3);
@@ -122,7 +125,7 @@ export class ReferenceTrack {
         vec3.scale(out, p[i], w[0]);
         vec3.scaleAndAdd(out, out, p[i + 1], w[1]);
         vec3.scaleAndAdd(out, out, this.tangents[i], w[2] * this.tangentScale(i));
-        vec3.scaleAndAdd(out, out, this.tangents[i + 1], w[3] * this.tangentScale(i));
+        vec3.scaleAndAdd(out, out, this.incomingTangents[i + 1], w[3] * this.tangentScale(i));
         return vec3.scale(out, out, d ** -derivative);
       case 'bezier': {
         const { first, last } = bezierGroup(this.group, i, this.keyCount);
@@ -196,7 +199,31 @@ export class ReferenceTrack {
       case 'sample-code-axis': return this.sampleCodeAxisTangents();
       case 'catmull-rom': return this.catmullRomTangents();
       case 'clamped': return this.clampedTangents();
+      case 'tcb': return this.tcbTangents('outgoing');
     }
+  }
+
+  /**
+   * Kochanek–Bartels per key (tension t, continuity c, bias b) with the paper's scaling for uneven times,
+   * per unit time: with d₋ = pᵢ − pᵢ₋₁, d₊ = pᵢ₊₁ − pᵢ, k = (1 − t)/(tᵢ₊₁ − tᵢ₋₁),
+   * leaving vᵢ = k[(1+c)(1+b)d₋ + (1−c)(1−b)d₊], arriving k[(1−c)(1+b)d₋ + (1+c)(1−b)d₊] (all 0: Catmull-Rom).
+   * The end keys: (1 − t) times their segment's chord.
+   */
+  private tcbTangents(side: 'outgoing' | 'incoming'): vec3[] {
+    const p = this.positions;
+    const time = this.times;
+    const keys = this.track.keys;
+    const last = p.length - 1;
+    const chords = this.nextDifferenceTangents();
+    return p.map((_, i) => {
+      const [t, c, b] = keys[i].tcb ?? [0, 0, 0];
+      if (last === 0) return v3();
+      if (i === 0 || i === last) return vec3.scale(v3(), chords[i === 0 ? 0 : last - 1], 1 - t);
+      const k = (1 - t) / (time[i + 1] - time[i - 1]);
+      const [before, after] = side === 'outgoing' ? [(1 + c) * (1 + b), (1 - c) * (1 - b)] : [(1 - c) * (1 + b), (1 + c) * (1 - b)];
+      const out = vec3.scale(v3(), vec3.sub(v3(), p[i], p[i - 1]), k * before);
+      return vec3.scaleAndAdd(out, out, vec3.sub(v3(), p[i + 1], p[i]), k * after);
+    });
   }
 
   /**

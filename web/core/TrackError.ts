@@ -17,6 +17,8 @@ export enum TrackErrorCode {
   KeysTooClose = 13,
   TimeOutOfRange = 14,
   PositionOutOfRange = 15,
+  NonFiniteTcb = 16,
+  TcbOutOfRange = 17,
 }
 
 const MESSAGES: Record<TrackErrorCode, (key: number) => string> = {
@@ -34,6 +36,8 @@ const MESSAGES: Record<TrackErrorCode, (key: number) => string> = {
   [TrackErrorCode.OutOfMemory]: () => 'the core ran out of memory',
   [TrackErrorCode.KeysTooClose]: (k) => `key ${k}: time must be at least ${SMALLEST_KEY_GAP} s after key ${k - 1}'s`,
   [TrackErrorCode.TimeOutOfRange]: (k) => `key ${k}: time is outside -${LARGEST_KEY_TIME} … ${LARGEST_KEY_TIME} s`,
+  [TrackErrorCode.NonFiniteTcb]: (k) => `key ${k}: tension, continuity, bias are not three finite numbers`,
+  [TrackErrorCode.TcbOutOfRange]: (k) => `key ${k}: tension, continuity or bias outside -1 … 1`,
   [TrackErrorCode.PositionOutOfRange]: (k) => `key ${k}: position has a coordinate outside -${LARGEST_COORDINATE} … ${LARGEST_COORDINATE}`,
 };
 

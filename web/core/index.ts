@@ -43,7 +43,8 @@ export const WASM_FILES: Readonly<Record<CoreVariant, string>> = {
   simd: 'keyframe-core-simd.wasm',
 };
 
-const KEY_DOUBLES = 8; // [time, px, py, pz, qx, qy, qz, qw]
+const NO_TCB = [0, 0, 0];
+const KEY_DOUBLES = 11; // [time, px, py, pz, qx, qy, qz, qw, tension, continuity, bias]
 const POSE_DOUBLES = 16;
 const BYTES_PER_DOUBLE = 8;
 /** The most keys whose wire form fits kf_alloc's int32 byte count (the saved format's MAX_KEYS, 1,000, is far lower). */
@@ -168,11 +169,12 @@ function writeTuple(f64: Float64Array, at: number, value: unknown, length: numbe
 /** Writes keys in the wire layout at double index `at`; the core validates them, in its order. */
 function writeKeys(f64: Float64Array, at: number, keys: readonly unknown[]): void {
   for (let i = 0; i < keys.length; i++) {
-    const key = keys[i] as { time?: unknown; position?: unknown; rotation?: unknown } | null | undefined;
+    const key = keys[i] as { time?: unknown; position?: unknown; rotation?: unknown; tcb?: unknown } | null | undefined;
     const base = at + i * KEY_DOUBLES;
     f64[base] = numberOrNaN(key?.time);
     writeTuple(f64, base + 1, key?.position, 3);
     writeTuple(f64, base + 4, key?.rotation, 4);
+    writeTuple(f64, base + 8, key?.tcb ?? NO_TCB, 3);
   }
 }
 

@@ -8,6 +8,8 @@ export interface Key {
   time: number;
   position: Vec3;
   rotation: Quat;
+  /** Kochanek–Bartels tension, continuity, bias, each in [−1, 1]; read by the 'tcb' tangents only; default 0, 0, 0. */
+  tcb?: Vec3;
 }
 
 export type PositionMethod = 'linear' | 'hermite' | 'bezier' | 'bspline' | 'bspline-interpolating';
@@ -15,7 +17,7 @@ export type PositionMethod = 'linear' | 'hermite' | 'bezier' | 'bspline' | 'bspl
 export type LectureOrientationMethod = 'none' | 'euler' | 'slerp';
 export type LectureTangentMode = 'catmull-rom' | 'forward-axis' | 'next-difference' | 'sample-code-axis';
 export type OrientationMethod = LectureOrientationMethod;
-export type TangentMode = LectureTangentMode | 'clamped';
+export type TangentMode = LectureTangentMode | 'clamped' | 'tcb';
 export type EulerOrder = 'XYZ' | 'YXZ' | 'ZXY' | 'ZYX' | 'YZX' | 'XZY';
 
 export interface Track {
@@ -31,7 +33,7 @@ export interface Track {
 /** Every method, in the order of the core's enums (the index is the wire code). */
 export const POSITION_METHODS: readonly PositionMethod[] = ['linear', 'hermite', 'bezier', 'bspline', 'bspline-interpolating'];
 export const ORIENTATION_METHODS: readonly OrientationMethod[] = ['none', 'euler', 'slerp'];
-export const TANGENT_MODES: readonly TangentMode[] = ['catmull-rom', 'forward-axis', 'next-difference', 'sample-code-axis', 'clamped'];
+export const TANGENT_MODES: readonly TangentMode[] = ['catmull-rom', 'forward-axis', 'next-difference', 'sample-code-axis', 'clamped', 'tcb'];
 export const LECTURE_TANGENT_MODES: readonly LectureTangentMode[] = ['catmull-rom', 'forward-axis', 'next-difference', 'sample-code-axis'];
 export const LECTURE_ORIENTATION_METHODS: readonly LectureOrientationMethod[] = ['none', 'euler', 'slerp'];
 export const EULER_ORDERS: readonly EulerOrder[] = ['XYZ', 'YXZ', 'ZXY', 'ZYX', 'YZX', 'XZY'];

@@ -31,6 +31,8 @@ export function validateTrack(track: Track): Track {
     if (!withinCoordinateLimit(k.position)) throw new TrackError(TrackErrorCode.PositionOutOfRange, i);
     if (!isFiniteTuple(k.rotation, 4)) throw new TrackError(TrackErrorCode.NonFiniteRotation, i);
     if (k.rotation.every((c) => c === 0)) throw new TrackError(TrackErrorCode.ZeroRotation, i);
+    if (k.tcb !== undefined && !isFiniteTuple(k.tcb, 3)) throw new TrackError(TrackErrorCode.NonFiniteTcb, i);
+    if (k.tcb?.some((x) => Math.abs(x) > 1)) throw new TrackError(TrackErrorCode.TcbOutOfRange, i);
     if (i > 0 && !(k.time > keys[i - 1].time)) throw new TrackError(TrackErrorCode.TimesNotIncreasing, i);
     if (i > 0 && !(k.time - keys[i - 1].time >= SMALLEST_STORED_GAP)) throw new TrackError(TrackErrorCode.KeysTooClose, i);
   }

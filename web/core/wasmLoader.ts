@@ -19,7 +19,7 @@ export interface CoreExports {
 }
 
 /** The ABI version this loader speaks (kAbiVersion in wasm/src/api.cpp). */
-export const CORE_ABI_VERSION = 1;
+export const CORE_ABI_VERSION = 2;
 
 const FUNCTIONS: readonly (keyof CoreExports)[] = [
   'kf_abi_version', 'kf_alloc', 'kf_free', 'kf_track_create', 'kf_last_error', 'kf_last_error_key',

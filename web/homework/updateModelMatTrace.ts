@@ -102,7 +102,7 @@ function tracePosition(out: UpdateModelMatTrace, track: ReferenceTrack, time: nu
         usePoints(out, track.positions, i, i, 2);
         out.tangentScale = track.tangentScale(i);
         usePoint(out, 2, track.tangents[i], i, out.tangentScale);
-        usePoint(out, 3, track.tangents[i + 1], i + 1, out.tangentScale);
+        usePoint(out, 3, track.incomingTangents[i + 1], i + 1, out.tangentScale);
         out.pointCount = 4;
         hermiteBasis(out.weights, out.s);
         break;

@@ -155,7 +155,7 @@ export class ConstructionOverlay {
     this.point('control', p[i], weightText(this.weights[0]));
     this.point('control', p[i + 1], weightText(this.weights[1]));
     this.arrow(0, p[i], reference.tangents[i], handle, weightText(this.weights[2]));
-    this.arrow(1, p[i + 1], reference.tangents[i + 1], handle, weightText(this.weights[3]));
+    this.arrow(1, p[i + 1], reference.incomingTangents[i + 1], handle, weightText(this.weights[3]));
     this.setState(i, s, s, 3, i, 4);
   }
 

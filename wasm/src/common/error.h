@@ -21,6 +21,8 @@ enum class Error : int32_t {
   KeysTooClose = 13,        // a key closer to the previous one than the smallest gap (limits.h)
   TimeOutOfRange = 14,      // |time| above kLargestKeyTime
   PositionOutOfRange = 15,  // a |coordinate| above kLargestCoordinate
+  NonFiniteTcb = 16,        // a tension, continuity or bias that is not a finite number
+  TcbOutOfRange = 17,       // a tension, continuity or bias outside [-1, 1]
 };
 
 // A refusal says what is wrong and with which key (-1 when no key is to blame).

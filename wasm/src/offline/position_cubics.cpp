@@ -11,11 +11,13 @@ void linear(const RawKey* keys, int32_t n, Segment* segments) {
   }
 }
 
-void hermite(const RawKey* keys, int32_t n, const Vec3* tangents, bool perSegment, Segment* segments) {
+// Segment i leaves key i along its outgoing tangent and arrives at key i + 1 along that key's incoming one.
+void hermite(const RawKey* keys, int32_t n, const Vec3* outgoing, const Vec3* incoming, bool perSegment,
+             Segment* segments) {
   for (int32_t i = 0; i < n - 1; ++i) {
     // Tangents per unit time take the duration into s; the sample code's are per unit s already.
     const double d = perSegment ? 1.0 : keys[i + 1].time - keys[i].time;
-    const Vec3 geometry[4] = {keys[i].position, keys[i + 1].position, d * tangents[i], d * tangents[i + 1]};
+    const Vec3 geometry[4] = {keys[i].position, keys[i + 1].position, d * outgoing[i], d * incoming[i + 1]};
     segments[i].position = applyBasis(kHermite, geometry);
   }
 }
@@ -48,8 +50,8 @@ void buildPositionCubics(const RawKey* keys, const Quat* rotations, int32_t keyC
   if (n < 2) return;
   switch (methods.position) {
     case PositionMethod::Hermite:
-      hermiteTangents(keys, rotations, n, methods.tangents, scratch.points);
-      hermite(keys, n, scratch.points, tangentsPerSegmentParameter(methods.tangents), segments);
+      hermiteTangents(keys, rotations, n, methods.tangents, scratch.points, scratch.incoming);
+      hermite(keys, n, scratch.points, scratch.incoming, tangentsPerSegmentParameter(methods.tangents), segments);
       break;
     case PositionMethod::Bezier: bezier(keys, n, segments); break;
     case PositionMethod::BSpline:

@@ -1,4 +1,5 @@
-// Hermite tangents: Catmull-Rom (the neighbours' chord), Catmull-Rom limited so no segment overshoots, along
+// Hermite tangents: Catmull-Rom (the neighbours' chord), Catmull-Rom limited so no segment overshoots,
+// Kochanek–Bartels (tension, continuity, bias per key: different tangents arriving and leaving), along
 // each key's forward axis, the chord to the next key (the lecture's first way) or the sample code's negated
 // third rotation column (its second way).
 #include "offline/compile_steps.h"
@@ -37,6 +38,22 @@ void clamped(const RawKey* keys, int32_t n, Vec3* tangents) {
   }
 }
 
+// Kochanek–Bartels with the paper's scaling for uneven key times, per unit time: both tangents are
+// 2/(h₋ + h₊) times a blend of the chords d₋ = pᵢ − pᵢ₋₁ and d₊ = pᵢ₊₁ − pᵢ (all zero: Catmull-Rom). The end keys
+// take (1 − tension) times their segment's chord.
+void tcb(const RawKey* keys, int32_t n, Vec3* outgoing, Vec3* incoming) {
+  outgoing[0] = incoming[0] = (1 - keys[0].tcb.x) * chord(keys[0], keys[1]);
+  outgoing[n - 1] = incoming[n - 1] = (1 - keys[n - 1].tcb.x) * chord(keys[n - 2], keys[n - 1]);
+  for (int32_t i = 1; i < n - 1; ++i) {
+    const double t = keys[i].tcb.x, c = keys[i].tcb.y, b = keys[i].tcb.z;
+    const Vec3 before = keys[i].position - keys[i - 1].position;
+    const Vec3 after = keys[i + 1].position - keys[i].position;
+    const double k = (1 - t) / (keys[i + 1].time - keys[i - 1].time);
+    outgoing[i] = (k * (1 + c) * (1 + b)) * before + (k * (1 - c) * (1 - b)) * after;
+    incoming[i] = (k * (1 - c) * (1 + b)) * before + (k * (1 + c) * (1 - b)) * after;
+  }
+}
+
 // The lecture's first way: the difference to the next key (the last key: the last segment's).
 void nextDifference(const RawKey* keys, int32_t n, Vec3* tangents) {
   for (int32_t i = 0; i < n - 1; ++i) tangents[i] = chord(keys[i], keys[i + 1]);
@@ -56,16 +73,21 @@ void forwardAxis(const RawKey* keys, const Quat* rotations, int32_t n, Vec3* tan
 
 }  // namespace
 
-void hermiteTangents(const RawKey* keys, const Quat* rotations, int32_t keyCount, TangentMode mode, Vec3* tangents) {
+void hermiteTangents(const RawKey* keys, const Quat* rotations, int32_t keyCount, TangentMode mode, Vec3* outgoing,
+                     Vec3* incoming) {
   if (keyCount < 2) return;
+  if (mode == TangentMode::Tcb) return tcb(keys, keyCount, outgoing, incoming);
+  Vec3* tangents = outgoing;
   switch (mode) {
     case TangentMode::ForwardAxis: forwardAxis(keys, rotations, keyCount, tangents); break;
     case TangentMode::NextDifference: nextDifference(keys, keyCount, tangents); break;
     case TangentMode::SampleCodeAxis: sampleCodeAxis(rotations, keyCount, tangents); break;
     case TangentMode::Clamped: clamped(keys, keyCount, tangents); break;
     case TangentMode::CatmullRom:
+    case TangentMode::Tcb:
     case TangentMode::Count: catmullRom(keys, keyCount, tangents); break;
   }
+  for (int32_t i = 0; i < keyCount; ++i) incoming[i] = outgoing[i];
 }
 
 }  // namespace kf

@@ -41,15 +41,16 @@ TrackStorage allocateTrack(int32_t n) {
 // Compile-time-only memory: normalized rotations, tangents or control points, solver scratch.
 struct Workspace {
   Quat* rotations = nullptr;
-  PositionScratch position{nullptr, nullptr};
+  PositionScratch position{nullptr, nullptr, nullptr};
 
   bool allocate(int32_t n) {
     const size_t count = size_t(n) + 2;
-    if (count > SIZE_MAX / (sizeof(Quat) + sizeof(Vec3) + sizeof(double))) return false;
-    rotations = static_cast<Quat*>(std::malloc(count * (sizeof(Quat) + sizeof(Vec3) + sizeof(double))));
+    if (count > SIZE_MAX / (sizeof(Quat) + 2 * sizeof(Vec3) + sizeof(double))) return false;
+    rotations = static_cast<Quat*>(std::malloc(count * (sizeof(Quat) + 2 * sizeof(Vec3) + sizeof(double))));
     if (rotations == nullptr) return false;
     position.points = reinterpret_cast<Vec3*>(rotations + count);
-    position.values = reinterpret_cast<double*>(position.points + count);
+    position.incoming = position.points + count;
+    position.values = reinterpret_cast<double*>(position.incoming + count);
     return true;
   }
   ~Workspace() { std::free(rotations); }

@@ -17,6 +17,8 @@ bool withinCoordinateLimit(Vec3 v) {
   return std::fabs(v.x) <= kLargestCoordinate && std::fabs(v.y) <= kLargestCoordinate && std::fabs(v.z) <= kLargestCoordinate;
 }
 
+bool withinUnit(Vec3 v) { return std::fabs(v.x) <= 1 && std::fabs(v.y) <= 1 && std::fabs(v.z) <= 1; }
+
 bool isZero(Quat q) { return q.x == 0 && q.y == 0 && q.z == 0 && q.w == 0; }
 
 }  // namespace
@@ -41,6 +43,8 @@ Refusal validateKeys(const RawKey* keys, int32_t keyCount) {
     if (!withinCoordinateLimit(key.position)) return {Error::PositionOutOfRange, i};
     if (!finite(key.rotation)) return {Error::NonFiniteRotation, i};
     if (isZero(key.rotation)) return {Error::ZeroRotation, i};
+    if (!finite(key.tcb)) return {Error::NonFiniteTcb, i};
+    if (!withinUnit(key.tcb)) return {Error::TcbOutOfRange, i};
     if (i > 0 && !(key.time > keys[i - 1].time)) return {Error::TimesNotIncreasing, i};
     if (i > 0 && !(key.time - keys[i - 1].time >= kSmallestStoredGap)) return {Error::KeysTooClose, i};
   }

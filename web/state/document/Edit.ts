@@ -18,6 +18,8 @@ export type Edit =
   | { readonly type: 'setPositionMethod'; readonly method: PositionMethod }
   | { readonly type: 'setOrientationMethod'; readonly method: OrientationMethod }
   | { readonly type: 'setTangentMode'; readonly mode: TangentMode }
+  /** Key `index`'s tension, continuity, bias, each clamped to [−1, 1]; all 0 removes them (the default). */
+  | { readonly type: 'setKeyTcb'; readonly index: number; readonly tcb: Vec3 }
   | { readonly type: 'setEulerOrder'; readonly order: EulerOrder }
   | { readonly type: 'setView'; readonly options: Partial<ViewOptions> }
   | { readonly type: 'replaceDocument'; readonly document: StudioDocument };

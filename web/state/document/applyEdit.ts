@@ -1,4 +1,4 @@
-import type { Key, Track } from '../../core/types';
+import type { Key, Track, Vec3 } from '../../core/types';
 import type { Edit } from './Edit';
 import { MAX_MAGNITUDE } from '../persistence/documentSchema';
 import { EditRefused } from './EditRefused';
@@ -42,6 +42,10 @@ export function applyEdit(doc: StudioDocument, edit: Edit): StudioDocument {
       return withTrack(doc, { tangents: edit.mode });
     case 'setEulerOrder':
       return withTrack(doc, { eulerOrder: edit.order });
+    case 'setKeyTcb':
+      checkIndex(doc, edit.index);
+      checkNumbers(edit.tcb);
+      return withKeys(doc, doc.track.keys.map((k, i) => (i === edit.index ? withTcb(k, edit.tcb) : k)));
     case 'setView': {
       const view = { ...doc.view, ...edit.options };
       view.playbackSpeed = Math.min(MAX_PLAYBACK_SPEED, Math.max(MIN_PLAYBACK_SPEED, view.playbackSpeed));
@@ -93,6 +97,13 @@ function withKeys(doc: StudioDocument, keys: Key[]): StudioDocument {
 
 function withKey(doc: StudioDocument, index: number, patch: Partial<Key>): StudioDocument {
   return withKeys(doc, doc.track.keys.map((k, i) => (i === index ? { ...k, ...patch } : k)));
+}
+
+/** `key` with `tcb` clamped to [−1, 1], or without a `tcb` when all three are 0 (so the document needs no newer format). */
+function withTcb(key: Key, tcb: Vec3): Key {
+  const { tcb: _, ...plain } = key;
+  const clamped = tcb.map((x) => Math.min(1, Math.max(-1, x)) + 0) as Vec3;
+  return clamped.every((x) => x === 0) ? plain : { ...plain, tcb: clamped };
 }
 
 function withTrack(doc: StudioDocument, patch: Partial<Track>): StudioDocument {

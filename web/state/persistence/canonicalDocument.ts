@@ -1,11 +1,12 @@
 import type { Key, Track } from '../../core/types';
-import type { SavedDocument } from './savedDocument';
+import { formatVersionOf, type SavedDocument } from './savedDocument';
 import type { ViewOptions } from '../document/StudioDocument';
 import { isUnitQuat, normalizeQuat } from '../../core/quaternion';
 
 /**
  * The canonical form of a document: what a link or a file stores, so what comes back from one.
- * Key positions and rotations and the playback speed keep 6 significant digits (≤ 5e-6 relative error:
+ * The format version is the oldest that holds the track (formatVersionOf).
+ * Key positions, rotations, TCB values and the playback speed keep 6 significant digits (≤ 5e-6 relative error:
  * invisible, and it halves the link). Times and the camera stay exact: rounding could merge two keys,
  * or put the camera on its target, and the link would no longer load.
  * The app canonicalizes a document when it stores it, so saving and loading change nothing it shows.
@@ -32,9 +33,10 @@ function each<T extends readonly number[]>(values: T, f: (x: number) => number):
 
 /** A fresh copy of `doc` in canonical form: known fields only, rotations unit, numbers rounded. Idempotent. */
 export function canonicalize(doc: SavedDocument): SavedDocument {
+  const track = canonicalTrack(doc.track);
   return {
-    v: 1,
-    track: canonicalTrack(doc.track),
+    v: formatVersionOf(track),
+    track,
     view: canonicalView(doc.view),
     ...(doc.camera && { camera: { position: each(doc.camera.position, exact), target: each(doc.camera.target, exact) } }),
     ...(doc.model && { model: { kind: doc.model.kind, name: doc.model.name } }),
@@ -53,7 +55,8 @@ function canonicalTrack(track: Track): Track {
 
 function canonicalKey(key: Key): Key {
   const rotation = isUnitQuat(key.rotation) ? key.rotation : normalizeQuat(key.rotation);
-  return { time: exact(key.time), position: each(key.position, round), rotation: each(rotation, round) };
+  const tcb = key.tcb && { tcb: each(key.tcb, round) };
+  return { time: exact(key.time), position: each(key.position, round), rotation: each(rotation, round), ...tcb };
 }
 
 function canonicalView(view: ViewOptions): ViewOptions {

@@ -1,20 +1,24 @@
 import * as v from 'valibot';
 import { LARGEST_COORDINATE, LARGEST_KEY_TIME, SMALLEST_KEY_GAP, SMALLEST_STORED_GAP } from '../../core/trackLimits';
-import { EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, TANGENT_MODES, type Track } from '../../core/types';
+import {
+  EULER_ORDERS, LECTURE_ORIENTATION_METHODS, LECTURE_TANGENT_MODES, ORIENTATION_METHODS, POSITION_METHODS, TANGENT_MODES, type Track, type Vec3,
+} from '../../core/types';
 import { isUnitQuat, normalizeQuat } from '../../core/quaternion';
 import {
   documentError, documentNote, type DocumentError, type ErrorReason, type Expected, type Note, type ReasonParams,
 } from './documentReasons';
 import { DEFAULT_VIEW, MAX_PLAYBACK_SPEED, MIN_PLAYBACK_SPEED } from '../document/StudioDocument';
-import { CURRENT_VERSION, type SavedDocument } from './savedDocument';
+import { CURRENT_VERSION, type FormatVersion, type SavedDocument } from './savedDocument';
 
 /**
  * The saved and shared document format and its one validator, `parseDocument`: every document that
  * enters the app (a link, a file, localStorage) goes through it.
  *
- * Versions: 1 is the first and only one. There is no version 0 (nothing was saved before it), so a
- * bare Track without the `{ v: 1 }` wrapper is 'notADocument'. A later format bumps `v` and adds a
- * migration from 1 here; this build refuses it as 'newerVersion' instead of guessing.
+ * Versions: 1 has the lecture's methods only; 2 adds the tangent modes beyond them ('clamped', 'tcb')
+ * and each key's optional `tcb: [tension, continuity, bias]`, each in [−1, 1]. A version 1 document is
+ * read as version 1 always was (a `tcb` in it is an unknown field, dropped). There is no version 0
+ * (nothing was saved before 1), so a bare Track without the `{ v: 1 }` wrapper is 'notADocument'. A later
+ * format bumps `v` and adds its reading here; this build refuses it as 'newerVersion' instead of guessing.
  */
 
 export const MAX_KEYS = 1000;
@@ -85,9 +89,15 @@ const quat = v.pipe(
   v.strictTuple([coordinate, coordinate, coordinate, coordinate], expected('fourNumbers')),
   v.check((q) => q.some((c) => c !== 0), because('zeroRotation')),
 );
-const key = record({ time: coordinate, position: vec3, rotation: quat });
+const isTcbValue = (x: unknown): boolean => typeof x === 'number' && Number.isFinite(x) && Math.abs(x) <= 1;
+const tcb = v.pipe(
+  v.custom<Vec3>((x) => Array.isArray(x) && x.length === 3, expected('threeNumbers')),
+  v.check((t) => t.every(isTcbValue), because('badTcb')),
+);
+const keyV1 = record({ time: coordinate, position: vec3, rotation: quat });
+const keyV2 = record({ time: coordinate, position: vec3, rotation: quat, tcb: v.optional(tcb) });
 
-type ParsedKey = v.InferOutput<typeof key>;
+type ParsedKey = v.InferOutput<typeof keyV2>;
 
 /** Reports the first key whose time is not after the previous key's by the smallest gap, as the core checks. */
 function checkKeyGaps({ dataset, addIssue }: v.RawCheckContext<ParsedKey[]>): void {
@@ -105,22 +115,30 @@ function checkKeyGaps({ dataset, addIssue }: v.RawCheckContext<ParsedKey[]>): vo
   });
 }
 
-const keys = v.pipe(
-  v.custom<unknown[]>(Array.isArray, expected('array')),
-  v.minLength(1, because('noKeys')),
-  // Counted before any element is visited, so an oversized array costs nothing.
-  v.maxLength(MAX_KEYS, (issue) => because('tooManyKeys', { count: issue.input.length, max: MAX_KEYS })),
-  v.array(key),
-  v.rawCheck(checkKeyGaps),
-);
+function keys(key: typeof keyV1 | typeof keyV2) {
+  return v.pipe(
+    v.custom<unknown[]>(Array.isArray, expected('array')),
+    v.minLength(1, because('noKeys')),
+    // Counted before any element is visited, so an oversized array costs nothing.
+    v.maxLength(MAX_KEYS, (issue) => because('tooManyKeys', { count: issue.input.length, max: MAX_KEYS })),
+    v.array(key),
+    v.rawCheck(checkKeyGaps),
+  );
+}
 
-const track = record({
-  keys,
-  position: method('position', POSITION_METHODS),
-  orientation: method('orientation', ORIENTATION_METHODS),
-  tangents: v.optional(method('tangents', TANGENT_MODES)),
-  eulerOrder: v.optional(method('eulerOrder', EULER_ORDERS)),
-});
+/** A track whose keys are `key`s and whose orientation and tangents are among the names a version knows. */
+function trackOf(key: typeof keyV1 | typeof keyV2, orientations: readonly string[], tangents: readonly string[]) {
+  return record({
+    keys: keys(key),
+    position: method('position', POSITION_METHODS),
+    orientation: method('orientation', orientations),
+    tangents: v.optional(method('tangents', tangents)),
+    eulerOrder: v.optional(method('eulerOrder', EULER_ORDERS)),
+  });
+}
+
+const trackV1 = trackOf(keyV1, LECTURE_ORIENTATION_METHODS, LECTURE_TANGENT_MODES);
+const trackV2 = trackOf(keyV2, ORIENTATION_METHODS, TANGENT_MODES);
 
 const view = record({
   showTrajectory: flag('showTrajectory'),
@@ -141,13 +159,20 @@ const model = record({
   name: v.pipe(v.string(expected('modelName')), v.regex(MODEL_NAME, expected('modelName'))),
 });
 
-const documentSchema: v.GenericSchema<unknown, SavedDocument> = record({
-  v: v.literal(CURRENT_VERSION, because('notADocument')), // checked first by readVersion
-  track,
-  view: v.optional(view, () => ({})),
-  camera: v.optional(camera),
-  model: v.optional(model),
-});
+function documentSchema<V extends FormatVersion>(version: V, track: typeof trackV1 | typeof trackV2) {
+  return record({
+    v: v.literal(version, because('notADocument')), // checked first by readVersion
+    track,
+    view: v.optional(view, () => ({})),
+    camera: v.optional(camera),
+    model: v.optional(model),
+  }) as unknown as v.GenericSchema<unknown, SavedDocument>;
+}
+
+const DOCUMENT_SCHEMAS: Readonly<Record<FormatVersion, v.GenericSchema<unknown, SavedDocument>>> = {
+  1: documentSchema(1, trackV1),
+  2: documentSchema(2, trackV2),
+};
 
 /** The document `json` holds (a fresh object, unknown fields dropped), or why it cannot be loaded. Never throws. */
 export function parseDocument(json: unknown): ParseResult {
@@ -155,7 +180,7 @@ export function parseDocument(json: unknown): ParseResult {
     const version = readVersion(json);
     if (version === undefined) return refusal('notADocument');
     if (version > CURRENT_VERSION) return refusal('newerVersion', 'v', { version, supported: CURRENT_VERSION });
-    const result = v.safeParse(documentSchema, json, { abortEarly: true });
+    const result = v.safeParse(DOCUMENT_SCHEMAS[version as FormatVersion], json, { abortEarly: true });
     return result.success ? withUnitRotations(result.output) : { ok: false, error: toDocumentError(result.issues[0]) };
   } catch {
     // Only input that JSON.parse cannot make gets here (a throwing getter, a hostile proxy).

@@ -1,8 +1,20 @@
 // The saved and shared document: its version and its types (the validator is documentSchema.ts).
-import type { Track, Vec3 } from '../../core/types';
+import { LECTURE_ORIENTATION_METHODS, LECTURE_TANGENT_MODES, type LectureOrientationMethod, type LectureTangentMode, type Track, type Vec3 } from '../../core/types';
 import type { ViewOptions } from '../document/StudioDocument';
 
-export const CURRENT_VERSION = 1;
+export const CURRENT_VERSION = 2;
+export type FormatVersion = 1 | 2;
+
+/**
+ * The version a track is written in: 1 when it uses only the lecture's methods and no key has TCB values
+ * (so a build from before version 2, such as an offline copy still cached, opens it), else 2.
+ */
+export function formatVersionOf(track: Track): FormatVersion {
+  const lecture = LECTURE_ORIENTATION_METHODS.includes(track.orientation as LectureOrientationMethod)
+    && (track.tangents === undefined || LECTURE_TANGENT_MODES.includes(track.tangents as LectureTangentMode))
+    && track.keys.every((k) => k.tcb === undefined);
+  return lecture ? 1 : 2;
+}
 
 export interface CameraView {
   readonly position: Vec3;
@@ -16,7 +28,7 @@ export interface BuiltinModel {
 }
 
 export interface SavedDocument {
-  readonly v: typeof CURRENT_VERSION;
+  readonly v: FormatVersion;
   readonly track: Track;
   readonly view: ViewOptions;
   readonly camera?: CameraView;

@@ -21,6 +21,7 @@ const TANGENT_TEX: Readonly<Record<TangentMode, string>> = {
   'forward-axis': String.raw`\mathbf v_i = R_i\begin{pmatrix}0\\0\\1\end{pmatrix}\frac{\lvert\mathbf p_{i+1}-\mathbf p_i\rvert}{t_{i+1}-t_i}`,
   'next-difference': String.raw`\mathbf v_i = \frac{\mathbf p_{i+1}-\mathbf p_i}{t_{i+1}-t_i}\quad(\mathbf v_{n-1} = \mathbf v_{n-2})`,
   clamped: String.raw`v_{i,x} = \begin{cases}0 & \delta_{i-1,x}\,\delta_{i,x} \le 0\\ \operatorname{sign}(c_x)\min\big(\lvert c_x\rvert,\ 3\min(\lvert\delta_{i-1,x}\rvert, \lvert\delta_{i,x}\rvert)\big) & \text{otherwise}\end{cases}\quad \mathbf c = \frac{\mathbf p_{i+1}-\mathbf p_{i-1}}{t_{i+1}-t_{i-1}},\ \boldsymbol\delta_i = \frac{\mathbf p_{i+1}-\mathbf p_i}{t_{i+1}-t_i}\ \text{(each of }x, y, z\text{)}`,
+  tcb: String.raw`\begin{aligned}\mathbf v_i^{\text{out}} &= k\big[(1+c)(1+b)(\mathbf p_i-\mathbf p_{i-1}) + (1-c)(1-b)(\mathbf p_{i+1}-\mathbf p_i)\big]\\ \mathbf v_i^{\text{in}} &= k\big[(1-c)(1+b)(\mathbf p_i-\mathbf p_{i-1}) + (1+c)(1-b)(\mathbf p_{i+1}-\mathbf p_i)\big],\quad k = \frac{1-t}{t_{i+1}-t_{i-1}}\end{aligned}`,
   'sample-code-axis': String.raw`\begin{aligned}\mathbf v_i &= -R_i\begin{pmatrix}0\\0\\1\end{pmatrix}\\ \mathbf p(s) &= H_0\,\mathbf p_i + H_1\,\mathbf p_{i+1} + h_0\,\mathbf v_i + h_1\,\mathbf v_{i+1}\end{aligned}`,
 };
 
