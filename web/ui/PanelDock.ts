@@ -58,6 +58,8 @@ export class PanelDock {
   add(entry: DockEntry): void {
     this.entries.push(entry);
     this.root.append(entry.element);
+    // On a sheet the scene comes first: the settings start folded.
+    if (this.sheet && entry.fold) entry.fold();
     // A folding panel (lil-gui) marks its state on an element inside.
     this.observer.observe(entry.element, { attributes: true, attributeFilter: ['hidden', 'class'], subtree: entry.isOpen !== undefined });
     this.update();
@@ -73,6 +75,7 @@ export class PanelDock {
     if (sheet === this.sheet) return;
     this.sheet = sheet;
     this.overlay.classList.toggle('dock-sheet', sheet);
+    if (sheet) this.foldAll();
     this.update();
   }
 
