@@ -33,6 +33,7 @@ export const WORD_CHUNKS: Readonly<Record<string, { readonly root: string; reado
   inspector: { root: 'web/ui/homework/InspectorPanel.ts', words: ['inspector'] },
   cppExport: { root: 'web/ui/homework/CppExportDialog.ts', words: ['cpp'] },
   keyFields: { root: 'web/ui/editor/KeyFields.ts', words: ['keyFields'] },
+  tcbFields: { root: 'web/ui/editor/TcbFields.ts', words: ['tcbFields'] },
 };
 
 /** Words of a group above that the player or the crowd page shows too: they stay in the first load. */

@@ -31,6 +31,8 @@ const KEY_SETS: Record<string, Key[]> = {
   ],
   negative: [key(-2, [0, 0, 0], 0), key(-0.5, [2, 1, 0], 90), key(0.25, [2, 2, 2], 45, 45), key(2, [0, 1, 3], -90)],
   two: [key(1, [0, 0, 0], 0), key(2.5, [3, 1, -2], 135, 20)],
+  /** TCB values (read by the tcb tangents only): a corner (continuity ≠ 0), so the in- and out-tangents differ. */
+  tcb: [key(0, [0, 1, 0], 0), { ...key(0.7, [2, 2, -1], 40), tcb: [0.3, -0.8, 0.5] }, { ...key(2, [3, 0, 1], 80), tcb: [-1, 1, -1] }, key(2.4, [1, 1, 2], 20)],
   one: [key(1, [1, 2, 3], 30, 10)],
 };
 

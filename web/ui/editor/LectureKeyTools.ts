@@ -5,6 +5,7 @@ import type { CppExportDialog } from '../homework/CppExportDialog';
 import { element } from '../dom';
 import type { Localizer } from '../strings';
 import type { KeyFields } from './KeyFields';
+import type { TcbFields } from './TcbFields';
 import { errorDetail } from '../../core/errorDetail';
 
 export interface LectureKeyToolsDeps {
@@ -28,6 +29,8 @@ export class LectureKeyTools {
   /** The number fields' panel (hidden until opened). */
   readonly fieldsElement = element('aside', 'key-fields');
   private fields: KeyFields | null = null;
+  /** The selected key's TCB values, under its number fields (shown with 'tcb' tangents). */
+  private tcb: TcbFields | null = null;
   private fieldsPending: Promise<KeyFields | null> | null = null;
   private dialog: Promise<CppExportDialog | null> | null = null;
   private dialogShown: CppExportDialog | null = null;
@@ -66,6 +69,7 @@ export class LectureKeyTools {
     void this.loadFields().then((fields) => {
       if (!fields || !this.wantFields) return;
       fields.show(this.deps.store.document.track, this.deps.selected());
+      this.tcb?.show(this.deps.store.document.track, this.deps.selected());
       fields.setOpen(true);
       if (focus) fields.focusFirst();
     });
@@ -74,6 +78,7 @@ export class LectureKeyTools {
   /** Follows the document and the selection (every change, a drag's steps too). */
   show(track: Track, selected: number | null): void {
     this.fields?.show(track, selected);
+    this.tcb?.show(track, selected);
   }
 
   openCppExport(): void {
@@ -89,11 +94,14 @@ export class LectureKeyTools {
   }
 
   private loadFields(): Promise<KeyFields | null> {
-    this.fieldsPending ??= import('./KeyFields').then(
-      ({ KeyFields }) => (this.fields = new KeyFields(this.fieldsElement, this.deps.localizer, {
-        edit: (edit) => this.deps.store.apply(edit),
-        close: () => this.setFieldsOpen(false),
-      })),
+    const { store, localizer } = this.deps;
+    this.fieldsPending ??= Promise.all([import('./KeyFields'), import('./TcbFields')]).then(
+      ([{ KeyFields }, { TcbFields }]) => {
+        this.fields = new KeyFields(this.fieldsElement, localizer, { edit: (edit) => store.apply(edit), close: () => this.setFieldsOpen(false) });
+        this.tcb = new TcbFields(localizer, store);
+        this.fieldsElement.append(this.tcb.root);
+        return this.fields;
+      },
       (error: unknown) => this.failed(error, () => {
         this.fieldsPending = null;
         this.wantFields = false;
