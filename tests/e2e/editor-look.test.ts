@@ -84,8 +84,8 @@ describe('help and language', () => {
     await help.waitFor({ state: 'visible', timeout: 5000 });
     const shown = await help.innerText();
     for (const line of [
-      'Click the ground: add a key there', 'Drag the gizmo: move or rotate the selected key', 'Drag on the timeline: scrub the time',
-      'Drag a key on the timeline: change its time', 'Drop an OBJ (+MTL) file: replace the model',
+      'Click or tap the ground\nadds a key there', 'Drag the gizmo’s arrows or rings\nmoves or rotates the selected key', 'Drag along the timeline\nmoves the time',
+      'Drag a key on the timeline\nchanges its time', 'Drop an OBJ (+MTL) or glTF file\nreplaces the model', 'Wheel or pinch\nzooms',
       'Position: Bézier', 'Orientation: Quaternion slerp', 'Play / pause', 'Delete the selected key', 'Next Euler order',
     ]) expect(shown, 'the help lists').toContain(line);
     const keys = await help.locator('kbd').allTextContents();

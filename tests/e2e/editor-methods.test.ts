@@ -22,6 +22,8 @@ const ORIENTATIONS: readonly { method: OrientationMethod; label: string; key: st
 const TANGENTS_AFTER_FORWARD_AXIS = [
   ['next-difference', 'To the next key'],
   ['sample-code-axis', 'Key axis (−Z)'],
+  ['clamped', 'No overshoot (per axis)'],
+  ['tcb', 'TCB (per key)'],
 ] as const;
 /** A time between keys 2 and 3, where every method gives its own pose. */
 const FIXED_TIME = 2.4;
@@ -99,7 +101,7 @@ describe('interpolation methods', () => {
     await app.finish();
   });
 
-  it('6 cycles the four Hermite tangent modes and 0 the Euler order, and the pose follows', async () => {
+  it('6 cycles the Hermite tangent modes and 0 the Euler order, and the pose follows', async () => {
     const { app, time } = await openAtFixedTime();
     const hermite = await poseWith(app, 'hermite', 'slerp', time);
     await app.press('6');
@@ -109,7 +111,7 @@ describe('interpolation methods', () => {
     expect(await app.menuSelect('Hermite tangents').inputValue()).toBe('Key front (+Z)');
     await expectBadge(app, 0, 'Hermite · Key front (+Z)');
 
-    // 6 goes on through the lecture's two ways and back to Catmull-Rom.
+    // 6 goes on through the lecture's two ways, no overshoot and TCB, and back to Catmull-Rom.
     const poses = [hermite, forwardAxis];
     for (const [mode, label] of TANGENTS_AFTER_FORWARD_AXIS) {
       await app.press('6');
@@ -119,7 +121,8 @@ describe('interpolation methods', () => {
       await expectBadge(app, 0, `Hermite · ${label}`);
       await expectBadgeClearOfToolbars(app);
     }
-    expectAllDifferent(poses.map(translation), ['catmull-rom', 'forward-axis', 'next-difference', 'sample-code-axis'], 1e-3);
+    expectAllDifferent(poses.slice(0, 5).map(translation), ['catmull-rom', 'forward-axis', 'next-difference', 'sample-code-axis', 'clamped'], 1e-3);
+    expect(maxDifference(translation(poses[5]), translation(hermite)), 'TCB with every value 0 is Catmull-Rom').toBeLessThan(1e-9);
     await app.press('6');
     await app.waitFor((h) => h.document().track.tangents === 'catmull-rom');
     expect(maxDifference(await poseWith(app, 'hermite', 'slerp', time), hermite), 'the cycle comes back to Catmull-Rom').toBeLessThan(1e-12);

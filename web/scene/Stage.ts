@@ -41,6 +41,8 @@ export class Stage {
   private readonly freeAreaListeners: (() => void)[] = [];
   /** True while the camera frames the keys for the app (frame-all, the start): a new free area frames them again. Moving the camera or placing it from a document ends it. */
   framing = false;
+  /** True while the app itself moves the camera (framing the keys): no change of the user's to save. */
+  cameraByApp = false;
   /** The part of the canvas no panel covers, where the view is centred and framed; null: the whole canvas. */
   private free: ScreenArea | null = null;
   private readonly projected = new Vector3();

@@ -110,7 +110,9 @@ export class StudioScene {
     // Beyond the orbit's reach (a huge document), stand at its farthest, looking at the same point.
     const distance = camera.position.distanceTo(orbit.target);
     if (distance > orbit.maxDistance) camera.position.sub(orbit.target).multiplyScalar(orbit.maxDistance / distance).add(orbit.target);
+    this.stage.cameraByApp = true;
     orbit.update();
+    this.stage.cameraByApp = false;
     this.stage.framing = true;
     this.stage.invalidate();
   }

@@ -161,7 +161,7 @@ const STRINGS = {
 
   'action.position': { ja: '位置の補間: {method}', en: 'Position: {method}' },
   'action.orientation': { ja: '向きの補間: {method}', en: 'Orientation: {method}' },
-  'action.toggleTangents': { ja: 'Hermiteの接線を順に切り替え: Catmull-Rom → キーの正面 (+Z) → 方法1 (次のキーとの差分) → 方法2 (キーの向き)', en: 'Cycle Hermite tangents: Catmull-Rom → key front (+Z) → method 1 (next key difference) → method 2 (key direction)' },
+  'action.toggleTangents': { ja: 'Hermiteの接線を順に切り替え: Catmull-Rom → キーの正面 (+Z) → 方法1 (次のキーとの差分) → 方法2 (キーの向き) → はみ出さない接線 → TCB', en: 'Cycle Hermite tangents: Catmull-Rom → key front (+Z) → method 1 (next key difference) → method 2 (key direction) → no overshoot → TCB' },
   'action.cycleEulerOrder': { ja: 'オイラー角の順序を切り替え', en: 'Next Euler order' },
   'action.playPause': { ja: '再生 / 一時停止', en: 'Play / pause' },
   'action.toStart': { ja: '先頭へ', en: 'Jump to start' },

@@ -21,6 +21,9 @@ export class Dialog {
     panel.append(header, this.body);
     this.root.append(panel);
     this.root.addEventListener('keydown', (e) => e.stopPropagation());
+    // Esc closes through 'cancel'; the browser gives the focus back only later, and a key typed in between
+    // would land on a field of the closed dialog (and the app's shortcuts would wait for it).
+    this.root.addEventListener('cancel', () => this.releaseFocus());
     // A click on the backdrop lands on the <dialog> itself (the panel covers all of its box).
     this.root.addEventListener('click', (e) => e.target === this.root && this.close());
     parent.append(this.root);
@@ -39,6 +42,13 @@ export class Dialog {
   }
 
   close(): void {
+    this.releaseFocus();
     this.root.close();
+  }
+
+  /** Takes the focus out of the dialog at once. */
+  private releaseFocus(): void {
+    const focused = document.activeElement;
+    if (focused instanceof HTMLElement && this.root.contains(focused)) focused.blur();
   }
 }

@@ -57,7 +57,7 @@ export class DocumentSession {
     this.reportStart(start);
 
     d.store.subscribe((change) => change.transient || this.changed());
-    d.stage.orbit.addEventListener('change', () => this.changed());
+    d.stage.orbit.addEventListener('change', () => d.stage.cameraByApp || this.changed());
     // Nothing pending is lost when the tab is closed, reloaded or sent to the background.
     window.addEventListener('pagehide', () => this.flush());
     document.addEventListener('visibilitychange', () => document.visibilityState === 'hidden' && this.flush());
@@ -153,6 +153,11 @@ export class DocumentSession {
   private scene(): DocumentScene {
     const camera = readCamera(this.d.stage);
     return { ...(camera && { camera }), ...(this.model !== null && { model: { kind: 'builtin' as const, name: this.model } }) };
+  }
+
+  /** The user changed the view without the orbit (frame all): saved like an orbit. */
+  viewChanged(): void {
+    this.changed();
   }
 
   private changed(): void {

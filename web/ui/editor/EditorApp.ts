@@ -190,7 +190,10 @@ export class EditorApp {
       openModelPicker: () => fileInput.open(),
       openExamples: () => examples.toggle(toolbar.anchorFor('examples')),
       presentation,
-      frameAll: () => scene.frameAll(store.document.track.keys),
+      frameAll: () => {
+        scene.frameAll(store.document.track.keys);
+        documents.session.viewChanged();
+      },
       snapChanged: (on) => toast.show(localizer.t('notice.snap', { state: localizer.t(on ? 'state.on' : 'state.off') }), 'info'),
       showDefaultModel: () => {
         scene.setModel(defaultModel());
