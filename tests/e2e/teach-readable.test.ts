@@ -114,9 +114,13 @@ describe('readable teaching views', () => {
   it('the q and −q example shows naive slerp beside shortest-arc slerp, with the dot product of the keys', async () => {
     const { page, errors } = await openStill(browser());
     await page.locator('[data-preset="negated-quaternion"] button').click();
+    // The example opens once the teaching views' code is in, and seeks to its start: step the time after that.
+    await teaching(page);
     await frames(page);
     await page.keyboard.press('Home');
     for (let i = 0; i < 15; i++) await page.keyboard.press('ArrowRight'); // t = 2.5: keys 2 → 3, into −q
+    await page.waitForFunction(() => Math.abs(window.__keyframeStudio!.time() - 2.5) < 1e-9, null, { timeout: 15_000 });
+    await frames(page);
     const views = await teaching(page);
     const lineUp = views.ghosts.filter((g) => g.kind === 'orientation' && g.visible);
     expect(lineUp.map((g) => g.method)).toEqual(['slerp', 'slerp-naive']);
