@@ -32,8 +32,8 @@ const BAD_LINKS: readonly { name: string; hash: string; message: string }[] = [
   { name: 'not JSON', hash: rawHash('{"v":1,"track":'), message: `The shared link could not be opened: the link does not hold JSON. ${SAVED}` },
   { name: 'oversized', hash: `#d=${'A'.repeat(200_001)}`, message: `The shared link could not be opened: the link is too long (at most 200000 characters). ${SAVED}` },
   {
-    name: 'newer version', hash: rawHash(JSON.stringify({ ...sharedDocument(), v: 2 })),
-    message: `The shared link could not be opened: it was made by a newer version of Keyframe Studio (format 2; this version reads up to 1). Please open it with the current version. ${SAVED}`,
+    name: 'newer version', hash: rawHash(JSON.stringify({ ...sharedDocument(), v: 3 })),
+    message: `The shared link could not be opened: it was made by a newer version of Keyframe Studio (format 3; this version reads up to 2). Please open it with the current version. ${SAVED}`,
   },
   {
     name: 'decreasing times', hash: rawHash(JSON.stringify({ ...sharedDocument(), track: { ...sharedDocument().track, keys: [...sharedDocument().track.keys].reverse() } })),
