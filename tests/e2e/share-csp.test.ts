@@ -72,12 +72,13 @@ describe('Content-Security-Policy', () => {
       .not.toBe('');
     await app.chooseInMenu('Position', 'Hermite');
     await app.press('i');
-    await app.useTool('share');
-    await app.press('Escape');
-    await app.useTool('embed');
-    await app.press('Escape');
-    await app.useTool('help');
-    await app.press('Escape');
+    // Each opens (the dialogs' code comes on first use) before Esc closes it.
+    for (const [tool, shown] of [['share', 'dialog.share-dialog'], ['embed', 'dialog.embed-dialog'], ['help', '[role="dialog"]']] as const) {
+      await app.useTool(tool);
+      await app.page.locator(shown).first().waitFor({ state: 'visible', timeout: 30_000 });
+      await app.press('Escape');
+      await app.page.locator(shown).first().waitFor({ state: 'hidden', timeout: 30_000 });
+    }
     for (const key of ['c', 'p', 'b', 'c', 'p', 'b']) await app.press(key); // the teaching views, on and off
     await app.page.locator('input.model-file-input').setInputFiles([
       { name: 'box.obj', mimeType: 'text/plain', buffer: Buffer.from(TEXTURED_OBJ) },

@@ -70,7 +70,7 @@ describe('.json files', () => {
 
     const bad: readonly { name: string; text: string; message: string }[] = [
       { name: 'cut.json', text: serializeDocument(doc).slice(0, 200), message: '“cut.json” could not be opened: it is not JSON text. The scene was not changed.' },
-      { name: 'new.json', text: JSON.stringify({ ...doc, v: 3 }), message: '“new.json” could not be opened: it was made by a newer version of Keyframe Studio (format 3; this version reads up to 1). Please open it with the current version. The scene was not changed.' },
+      { name: 'new.json', text: JSON.stringify({ ...doc, v: 3 }), message: '“new.json” could not be opened: it was made by a newer version of Keyframe Studio (format 3; this version reads up to 2). Please open it with the current version. The scene was not changed.' },
       { name: 'nokeys.json', text: JSON.stringify({ ...doc, track: { ...doc.track, keys: [] } }), message: '“nokeys.json” could not be opened: track.keys: the track has no keys. The scene was not changed.' },
       { name: '<b>x</b>.json', text: 'not json', message: '“<b>x</b>.json” could not be opened: it is not JSON text. The scene was not changed.' },
     ];
