@@ -24,6 +24,8 @@ export default defineConfig({
     }),
   ],
   test: {
+    // Two workers on this 2-core machine: the browser files wait on frames and pages more than they compute.
+    maxWorkers: 2,
     projects: [
       {
         extends: true,
@@ -39,7 +41,6 @@ export default defineConfig({
           globalSetup: ['tests/e2e/globalSetup.ts'],
           testTimeout: 60_000,
           hookTimeout: 60_000,
-          fileParallelism: false,
         },
       },
     ],

@@ -58,10 +58,10 @@ describe.each([{ width: 1280, height: 800 }, { width: 1920, height: 1080 }])('at
     expect(await smallTexts(page), 'help').toEqual([]);
     await app.press('Escape');
     for (const tool of ['share', 'embed']) {
-      await app.useTool(tool);
+      const dialog = await app.openDialog(tool, `dialog.${tool}-dialog`);
       await app.frame();
       expect(await smallTexts(page), `${tool} dialog`).toEqual([]);
-      await app.press('Escape');
+      await app.escape(dialog);
     }
     await app.finish();
   });

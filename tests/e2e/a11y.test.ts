@@ -45,10 +45,10 @@ describe('axe finds no critical or serious violation', () => {
     expect(await axeViolations(page), 'the help').toEqual([]);
     await app.press('Escape');
     for (const tool of ['share', 'embed']) {
-      await app.useTool(tool);
+      const dialog = await app.openDialog(tool, `dialog.${tool}-dialog`);
       await app.frame();
       expect(await axeViolations(page), `the ${tool} dialog`).toEqual([]);
-      await app.press('Escape');
+      await app.escape(dialog);
     }
     await app.finish();
   });

@@ -183,6 +183,20 @@ export class App {
     await tool.click();
   }
 
+  /** Opens the dialog of toolbar action `action` (its code may come on first use) and waits until `shown` is visible. */
+  async openDialog(action: string, shown: string): Promise<Locator> {
+    await this.useTool(action);
+    const dialog = this.page.locator(shown).first();
+    await dialog.waitFor({ state: 'visible', timeout: 30_000 });
+    return dialog;
+  }
+
+  /** Closes `dialog` with Esc and waits until it is gone, so the next key or click reaches the editor. */
+  async escape(dialog: Locator): Promise<void> {
+    await this.press('Escape');
+    await dialog.waitFor({ state: 'hidden', timeout: 30_000 });
+  }
+
   /** Waits for a message (toast) of `kind` with exactly `text`; a timeout lists the messages there were. */
   async expectToast(kind: 'error' | 'info', text: string, timeout = 10_000): Promise<void> {
     try {

@@ -74,10 +74,7 @@ describe('Content-Security-Policy', () => {
     await app.press('i');
     // Each opens (the dialogs' code comes on first use) before Esc closes it.
     for (const [tool, shown] of [['share', 'dialog.share-dialog'], ['embed', 'dialog.embed-dialog'], ['help', '[role="dialog"]']] as const) {
-      await app.useTool(tool);
-      await app.page.locator(shown).first().waitFor({ state: 'visible', timeout: 30_000 });
-      await app.press('Escape');
-      await app.page.locator(shown).first().waitFor({ state: 'hidden', timeout: 30_000 });
+      await app.escape(await app.openDialog(tool, shown));
     }
     for (const key of ['c', 'p', 'b', 'c', 'p', 'b']) await app.press(key); // the teaching views, on and off
     await app.page.locator('input.model-file-input').setInputFiles([

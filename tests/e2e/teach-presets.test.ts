@@ -9,9 +9,11 @@ import { angleBetween, frames, openStill, read, teaching } from './teach-helpers
 
 const browser = useBrowser();
 
-/** Clicks the example's button in the settings' Teaching folder, then holds the playhead at `time` (keys: Home, then 0.1 s steps). */
+/** Clicks the example's button in the settings' Teaching folder, waits until it has opened, then holds the playhead at `time` (keys: Home, then 0.1 s steps). */
 async function openPreset(page: Page, id: PresetId, time: number): Promise<void> {
   await page.locator(`[data-preset="${id}"] button`).click();
+  // The example opens once the teaching views' code (fetched on first use) is in.
+  await page.waitForFunction((id) => window.__keyframeStudio!.teaching()?.caption === id, id);
   await frames(page);
   await page.keyboard.press('Home');
   const start = presetById(id).document.track.keys[0].time;

@@ -25,17 +25,22 @@ describe('traceUpdateModelMat', () => {
         const reference = new ReferenceTrack(track);
         const compiled = core.compile(track);
         const q = new Float64Array(4);
+        // Misfits are collected and checked once a track: an expect per number would cost most of the run.
+        const misfits: string[] = [];
+        const misfit = (ok: boolean, what: () => string) => { if (!ok && misfits.length < 8) misfits.push(what()); };
         for (const time of sampleTimes(random, keys)) {
           traceUpdateModelMat(trace, reference, time);
           compiled.sample(time, pose);
-          const where = `track ${n} (${keys.length} keys) at t=${time}`;
-          for (let k = 0; k < 16; k++) expect(Math.abs(trace.mat[k] - pose[k]) / scale, `${where} mat[${k}]`).toBeLessThanOrEqual(TOLERANCE);
-          for (let c = 0; c < 3; c++) expect(trace.p[c]).toBe(trace.mat[12 + c]);
+          const where = () => `track ${n} (${keys.length} keys) at t=${time}`;
+          for (let k = 0; k < 16; k++) misfit(Math.abs(trace.mat[k] - pose[k]) / scale <= TOLERANCE, () => `${where()} mat[${k}] ${trace.mat[k]} vs ${pose[k]}`);
+          for (let c = 0; c < 3; c++) misfit(trace.p[c] === trace.mat[12 + c], () => `${where()} p[${c}] is not mat[${12 + c}]`);
           // q is the reference's own quaternion (same sign), and mat is q's rotation.
           reference.rotationAt(q, time);
-          for (let c = 0; c < 4; c++) expect(Math.abs(trace.q[c] - q[c]), `${where} q[${c}]`).toBeLessThanOrEqual(1e-12);
-          for (let k = 0; k < 12; k++) expect(Math.abs(trace.mat[k] - quatMatrix(fromQ, trace.q)[k])).toBeLessThanOrEqual(1e-12);
+          for (let c = 0; c < 4; c++) misfit(Math.abs(trace.q[c] - q[c]) <= 1e-12, () => `${where()} q[${c}] ${trace.q[c]} vs ${q[c]}`);
+          quatMatrix(fromQ, trace.q);
+          for (let k = 0; k < 12; k++) misfit(Math.abs(trace.mat[k] - fromQ[k]) <= 1e-12, () => `${where()} mat[${k}] is not q's rotation`);
         }
+        expect(misfits).toEqual([]);
         compiled.dispose();
       }
     },
