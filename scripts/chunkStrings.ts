@@ -25,7 +25,15 @@ export const WORD_CHUNKS: Readonly<Record<string, { readonly root: string; reado
     root: 'web/ui/document/shareEmbedDialogs.ts',
     words: ['share', 'embed.badge', 'embed.frameTitle', 'embed.height', 'embed.intro', 'embed.menu', 'embed.snippetLabel', 'embed.times', 'embed.title', 'embed.width'],
   },
-  teaching: { root: 'web/ui/teaching/TeachingViews.ts', words: ['basis', 'compare', 'construction', 'explain', 'mark', 'plots'] },
+  teaching: {
+    root: 'web/ui/teaching/TeachingViews.ts',
+    words: [
+      'basis', 'compare', 'construction', 'explain', 'mark', 'plots',
+      // An example's point is shown only in its caption, by the teaching views (the menu shows its title).
+      'preset.bspline-loop.point', 'preset.bezier-joints.point', 'preset.euler-long-way.point', 'preset.gimbal-lock.point',
+      'preset.negated-quaternion.point', 'preset.tcb-tension.point', 'preset.tcb-continuity.point', 'preset.clamped-overshoot.point',
+    ],
+  },
   exportDialog: { root: 'web/ui/export/ExportDialog.ts', words: ['export'] },
   motionFile: { root: 'web/ui/export/motionFile.ts', words: ['motion'] },
   videoExport: { root: 'web/ui/export/VideoExportDialog.ts', words: ['video'] },

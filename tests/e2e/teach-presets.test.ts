@@ -3,7 +3,8 @@
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { ReferenceTrack } from '../../web/core/reference';
-import { NEGATED_KEY, negated, PRESETS, presetById, type PresetId } from '../../web/state/presets';
+import type { Track, Vec3 } from '../../web/core/types';
+import { CORNER_KEY, NEGATED_KEY, negated, PRESETS, presetById, type PresetId } from '../../web/state/presets';
 import { useBrowser } from './browser';
 import { angleBetween, frames, openStill, read, teaching } from './teach-helpers';
 
@@ -19,6 +20,44 @@ async function openPreset(page: Page, id: PresetId, time: number): Promise<void>
   const start = presetById(id).document.track.keys[0].time;
   for (let i = 0; i < Math.round((time - start) / 0.1); i++) await page.keyboard.press('ArrowRight');
   await frames(page);
+}
+
+/** The core's path (positions) at `times`. */
+const corePath = (page: Page, times: readonly number[]) => read(page, (h, ts) => ts.map((t) => h.sampleCore(t).slice(12, 15)), times);
+
+/** The reference's path of `track` with other tangents at `times` (the reference is the core's to 1e-12: tests/unit). */
+function referencePath(track: Track, tangents: Track['tangents'], times: readonly number[]): Vec3[] {
+  const reference = new ReferenceTrack({ ...track, tangents });
+  const pose = new Float64Array(16);
+  return times.map((t) => {
+    reference.sample(t, pose);
+    return [pose[12], pose[13], pose[14]];
+  });
+}
+
+/** Times every 0.01 s from the first key to the last. */
+const timesOver = (track: Track) => {
+  const [a, b] = [track.keys[0].time, track.keys[track.keys.length - 1].time];
+  return Array.from({ length: Math.round((b - a) * 100) + 1 }, (_, i) => a + i / 100);
+};
+
+/** The distance from `p` to the polyline through the keys. */
+function distanceToKeyPolygon(track: Track, p: readonly number[]): number {
+  return Math.min(...track.keys.slice(1).map((k, i) => {
+    const a = track.keys[i].position;
+    const ab = [0, 1, 2].map((c) => k.position[c] - a[c]);
+    const ap = [0, 1, 2].map((c) => p[c] - a[c]);
+    const u = Math.min(1, Math.max(0, (ab[0] * ap[0] + ab[1] * ap[1] + ab[2] * ap[2]) / (ab[0] ** 2 + ab[1] ** 2 + ab[2] ** 2)));
+    return Math.hypot(ap[0] - u * ab[0], ap[1] - u * ab[1], ap[2] - u * ab[2]);
+  }));
+}
+
+/** The construction panel shows the current tangents' formula (typeset, no KaTeX error) and their words containing `words`. */
+async function explainsTangents(page: Page, words: RegExp): Promise<void> {
+  const panel = page.locator('.explain-panel');
+  await expect.poll(() => panel.locator('.explainer-formula.small .katex').count()).toBe(1);
+  expect(await panel.locator('.katex-error').count()).toBe(0);
+  expect(await panel.locator('.explainer-text.tangent').textContent()).toMatch(words);
 }
 
 const ghost = async (page: Page, kind: 'position' | 'orientation', method: string) =>
@@ -94,5 +133,58 @@ const POINTS: Record<PresetId, (page: Page) => Promise<void>> = {
       pose.forEach((v, k) => expect(v).toBeCloseTo(expected[k], 9));
     });
     expect((await teaching(page)).plots.angular.marks.some((m) => m.kind === 'step')).toBe(false);
+  },
+  /** Tension 0.8 keeps the path within 0.1 of the key polygon; Catmull-Rom (tension 0, drawn beside it) strays over 0.3. */
+  'tcb-tension': async (page) => {
+    const { track } = presetById('tcb-tension').document;
+    const times = timesOver(track);
+    const farthest = (path: readonly (readonly number[])[]) => Math.max(...path.map((p) => distanceToKeyPolygon(track, p)));
+    const tense = farthest(await corePath(page, times));
+    const loose = farthest(referencePath(track, 'catmull-rom', times));
+    expect(tense).toBeLessThan(0.1);
+    expect(loose).toBeGreaterThan(0.3);
+    expect(tense).toBeLessThan(loose / 3);
+    const views = await teaching(page);
+    expect(views.beside.visible).toBe(true);
+    expect(views.beside.segments).toBeGreaterThan(100);
+    expect(views.construction.arrows).toBe(2);
+    await explainsTangents(page, /Kochanek–Bartels/);
+  },
+  /** The speed plot marks the continuity −1 key (key 3) as C0, and no other key; the core arrives and leaves along the two chords. */
+  'tcb-continuity': async (page) => {
+    const { track } = presetById('tcb-continuity').document;
+    const views = await teaching(page);
+    const corner = track.keys[CORNER_KEY].time;
+    expect(views.plots.speed.marks.map((m) => `${m.kind}@${m.time}`)).toEqual([`C0@${corner}`]);
+    // Just before and after the key the path runs along the chords from key 2 and to key 4.
+    const [before, at, after] = await corePath(page, [corner - 1e-4, corner, corner + 1e-4]);
+    const direction = (a: readonly number[], b: readonly number[]) => { const d = [0, 1, 2].map((c) => b[c] - a[c]); const n = Math.hypot(...d); return d.map((v) => v / n); };
+    const chord = (i: number, j: number) => direction(track.keys[i].position, track.keys[j].position);
+    direction(before, at).forEach((v, c) => expect(v).toBeCloseTo(chord(CORNER_KEY - 1, CORNER_KEY)[c], 3));
+    direction(at, after).forEach((v, c) => expect(v).toBeCloseTo(chord(CORNER_KEY, CORNER_KEY + 1)[c], 3));
+    expect(views.beside.visible).toBe(false);
+  },
+  /** Clamped y stays within the keys' heights; Catmull-Rom's (beside it, and on the position plot) rises above the peak and dips below the lowest key. */
+  'clamped-overshoot': async (page) => {
+    const { track } = presetById('clamped-overshoot').document;
+    const heights = track.keys.map((k) => k.position[1]);
+    const [low, high] = [Math.min(...heights), Math.max(...heights)];
+    const times = timesOver(track);
+    const clamped = (await corePath(page, times)).map((p) => p[1]);
+    expect(Math.min(...clamped)).toBeGreaterThanOrEqual(low - 1e-9);
+    expect(Math.max(...clamped)).toBeLessThanOrEqual(high + 1e-9);
+    const catmullRom = referencePath(track, 'catmull-rom', times).map((p) => p[1]);
+    expect(Math.max(...catmullRom)).toBeGreaterThan(high + 0.2);
+    expect(Math.min(...catmullRom)).toBeLessThan(low - 0.1);
+    const views = await teaching(page);
+    expect(views.beside.visible).toBe(true);
+    // The position plot: x, y, z, and Catmull-Rom's y alone (its x is the same, its z 0 like clamped's).
+    const series = views.plots.position.series;
+    expect(series.map((s) => s.label)).toEqual(['x', 'y', 'z', 'y (Catmull-Rom)']);
+    const [y, beside] = [series[1], series[3]];
+    expect(y.min).toBeGreaterThanOrEqual(low - 1e-9);
+    expect(y.max).toBeLessThanOrEqual(high + 1e-9);
+    expect(beside.max).toBeCloseTo(Math.max(...catmullRom), 2);
+    expect(beside.min).toBeCloseTo(Math.min(...catmullRom), 2);
   },
 };

@@ -4,6 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { loadCore, type CompiledTrack, type Track } from '../../web/core/index';
 import { ContinuityScratch, positionContinuityAt } from '../../web/core/continuity';
 import { parseDocument } from '../../web/state/persistence/documentSchema';
+import { formatVersionOf } from '../../web/state/persistence/savedDocument';
 import { NEGATED_KEY, negated, PRESETS, presetById } from '../../web/state/presets';
 import { quatToEuler } from '../../web/core/eulerAngles';
 
@@ -27,7 +28,8 @@ const distance = (a: ArrayLike<number>, b: ArrayLike<number>) => Math.hypot(a[0]
 
 describe('the presets', () => {
   it.each(PRESETS.map((p) => ({ id: p.id, preset: p })))('$id is a valid document the core accepts', ({ preset }) => {
-    const parsed = parseDocument({ v: 1, ...structuredClone(preset.document) });
+    // As the app writes it: the oldest format version that holds it (the TCB and clamped examples need 2).
+    const parsed = parseDocument({ v: formatVersionOf(preset.document.track), ...structuredClone(preset.document) });
     expect(parsed.ok).toBe(true);
     if (!parsed.ok) return;
     expect(parsed.notes).toEqual([]); // every rotation is already unit length

@@ -1,15 +1,17 @@
 import type { CompiledTrack, Core } from '../core/Core';
-import type { OrientationMethod, PositionMethod, Track } from '../core/types';
+import type { OrientationMethod, PositionMethod, TangentMode, Track } from '../core/types';
 
 /**
  * The current keys compiled in the WASM core once per method, for comparing them: `position(m)` is the track
  * with position method m (the current orientation method), `orientation(m)` the track with orientation
- * method m (the current position method). Compiled on first use after each change of the track.
+ * method m (the current position method), `hermite(mode)` the track as Hermite with tangents `mode`. Compiled
+ * on first use after each change of the track.
  */
 export class MethodTracks {
   private track: Track | null = null;
   private readonly positions = new Map<PositionMethod, CompiledTrack>();
   private readonly orientations = new Map<OrientationMethod, CompiledTrack>();
+  private readonly hermites = new Map<TangentMode, CompiledTrack>();
 
   constructor(private readonly core: Core) {}
 
@@ -44,6 +46,15 @@ export class MethodTracks {
     return compiled;
   }
 
+  hermite(tangents: TangentMode): CompiledTrack {
+    let compiled = this.hermites.get(tangents);
+    if (!compiled) {
+      compiled = this.core.compile({ ...this.current, position: 'hermite', tangents });
+      this.hermites.set(tangents, compiled);
+    }
+    return compiled;
+  }
+
   /** The track with the current methods (shared with the per-method tracks: one compilation). */
   get currentCompiled(): CompiledTrack {
     return this.position(this.current.position);
@@ -57,8 +68,10 @@ export class MethodTracks {
   private clear(): void {
     for (const c of this.positions.values()) c.dispose();
     for (const c of this.orientations.values()) c.dispose();
+    for (const c of this.hermites.values()) c.dispose();
     this.positions.clear();
     this.orientations.clear();
+    this.hermites.clear();
   }
 }
 

@@ -44,6 +44,12 @@ export const ORIENTATION_STYLES: Readonly<Record<OrientationMethod, MethodStyle>
 export const NAIVE_SLERP_STYLE: MethodStyle = style(0xf0e442, null, [6, 3], 'triangle');
 
 /**
+ * The Hermite path with other tangents beside the track (Catmull-Rom beside tension or clamped tangents): Okabe–Ito
+ * orange, far from the trajectory's sky blue for everyone; on the position plot a dash-dot unlike x, y and z.
+ */
+export const BESIDE_TANGENTS_STYLE: MethodStyle = style(0xe69f00, { size: 0.3, gap: 0.15 }, [12, 3, 2, 3], 'cross');
+
+/**
  * The basis plot's four weights (key 1–4, or control point, or tangent): a palette of their own, unlike any
  * method's colour (so that "key 1" is never read as "linear"), light to dark so the order reads without hue too.
  */

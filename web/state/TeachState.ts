@@ -1,4 +1,4 @@
-import type { OrientationMethod, PositionMethod } from '../core/types';
+import type { OrientationMethod, PositionMethod, TangentMode } from '../core/types';
 import { Emitter } from './Emitter';
 
 /** The motion plots: position x, y, z; speed; acceleration; angular speed. */
@@ -19,10 +19,15 @@ export interface TeachFields {
   readonly shownPlots: readonly PlotId[] | null;
   /** Naive slerp (no check of the dot product's sign) beside slerp, in the line-up and the angular plot. */
   readonly naiveSlerp: boolean;
+  /**
+   * The same keys' Hermite path with these tangents beside the track (a dashed path, and its coordinates on the
+   * position plot where they differ), e.g. Catmull-Rom beside tension 0.8; null for none.
+   */
+  readonly besideTangents: TangentMode | null;
 }
 
 export const DEFAULT_TEACH_FIELDS: TeachFields = {
-  compare: false, plots: false, construction: false, hiddenPositions: [], hiddenOrientations: [], shownPlots: null, naiveSlerp: false,
+  compare: false, plots: false, construction: false, hiddenPositions: [], hiddenOrientations: [], shownPlots: null, naiveSlerp: false, besideTangents: null,
 };
 
 /** The teaching views' switches, with change notification. */

@@ -4,7 +4,8 @@ import { canonicalize } from './persistence/canonicalDocument';
 import { DEFAULT_VIEW, freezeDocument, quatFromYawPitchRoll, type StudioDocument } from './document/StudioDocument';
 import { DEFAULT_TEACH_FIELDS, type TeachFields } from './TeachState';
 
-export type PresetId = 'bspline-loop' | 'bezier-joints' | 'euler-long-way' | 'gimbal-lock' | 'negated-quaternion';
+export type PresetId = 'bspline-loop' | 'bezier-joints' | 'euler-long-way' | 'gimbal-lock' | 'negated-quaternion'
+  | 'tcb-tension' | 'tcb-continuity' | 'clamped-overshoot';
 
 /**
  * An example: its document and the teaching views that show its point, no more — only the plots it is about
@@ -136,8 +137,62 @@ function negatedQuaternion(): Preset {
   };
 }
 
+/** Keys at t = 1, 2, … heading along the path (the chord between each key's neighbours), with `tcb` on every key when given. */
+function keysAlong(points: readonly Vec3[], tcb?: Vec3): Key[] {
+  return points.map((p, i) => {
+    const a = points[Math.max(i - 1, 0)];
+    const b = points[Math.min(i + 1, points.length - 1)];
+    return { ...key(i + 1, p, yawAlong(b[0] - a[0], b[2] - a[2])), ...(tcb && { tcb }) };
+  });
+}
+
+/** A zigzag with tension 0.8 on every key: the tangents shrink to a fifth and the path hugs the key polygon; Catmull-Rom (tension 0) beside it. */
+function tcbTension(): Preset {
+  const keys = keysAlong([[-6, 2, -2], [-3, 2, 2], [0, 2, -2], [3, 2, 2], [6, 2, -2]], [0.8, 0, 0]);
+  return {
+    id: 'tcb-tension',
+    document: documentOf({ keys, position: 'hermite', orientation: 'slerp', tangents: 'tcb', eulerOrder: 'XYZ' }),
+    // The construction shows the shortened tangents as arrows and the TCB formula.
+    teach: { ...DEFAULT_TEACH_FIELDS, construction: true, besideTangents: 'catmull-rom' },
+  };
+}
+
+/** Which key of the continuity example has continuity −1. */
+export const CORNER_KEY = 2;
+
+/**
+ * An arch whose top key has continuity −1: it arrives along the chord from the key before and leaves along the
+ * chord to the key after, a corner (the velocity jumps: C0); the other keys are smooth.
+ */
+function tcbContinuity(): Preset {
+  const keys = keysAlong([[-6, 1.5, 1], [-3, 2.5, -2], [0, 3, 1], [3, 2.5, -2], [6, 1.5, 1]]);
+  keys[CORNER_KEY] = { ...keys[CORNER_KEY], tcb: [0, -1, 0] };
+  return {
+    id: 'tcb-continuity',
+    document: documentOf({ keys, position: 'hermite', orientation: 'slerp', tangents: 'tcb', eulerOrder: 'XYZ' }),
+    teach: { ...DEFAULT_TEACH_FIELDS, plots: true, shownPlots: ['position', 'speed'] },
+  };
+}
+
+/**
+ * A climb to a peak (key 2), a descent and level flight, evenly in x: Catmull-Rom's tangent at the peak is not
+ * flat, so its path rises above the highest key and dips below the lowest; clamped tangents are flat at the peak
+ * and at the end of the descent and stay within the keys' heights. Catmull-Rom beside it.
+ */
+function clampedOvershoot(): Preset {
+  const keys = keysAlong([[-6, 0.8, 0], [-3, 3.5, 0], [0, 3.4, 0], [3, 0.8, 0], [6, 0.8, 0]]);
+  return {
+    id: 'clamped-overshoot',
+    document: documentOf({ keys, position: 'hermite', orientation: 'slerp', tangents: 'clamped', eulerOrder: 'XYZ' }),
+    // x runs evenly (the same for both tangents), z is 0: the position plot adds Catmull-Rom's y alone.
+    teach: { ...DEFAULT_TEACH_FIELDS, plots: true, shownPlots: ['position'], besideTangents: 'catmull-rom' },
+  };
+}
+
 /** Every example, in menu order. */
-export const PRESETS: readonly Preset[] = [bsplineLoop(), bezierJoints(), eulerLongWay(), gimbalLock(), negatedQuaternion()];
+export const PRESETS: readonly Preset[] = [
+  bsplineLoop(), bezierJoints(), eulerLongWay(), gimbalLock(), negatedQuaternion(), tcbTension(), tcbContinuity(), clampedOvershoot(),
+];
 
 /** The preset `id`. */
 export function presetById(id: PresetId): Preset {

@@ -232,6 +232,7 @@ const STRINGS = {
     en: 'Marks: where the current method makes a value jump (C0: the velocity, G1: the speed only, C1: the acceleration). k1, k2…: the keys. Click a plot to go to that time.',
   },
   'plots.showAll': { ja: 'すべてのグラフを表示', en: 'Show all plots' },
+  'plots.besideAxis': { ja: '{axis} ({tangents})', en: '{axis} ({tangents})' },
   'plots.close': { ja: 'グラフを閉じる (P)', en: 'Close the plots (P)' },
   'mark.step': { ja: '段差', en: 'step' },
   'mark.velocity': { ja: '速度が跳ぶ (C0)', en: 'velocity jumps (C0)' },
@@ -268,6 +269,14 @@ const STRINGS = {
   'explain.bspline-interpolating': {
     ja: '曲線がすべてのキーを通るように、制御点 C を連立方程式 (三重対角) で解いた B-Spline。紫の ◇ が解いた制御点、点線がそれぞれの通すキーへ。',
     en: 'A B-spline on control points C solved (a tridiagonal system) so that the curve passes through every key. Purple diamonds: the solved control points, dotted to the key each one reproduces.',
+  },
+  'explain.tcb': {
+    ja: 'Kochanek–Bartels の接線。キーごとの張力 T、連続性 C、バイアス B (どれも −1〜1、すべて 0 なら Catmull-Rom) で接線を変えます。T を上げると接線が縮んで曲線が締まり (T = 1 でキーで止まる)、C ≠ 0 ではキーに入る接線と出る接線が違って角ができ、B > 0 で前の区間、B < 0 で次の区間の向きに寄ります。論文の接線 (区間の s あたり) を、キーの間隔が違うときのために出る側は 2Δtᵢ/(Δtᵢ₋₁+Δtᵢ) 倍、入る側は 2Δtᵢ₋₁/(Δtᵢ₋₁+Δtᵢ) 倍し、区間の長さで割って時間あたりにしたのが k です (どちらも同じ k)。両端のキーは (1 − T) × 区間の傾き。',
+    en: 'Kochanek–Bartels tangents: each key’s tension T, continuity C and bias B (each −1 to 1; all 0 is Catmull-Rom) change its tangents. Higher T shrinks them and tightens the curve (T = 1 stops at the key); C ≠ 0 makes the tangent arriving differ from the one leaving, a corner; B > 0 follows the segment before, B < 0 the one after. The paper’s tangents (per unit s) are scaled for uneven key times by 2Δtᵢ/(Δtᵢ₋₁+Δtᵢ) leaving and 2Δtᵢ₋₁/(Δtᵢ₋₁+Δtᵢ) arriving, then divided by the segment’s duration to be per unit time: k (the same for both). The end keys: (1 − T) × their segment’s slope.',
+  },
+  'explain.clamped': {
+    ja: 'Catmull-Rom の接線を座標ごと (x, y, z それぞれ別々) に制限して、どの区間も両端のキーの範囲からはみ出さない (オーバーシュートしない) ようにします。ある座標でキーが山か谷 (前後の傾き δ の符号が違うか 0) なら、その座標の接線は 0。そうでなければ前後の傾きの小さいほうの 3 倍までに抑えます (Fritsch–Carlson の条件)。両端のキーは区間の傾きのまま。座標ごとなので、斜めに進む道では Catmull-Rom と曲がり方が変わることがあります。',
+    en: 'Catmull-Rom’s tangents limited per coordinate (x, y and z each on its own), so that no segment leaves the range of its two keys (no overshoot). Where a key is a peak or a dip in a coordinate (the slopes δ on either side differ in sign, or one is 0), that coordinate of its tangent is 0; elsewhere it is at most 3 times the smaller neighbouring slope (Fritsch–Carlson’s condition). The end keys keep their segment’s slope. Being per coordinate, it can bend a diagonal path differently from Catmull-Rom.',
   },
   'explain.none': { ja: '次のキーまで向きを変えず、キーで急に切り替わります。', en: 'Holds each key\'s orientation until the next key, then jumps.' },
   'explain.euler': {
@@ -314,6 +323,22 @@ const STRINGS = {
   'preset.negated-quaternion.point': {
     ja: 'キー3の四元数は符号を反転して保存しています (w < 0)。球面線形補間は内積が負なら −q に替えて短い弧を選ぶので、動きは +q のときとまったく同じです。黄色は符号チェックなしの補間で、キー2→3と3→4で遠回りします。',
     en: 'Key 3 stores its quaternion negated (w < 0). Slerp takes −q when the dot product is negative, the shorter arc, so the motion is exactly the same as with +q. Yellow: slerp without the sign check, which goes the long way from key 2 to 3 and from 3 to 4.',
+  },
+
+  'preset.tcb-tension.title': { ja: '張力で曲線が締まる', en: 'Tension tightens the curve' },
+  'preset.tcb-tension.point': {
+    ja: '全キーの張力 (テンション) が 0.8。接線は Catmull-Rom の 1/5 に縮み (矢印)、曲線はキーを結ぶ折れ線に沿います。オレンジの破線は同じキーで張力 0、つまり Catmull-Rom です。',
+    en: 'Every key has tension 0.8: the tangents shrink to a fifth of Catmull-Rom’s (the arrows) and the curve hugs the lines between the keys. Orange dashes: the same keys with tension 0, which is Catmull-Rom.',
+  },
+  'preset.tcb-continuity.title': { ja: '連続性で角ができる', en: 'Continuity makes a corner' },
+  'preset.tcb-continuity.point': {
+    ja: 'キー3の連続性が −1 (ほかのキーは 0)。キー3には前のキーからの向きで入り、次のキーへの向きで出るので角ができ、速度が跳びます (C0)。グラフの印を見てください。',
+    en: 'Key 3 has continuity −1 (the other keys 0): it arrives along the line from the key before and leaves along the line to the key after, a corner where the velocity jumps (C0): see the mark on the plots.',
+  },
+  'preset.clamped-overshoot.title': { ja: 'オーバーシュートしない接線', en: 'Overshoot vs clamped' },
+  'preset.clamped-overshoot.point': {
+    ja: 'キー2が一番高い点。Catmull-Rom (オレンジの破線) はキー2で水平にならず、一番高いキーより上へ、終わりの水平飛行では一番低いキーより下へはみ出します (オーバーシュート)。はみ出さない接線は座標ごとに山と谷で接線を 0 にし、キーの高さの範囲に収まります。グラフは高さ y。',
+    en: 'Key 2 is the peak. Catmull-Rom (orange dashes) is not level there: it rises above the highest key, and dips below the lowest in the level flight at the end (overshoot). Clamped tangents are flat at every peak and dip, coordinate by coordinate, and stay within the keys’ heights. The plot shows the height y.',
   },
 
   'unsupported.title': { ja: 'このブラウザでは動作しません', en: 'This browser cannot run Keyframe Studio' },

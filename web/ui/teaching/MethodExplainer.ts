@@ -2,7 +2,7 @@ import katex from 'katex';
 import 'katex/dist/katex.min.css';
 import type { EulerOrder, OrientationMethod, PositionMethod, TangentMode } from '../../core/types';
 import { element } from '../dom';
-import type { Localizer } from '../strings';
+import type { Localizer, StringId } from '../strings';
 
 /**
  * Each method's formula in TeX: our constants, never user data (the Euler order is one of the six names).
@@ -20,10 +20,16 @@ const TANGENT_TEX: Readonly<Record<TangentMode, string>> = {
   'catmull-rom': String.raw`\mathbf v_i = \frac{\mathbf p_{i+1}-\mathbf p_{i-1}}{t_{i+1}-t_{i-1}}`,
   'forward-axis': String.raw`\mathbf v_i = R_i\begin{pmatrix}0\\0\\1\end{pmatrix}\frac{\lvert\mathbf p_{i+1}-\mathbf p_i\rvert}{t_{i+1}-t_i}`,
   'next-difference': String.raw`\mathbf v_i = \frac{\mathbf p_{i+1}-\mathbf p_i}{t_{i+1}-t_i}\quad(\mathbf v_{n-1} = \mathbf v_{n-2})`,
-  clamped: String.raw`v_{i,x} = \begin{cases}0 & \delta_{i-1,x}\,\delta_{i,x} \le 0\\ \operatorname{sign}(c_x)\min\big(\lvert c_x\rvert,\ 3\min(\lvert\delta_{i-1,x}\rvert, \lvert\delta_{i,x}\rvert)\big) & \text{otherwise}\end{cases}\quad \mathbf c = \frac{\mathbf p_{i+1}-\mathbf p_{i-1}}{t_{i+1}-t_{i-1}},\ \boldsymbol\delta_i = \frac{\mathbf p_{i+1}-\mathbf p_i}{t_{i+1}-t_i}\ \text{(each of }x, y, z\text{)}`,
-  tcb: String.raw`\begin{aligned}\mathbf v_i^{\text{out}} &= k\big[(1+c)(1+b)(\mathbf p_i-\mathbf p_{i-1}) + (1-c)(1-b)(\mathbf p_{i+1}-\mathbf p_i)\big]\\ \mathbf v_i^{\text{in}} &= k\big[(1-c)(1+b)(\mathbf p_i-\mathbf p_{i-1}) + (1+c)(1-b)(\mathbf p_{i+1}-\mathbf p_i)\big],\quad k = \frac{1-t}{t_{i+1}-t_{i-1}}\end{aligned}`,
+  // Per coordinate a ∈ {x, y, z}; the end keys keep their segment's slope.
+  clamped: String.raw`\begin{aligned}v_{i,a} &= \begin{cases}0 & \delta_{i-1,a}\,\delta_{i,a} \le 0\\ \operatorname{sign}(c_{i,a})\min\big(\lvert c_{i,a}\rvert,\ 3\min(\lvert\delta_{i-1,a}\rvert, \lvert\delta_{i,a}\rvert)\big) & \delta_{i-1,a}\,\delta_{i,a} > 0\end{cases}\quad a \in \{x, y, z\}\\ \mathbf c_i &= \frac{\mathbf p_{i+1}-\mathbf p_{i-1}}{t_{i+1}-t_{i-1}},\quad \boldsymbol\delta_i = \frac{\mathbf p_{i+1}-\mathbf p_i}{t_{i+1}-t_i},\quad \mathbf v_0 = \boldsymbol\delta_0,\ \mathbf v_{n-1} = \boldsymbol\delta_{n-2}\end{aligned}`,
+  // T, C, B: the key's tension, continuity and bias (t is time here). k: the paper's (1−T)/2 per unit s, its factor
+  // for uneven times, then per unit time (arriving, Δtᵢ₋₁ takes Δtᵢ's place: the same k), as the core computes it.
+  tcb: String.raw`\begin{aligned}\mathbf v_i^{\text{out}} &= k_i\big[(1+C)(1+B)\,(\mathbf p_i-\mathbf p_{i-1}) + (1-C)(1-B)\,(\mathbf p_{i+1}-\mathbf p_i)\big]\\ \mathbf v_i^{\text{in}} &= k_i\big[(1-C)(1+B)\,(\mathbf p_i-\mathbf p_{i-1}) + (1+C)(1-B)\,(\mathbf p_{i+1}-\mathbf p_i)\big]\\ k_i &= \frac{1-T}{2}\cdot\frac{2\,\Delta t_i}{\Delta t_{i-1}+\Delta t_i}\cdot\frac{1}{\Delta t_i} = \frac{1-T}{t_{i+1}-t_{i-1}},\quad \Delta t_i = t_{i+1}-t_i\\ \mathbf v_0 &= (1-T_0)\,\frac{\mathbf p_1-\mathbf p_0}{\Delta t_0},\quad \mathbf v_{n-1} = (1-T_{n-1})\,\frac{\mathbf p_{n-1}-\mathbf p_{n-2}}{\Delta t_{n-2}}\end{aligned}`,
   'sample-code-axis': String.raw`\begin{aligned}\mathbf v_i &= -R_i\begin{pmatrix}0\\0\\1\end{pmatrix}\\ \mathbf p(s) &= H_0\,\mathbf p_i + H_1\,\mathbf p_{i+1} + h_0\,\mathbf v_i + h_1\,\mathbf v_{i+1}\end{aligned}`,
 };
+
+/** The tangent modes beyond the lecture's, each explained in words under its formula. */
+const TANGENT_WORDS: Partial<Readonly<Record<TangentMode, StringId>>> = { clamped: 'explain.clamped', tcb: 'explain.tcb' };
 
 function orientationTex(method: OrientationMethod, order: EulerOrder): string {
   switch (method) {
@@ -51,6 +57,7 @@ export class MethodExplainer {
   private readonly positionText = element('p', 'explainer-text');
   private readonly positionFormula = element('div', 'explainer-formula');
   private readonly tangentFormula = element('div', 'explainer-formula small');
+  private readonly tangentText = element('p', 'explainer-text tangent');
   private readonly orientationName = element('h3', 'explainer-name orientation');
   private readonly orientationText = element('p', 'explainer-text');
   private readonly orientationFormula = element('div', 'explainer-formula');
@@ -60,7 +67,7 @@ export class MethodExplainer {
     // No font is asked for here: KaTeX's fonts come when a formula is first shown, not with the views.
     // A wide formula scrolls sideways: it takes the focus, so the keyboard can scroll it too.
     for (const f of [this.positionFormula, this.tangentFormula, this.orientationFormula]) f.tabIndex = 0;
-    this.root.append(this.positionName, this.positionText, this.positionFormula, this.tangentFormula, this.orientationName, this.orientationText, this.orientationFormula);
+    this.root.append(this.positionName, this.positionText, this.positionFormula, this.tangentFormula, this.tangentText, this.orientationName, this.orientationText, this.orientationFormula);
     parent.append(this.root);
   }
 
@@ -75,6 +82,9 @@ export class MethodExplainer {
     render(this.positionFormula, POSITION_TEX[methods.position]);
     this.tangentFormula.hidden = methods.position !== 'hermite';
     if (!this.tangentFormula.hidden) render(this.tangentFormula, TANGENT_TEX[methods.tangents]);
+    const words = TANGENT_WORDS[methods.tangents];
+    this.tangentText.hidden = this.tangentFormula.hidden || words === undefined;
+    this.tangentText.textContent = words && !this.tangentText.hidden ? t(words) : '';
     this.orientationName.textContent = t(`orientation.${methods.orientation}`);
     this.orientationText.textContent = t(`explain.${methods.orientation}`);
     render(this.orientationFormula, orientationTex(methods.orientation, methods.eulerOrder));

@@ -1,8 +1,8 @@
 import type { CompiledTrack } from '../../core/Core';
 import { ContinuityScratch, orientationContinuityAt, positionContinuityAt, type Continuity } from '../../core/continuity';
-import { ORIENTATION_METHODS, POSITION_METHODS, type OrientationMethod, type PositionMethod } from '../../core/types';
+import { ORIENTATION_METHODS, POSITION_METHODS, type OrientationMethod, type PositionMethod, type TangentMode } from '../../core/types';
 import { shownMethods, type MethodTracks } from '../../scene/MethodTracks';
-import { NAIVE_SLERP_STYLE, ORIENTATION_STYLES, POSITION_STYLES, type MethodStyle } from '../../scene/methodStyles';
+import { BESIDE_TANGENTS_STYLE, NAIVE_SLERP_STYLE, ORIENTATION_STYLES, POSITION_STYLES, type MethodStyle } from '../../scene/methodStyles';
 import { weightText } from '../../scene/weightText';
 import type { PlotId, TeachFields } from '../../state/TeachState';
 import { button, element } from '../dom';
@@ -32,6 +32,8 @@ const MARKED: Readonly<Record<PlotId, readonly Continuity[]>> = {
 /** A badge's words: what jumps there (on the angular plot, C0 is the angular velocity's jump). */
 const MARK_WORDS: Readonly<Record<PlotMark['kind'], StringId>> = { C0: 'mark.velocity', G1: 'mark.speed', C1: 'mark.acceleration', step: 'mark.orientation' };
 const PANEL_WIDTH = 360;
+/** A coordinate of the path beside is plotted only where it differs from the track's by more than this. */
+const BESIDE_TOLERANCE = 1e-6;
 
 /**
  * The motion plots (uPlot): x, y, z; speed |p′|; acceleration |p″|; angular speed |ω| against time, from the
@@ -56,6 +58,8 @@ export class MotionPlots {
   private readonly scratch = new ContinuityScratch();
   private current: CompiledTrack | null = null;
   private readonly pose = new Float64Array(16);
+  /** The position plot's legend as last set (it changes only with the path beside). */
+  private positionLegend = '';
 
   constructor(parent: HTMLElement, private readonly localizer: Localizer, handlers: { seek(time: number): void; close(): void; showAll(): void }) {
     this.closeButton = button('teach-panel-close', handlers.close);
@@ -69,7 +73,6 @@ export class MotionPlots {
     this.root.append(body, this.legend, this.showAllButton);
     const plot = (zeroBased: boolean) => new MotionPlot(body, { zeroBased, seek: handlers.seek });
     this.plots = { position: plot(false), speed: plot(true), acceleration: plot(true), angular: plot(true) };
-    this.plots.position.setLegend(AXES);
     this.naiveNote.hidden = true;
     this.plots.angular.root.append(this.naiveNote);
     this.root.hidden = true;
@@ -107,7 +110,10 @@ export class MotionPlots {
 
     const axes = AXES.map((a) => this.buffer(`axis:${a.label}`));
     fillPosition(current, this.timeline, axes);
-    this.plots.position.setData(x, count, AXES.map((a, i) => ({ label: a.label, css: a.css, dash: a.dash, width: 2, values: axes[i] })), times, this.marks('position', current, times));
+    const coordinates: PlotSeries[] = AXES.map((a, i) => ({ label: a.label, css: a.css, dash: a.dash, width: 2, values: axes[i] }));
+    if (fields.besideTangents !== null) coordinates.push(...this.besideCoordinates(tracks, fields.besideTangents, axes));
+    this.setPositionLegend(coordinates);
+    this.plots.position.setData(x, count, coordinates, times, this.marks('position', current, times));
 
     const positions = fields.compare ? shownOrNot(POSITION_METHODS, fields.hiddenPositions, track.position) : [track.position];
     const orientations = fields.compare ? shownOrNot(ORIENTATION_METHODS, fields.hiddenOrientations, track.orientation) : [track.orientation];
@@ -128,6 +134,23 @@ export class MotionPlots {
       angular.push({ label: 'slerp-naive', css: NAIVE_SLERP_STYLE.css, dash: NAIVE_SLERP_STYLE.plotDash, width: 2.5, values });
     }
     this.plots.angular.setData(x, count, angular, times, this.marks('angular', current, times));
+  }
+
+  /** The coordinates of the Hermite path with `tangents` that differ from the track's `axes` (the others would hide under them). */
+  private besideCoordinates(tracks: MethodTracks, tangents: TangentMode, axes: readonly Float64Array[]): PlotSeries[] {
+    const other = AXES.map((a) => this.buffer(`beside:${a.label}`));
+    fillPosition(tracks.hermite(tangents), this.timeline, other);
+    const name = this.localizer.t(`tangents.${tangents}`);
+    return AXES.flatMap((a, i) => (differs(axes[i], other[i], this.timeline.count)
+      ? [{ label: this.localizer.t('plots.besideAxis', { axis: a.label, tangents: name }), css: BESIDE_TANGENTS_STYLE.css, dash: BESIDE_TANGENTS_STYLE.plotDash, width: 2, values: other[i] }]
+      : []));
+  }
+
+  private setPositionLegend(series: readonly PlotSeries[]): void {
+    const key = series.map((s) => s.label).join('|');
+    if (key === this.positionLegend) return;
+    this.positionLegend = key;
+    this.plots.position.setLegend(series);
   }
 
   /** Moves the playheads and shows the current method's values at `time`. */
@@ -196,8 +219,14 @@ export class MotionPlots {
     this.legend.textContent = t('plots.legend');
     this.showAllButton.textContent = t('plots.showAll');
     this.naiveSegment = -1; // rewrite the note in the new language
+    this.positionLegend = ''; // and the legend's names, at the next update
     for (const id of PLOT_IDS) this.plots[id].setTitle(t(TITLES[id]));
   }
+}
+
+function differs(a: Float64Array, b: Float64Array, count: number): boolean {
+  for (let k = 0; k < count; k++) if (Math.abs(a[k] - b[k]) > BESIDE_TOLERANCE) return true;
+  return false;
 }
 
 /** The shown methods of a comparison; the current one alone when every method is hidden. */

@@ -3,6 +3,7 @@ import { Vector3, type Object3D } from 'three';
 import type { Core } from '../../core/Core';
 import { ReferenceTrack } from '../../core/ReferenceTrack';
 import { ORIENTATION_METHODS, POSITION_METHODS, resolvedMethods, type OrientationMethod, type PositionMethod, type Track } from '../../core/types';
+import { BesidePath } from '../../scene/BesidePath';
 import { CompareGhosts } from '../../scene/CompareGhosts';
 import { CompareTrajectories } from '../../scene/CompareTrajectories';
 import { ConstructionOverlay } from '../../scene/ConstructionOverlay';
@@ -44,6 +45,8 @@ export interface TeachingSnapshot {
   /** The path's orientation triads (hidden while comparing or showing the construction). */
   readonly orientationTicksVisible: boolean;
   readonly trajectories: ReturnType<CompareTrajectories['describe']>;
+  /** The Hermite path with the example's other tangents (fields.besideTangents). */
+  readonly beside: ReturnType<BesidePath['describe']>;
   readonly ghosts: ReturnType<CompareGhosts['describe']>;
   readonly plots: { readonly visible: boolean } & ReturnType<MotionPlots['describe']>;
   readonly construction: {
@@ -65,6 +68,7 @@ export class TeachingViews {
   readonly state: TeachState;
   private readonly tracks: MethodTracks;
   private readonly paths = new CompareTrajectories();
+  private readonly beside = new BesidePath();
   private readonly ghosts: CompareGhosts;
   private readonly construction = new ConstructionOverlay();
   private readonly legend: ComparePanel;
@@ -97,9 +101,10 @@ export class TeachingViews {
     this.state = deps.state;
     this.tracks = new MethodTracks(deps.core);
     this.ghosts = new CompareGhosts((kind, method) => localizer.t(kind === 'position' ? `position.${method as Track['position']}` : `orientation.${method as Track['orientation']}`));
-    scene.stage.scene.add(this.paths.root, this.ghosts.root, this.construction.root);
+    scene.stage.scene.add(this.paths.root, this.beside.root, this.ghosts.root, this.construction.root);
     scene.stage.onResize((w, h) => {
       this.paths.setResolution(w, h);
+      this.beside.setResolution(w, h);
       this.construction.setResolution(w, h);
     });
     // The orientation line-up spreads along the camera's right; follow the camera before each frame is drawn.
@@ -196,6 +201,7 @@ export class TeachingViews {
       animatedObjectVisible: this.deps.scene.animated.root.visible,
       orientationTicksVisible: this.deps.scene.trajectory.triadsVisible,
       trajectories: this.paths.describe(),
+      beside: this.beside.describe(),
       ghosts: this.ghosts.describe(),
       plots: { visible: this.plots.visible, ...this.plots.describe() },
       construction: {
@@ -225,6 +231,9 @@ export class TeachingViews {
       this.paths.setCurrent(track.position);
     }
     this.legend.setState(fields, track);
+    // Shown with the example's views, gone with the last of them.
+    const beside = fields.besideTangents;
+    this.beside.update(beside !== null && (fields.compare || fields.plots || fields.construction) ? this.tracks.hermite(beside) : null);
     this.plots.setVisible(fields.plots);
     this.naive = fields.naiveSlerp ? new NaiveSlerp(track) : null;
     if (fields.plots) this.plots.update(this.tracks, fields, this.naive);
