@@ -1,3 +1,4 @@
+import { LazyChunk } from '../core/LazyChunk';
 import type { Track } from '../core/types';
 import type { EditorFields } from '../state/EditorState';
 import type { GizmoHandlers, KeyGizmo } from './KeyGizmo';
@@ -13,31 +14,26 @@ export type KeyToolHandlers = GizmoHandlers & PickHandlers;
  */
 export class KeyTools {
   readonly picker: KeyPicker;
-  private gizmo: KeyGizmo | null = null;
-  private loading: Promise<void> | null = null;
+  private readonly gizmo: LazyChunk<KeyGizmo>;
   private shown: { track: Track; editor: EditorFields } | null = null;
 
   constructor(
     private readonly scene: StudioScene,
-    private readonly handlers: KeyToolHandlers,
+    handlers: KeyToolHandlers,
     /** The gizmo's code could not be fetched (offline before it was cached); the next selection tries again. */
-    private readonly onLoadFailed: (error: unknown) => void,
+    onLoadFailed: (error: unknown) => void,
   ) {
-    this.picker = new KeyPicker(scene.stage, scene.markers, () => this.gizmo?.busy ?? false, () => scene.modelRestingHeight, handlers);
+    this.picker = new KeyPicker(scene.stage, scene.markers, () => this.gizmo.loaded?.busy ?? false, () => scene.modelRestingHeight, handlers);
+    this.gizmo = new LazyChunk(() => import('./KeyGizmo').then(({ KeyGizmo }) => {
+      const gizmo = new KeyGizmo(scene.stage, handlers);
+      gizmo.controls.addEventListener('change', () => scene.stage.invalidate());
+      return gizmo;
+    }), onLoadFailed);
   }
 
   /** Fetches and builds the gizmo (once); resolves when it stands on the shown selection, or after a refusal. */
-  load(): Promise<void> {
-    this.loading ??= import('./KeyGizmo').then(({ KeyGizmo }) => {
-      const stage = this.scene.stage;
-      this.gizmo = new KeyGizmo(stage, this.handlers);
-      this.gizmo.controls.addEventListener('change', () => stage.invalidate());
-      if (this.shown) this.show(this.shown.track, this.shown.editor);
-    }, (error: unknown) => {
-      this.loading = null;
-      this.onLoadFailed(error);
-    });
-    return this.loading;
+  async load(): Promise<void> {
+    if ((await this.gizmo.load()) && this.shown) this.show(this.shown.track, this.shown.editor);
   }
 
   /** Puts the gizmo on the selected key of `track` in the editor's mode, space and snap. */
@@ -45,7 +41,7 @@ export class KeyTools {
     this.shown = { track, editor };
     const selected = editor.selected !== null && editor.selected < track.keys.length ? editor.selected : null;
     this.picker.setKeys(track.keys);
-    const gizmo = this.gizmo;
+    const gizmo = this.gizmo.loaded;
     if (!gizmo) {
       if (selected !== null) void this.load();
       return;
@@ -59,6 +55,6 @@ export class KeyTools {
 
   /** The translate arrow head of `axis` on screen, or null (no selection, rotating, or the gizmo not loaded yet). */
   translateHandleScreenPosition(axis: 'X' | 'Y' | 'Z'): { x: number; y: number } | null {
-    return this.gizmo?.translateHandleScreenPosition(axis) ?? null;
+    return this.gizmo.loaded?.translateHandleScreenPosition(axis) ?? null;
   }
 }

@@ -1,12 +1,12 @@
 import type { Track } from '../../core/types';
 import type { DocumentStore } from '../../state/document/DocumentStore';
 import type { KeyCommands } from '../../state/document/KeyCommands';
-import type { CppExportDialog } from '../homework/CppExportDialog';
 import { element } from '../dom';
 import type { Localizer } from '../strings';
 import type { KeyFields } from './KeyFields';
 import type { TcbFields } from './TcbFields';
 import { errorDetail } from '../../core/errorDetail';
+import { LazyChunk } from '../../core/LazyChunk';
 
 export interface LectureKeyToolsDeps {
   readonly store: DocumentStore;
@@ -28,12 +28,15 @@ export interface LectureKeyToolsDeps {
 export class LectureKeyTools {
   /** The number fields' panel (hidden until opened). */
   readonly fieldsElement = element('aside', 'key-fields');
-  private fields: KeyFields | null = null;
-  /** The selected key's TCB values, under its number fields (shown with 'tcb' tangents). */
-  private tcb: TcbFields | null = null;
-  private fieldsPending: Promise<KeyFields | null> | null = null;
-  private dialog: Promise<CppExportDialog | null> | null = null;
-  private dialogShown: CppExportDialog | null = null;
+  /** The number fields and, under them, the selected key's TCB values (shown with 'tcb' tangents). */
+  private readonly fields = new LazyChunk(() => this.makeFields(), (error) => {
+    this.wantFields = false;
+    this.failed(error);
+  });
+  private readonly dialog = new LazyChunk(
+    () => import('../homework/CppExportDialog').then(({ CppExportDialog }) => new CppExportDialog(this.deps.app, this.deps.localizer)),
+    (error) => this.failed(error),
+  );
   private wantFields = false;
 
   constructor(private readonly deps: LectureKeyToolsDeps) {
@@ -47,7 +50,7 @@ export class LectureKeyTools {
 
   /** True while the C++ dialog is open (the app's keys wait). */
   get dialogOpen(): boolean {
-    return this.dialogShown?.isOpen ?? false;
+    return this.dialog.loaded?.isOpen ?? false;
   }
 
   lectureTimes(): void {
@@ -63,57 +66,39 @@ export class LectureKeyTools {
   setFieldsOpen(open: boolean, focus = false): void {
     this.wantFields = open;
     if (!open) {
-      this.fields?.setOpen(false);
+      this.fields.loaded?.keys.setOpen(false);
       return;
     }
-    void this.loadFields().then((fields) => {
+    void this.fields.load().then((fields) => {
       if (!fields || !this.wantFields) return;
-      fields.show(this.deps.store.document.track, this.deps.selected());
-      this.tcb?.show(this.deps.store.document.track, this.deps.selected());
-      fields.setOpen(true);
-      if (focus) fields.focusFirst();
+      this.show(this.deps.store.document.track, this.deps.selected());
+      fields.keys.setOpen(true);
+      if (focus) fields.keys.focusFirst();
     });
   }
 
   /** Follows the document and the selection (every change, a drag's steps too). */
   show(track: Track, selected: number | null): void {
-    this.fields?.show(track, selected);
-    this.tcb?.show(track, selected);
+    const fields = this.fields.loaded;
+    fields?.keys.show(track, selected);
+    fields?.tcb.show(track, selected);
   }
 
   openCppExport(): void {
-    this.dialog ??= import('../homework/CppExportDialog').then(
-      ({ CppExportDialog }) => new CppExportDialog(this.deps.app, this.deps.localizer),
-      (error: unknown) => this.failed(error, () => (this.dialog = null)),
-    );
-    void this.dialog.then((dialog) => {
-      if (!dialog) return;
-      this.dialogShown = dialog;
-      dialog.open(this.deps.store.document.track);
-    });
+    void this.dialog.load().then((dialog) => dialog?.open(this.deps.store.document.track));
   }
 
-  private loadFields(): Promise<KeyFields | null> {
+  private async makeFields(): Promise<{ keys: KeyFields; tcb: TcbFields }> {
     const { store, localizer } = this.deps;
-    this.fieldsPending ??= Promise.all([import('./KeyFields'), import('./TcbFields')]).then(
-      ([{ KeyFields }, { TcbFields }]) => {
-        this.fields = new KeyFields(this.fieldsElement, localizer, { edit: (edit) => store.apply(edit), close: () => this.setFieldsOpen(false) });
-        this.tcb = new TcbFields(localizer, store);
-        this.fieldsElement.append(this.tcb.root);
-        return this.fields;
-      },
-      (error: unknown) => this.failed(error, () => {
-        this.fieldsPending = null;
-        this.wantFields = false;
-      }),
-    );
-    return this.fieldsPending;
+    const [{ KeyFields }, { TcbFields }] = await Promise.all([import('./KeyFields'), import('./TcbFields')]);
+    const keys = new KeyFields(this.fieldsElement, localizer, { edit: (edit) => store.apply(edit), close: () => this.setFieldsOpen(false) });
+    const tcb = new TcbFields(localizer, store);
+    this.fieldsElement.append(tcb.root);
+    return { keys, tcb };
   }
 
-  /** A fetch failed (offline, a new version on the server): say so, and let the next try fetch again. */
-  private failed(error: unknown, reset: () => void): null {
-    reset();
+  /** A fetch failed (offline, a new version on the server): say so; the next try fetches again. */
+  private failed(error: unknown): void {
     this.deps.notify(this.deps.localizer.t('keyTools.loadFailed', { detail: errorDetail(error) }), 'error');
-    return null;
   }
 }

@@ -5,6 +5,7 @@ import { modelErrorMessage } from '../messages';
 import type { Localizer } from '../strings';
 import type { Toast } from '../Toast';
 import { errorDetail } from '../../core/errorDetail';
+import { LazyChunk } from '../../core/LazyChunk';
 
 interface ModelLoader {
   load(files: readonly File[]): Promise<LoadedModel & { readonly animated?: boolean }>;
@@ -26,21 +27,18 @@ export interface ModelImportDeps {
 
 /** Models from files: OBJ (+MTL, textures) or glTF, each reader fetched on first use. */
 export class ModelImport {
-  private readonly loaders = new Map<Kind, Promise<ModelLoader>>();
+  private readonly loaders: Readonly<Record<Kind, LazyChunk<ModelLoader>>>;
 
-  constructor(private readonly d: ModelImportDeps) {}
+  constructor(private readonly d: ModelImportDeps) {
+    const failed = (error: unknown) => d.toast.show(d.localizer.t('model.loaderFailed', { detail: errorDetail(error) }), 'error');
+    this.loaders = { obj: new LazyChunk(LOADERS.obj, failed), gltf: new LazyChunk(LOADERS.gltf, failed) };
+  }
 
   async open(files: readonly File[]): Promise<void> {
     const { localizer, toast } = this.d;
     const kind: Kind = files.some((f) => GLTF_FILE.test(f.name)) ? 'gltf' : 'obj';
-    let loader: ModelLoader;
-    try {
-      loader = await this.loader(kind);
-    } catch (error) {
-      this.loaders.delete(kind); // try again next time
-      toast.show(localizer.t('model.loaderFailed', { detail: errorDetail(error) }), 'error');
-      return;
-    }
+    const loader = await this.loaders[kind].load();
+    if (!loader) return;
     try {
       const loaded = await loader.load(files);
       this.d.show(loaded.model);
@@ -50,14 +48,5 @@ export class ModelImport {
     } catch (error) {
       toast.show(modelErrorMessage(localizer, error), 'error');
     }
-  }
-
-  private loader(kind: Kind): Promise<ModelLoader> {
-    let loader = this.loaders.get(kind);
-    if (!loader) {
-      loader = LOADERS[kind]();
-      this.loaders.set(kind, loader);
-    }
-    return loader;
   }
 }

@@ -9,6 +9,7 @@ import { downloadBlob } from '../document/DocumentFileIo';
 import { button, element } from '../dom';
 import type { Localizer } from '../strings';
 import { exportReportLines } from './exportReportLines';
+import { FormatChoice } from './FormatChoice';
 import './export.css';
 import { errorDetail } from '../../core/errorDetail';
 
@@ -27,26 +28,15 @@ export class ExportDialog {
   private readonly dialog: Dialog;
   private readonly intro = element('p', 'kf-dialog-text');
   private readonly lines = element('ul', 'kf-dialog-notes export-report');
-  private readonly formats = element('fieldset', 'export-formats');
-  private readonly legend = element('legend');
-  private readonly choices = FORMATS.map((format) => ({ format, input: element('input'), label: element('label', 'export-format') }));
+  private readonly formats = new FormatChoice(FORMATS, 'export-format', 'glb');
   private readonly download = button('kf-copy-button export-download', () => void this.save());
   private readonly problem = element('p', 'export-problem');
   private source: ExportSource | null = null;
 
   constructor(parent: HTMLElement, private readonly localizer: Localizer, private readonly saved: (name: string) => void) {
     this.dialog = new Dialog(parent, localizer, 'export.title', 'export-dialog');
-    this.formats.append(this.legend);
-    for (const { format, input, label } of this.choices) {
-      input.type = 'radio';
-      input.name = 'export-format';
-      input.value = format;
-      input.checked = format === 'glb';
-      label.append(input, document.createTextNode(''));
-      this.formats.append(label);
-    }
     this.problem.hidden = true;
-    this.dialog.body.append(this.intro, this.lines, this.formats, this.download, this.problem);
+    this.dialog.body.append(this.intro, this.lines, this.formats.root, this.download, this.problem);
     localizer.bind(() => this.render());
   }
 
@@ -62,15 +52,10 @@ export class ExportDialog {
     this.download.focus();
   }
 
-  private get format(): GltfFormat {
-    return this.choices.find((c) => c.input.checked)?.format ?? 'glb';
-  }
-
   private render(): void {
     const t = this.localizer.t.bind(this.localizer);
     this.intro.textContent = t('export.intro');
-    this.legend.textContent = t('export.format');
-    for (const { format, label } of this.choices) label.lastChild!.textContent = t(`export.${format}`);
+    this.formats.relabel(t('export.format'), (format) => t(`export.${format}`));
     this.download.textContent = t('export.download');
     if (!this.source) return;
     try {
@@ -86,7 +71,7 @@ export class ExportDialog {
 
   private async save(): Promise<void> {
     if (!this.source) return;
-    const format = this.format;
+    const format = this.formats.value;
     this.download.disabled = true;
     try {
       const { data } = await exportGltf(this.source.model, this.source.track, format);

@@ -5,6 +5,7 @@ import type { Localizer } from '../strings';
 import type { Toast } from '../Toast';
 import type { ExportDialog } from './ExportDialog';
 import { errorDetail } from '../../core/errorDetail';
+import { LazyChunk } from '../../core/LazyChunk';
 
 export interface GltfToolsDeps {
   readonly parent: HTMLElement;
@@ -19,8 +20,8 @@ export interface GltfToolsDeps {
 
 /** The glTF export and the motion from a glTF file, whose code (three's GLTFExporter among it) is fetched on first use. */
 export class GltfTools {
-  private dialog: Promise<ExportDialog> | null = null;
-  private loaded: ExportDialog | null = null;
+  private readonly dialog = new LazyChunk(() => this.makeDialog(), (error) => this.loadFailed(error));
+  private readonly motion = new LazyChunk(() => import('./motionFile'), (error) => this.loadFailed(error));
   private readonly motionInput = element('input', 'gltf-motion-input');
 
   constructor(private readonly d: GltfToolsDeps) {
@@ -37,21 +38,11 @@ export class GltfTools {
 
   /** True while the export dialog is open (the app's keys wait). */
   get dialogOpen(): boolean {
-    return this.loaded?.isOpen ?? false;
+    return this.dialog.loaded?.isOpen ?? false;
   }
 
   async openExport(): Promise<void> {
-    const { localizer, toast } = this.d;
-    this.dialog ??= import('./ExportDialog').then(({ ExportDialog }) =>
-      new ExportDialog(this.d.parent, localizer, (name) => toast.show(localizer.t('file.saved', { name }), 'info')));
-    try {
-      this.loaded = await this.dialog;
-    } catch (error) {
-      this.dialog = null; // try again next time
-      toast.show(localizer.t('export.loadFailed', { detail: errorDetail(error) }), 'error');
-      return;
-    }
-    this.loaded.open({ model: this.d.model(), track: this.d.track() });
+    (await this.dialog.load())?.open({ model: this.d.model(), track: this.d.track() });
   }
 
   /** Asks for a .glb / .gltf whose animation becomes the document's keys. */
@@ -61,18 +52,23 @@ export class GltfTools {
 
   async openMotionFile(file: File): Promise<void> {
     const { localizer, toast } = this.d;
-    let motion: typeof import('./motionFile');
-    try {
-      motion = await import('./motionFile');
-    } catch (error) {
-      toast.show(localizer.t('export.loadFailed', { detail: errorDetail(error) }), 'error');
-      return;
-    }
+    const motion = await this.motion.load();
+    if (!motion) return;
     try {
       const { track, report } = await motion.readMotionFile(file);
       if (this.d.replaceTrack(track)) toast.show(motion.motionOpenedText(localizer, file.name, report), 'info');
     } catch (error) {
       toast.show(motion.motionErrorText(localizer, file.name, error), 'error');
     }
+  }
+
+  private async makeDialog(): Promise<ExportDialog> {
+    const { ExportDialog } = await import('./ExportDialog');
+    const { parent, localizer, toast } = this.d;
+    return new ExportDialog(parent, localizer, (name) => toast.show(localizer.t('file.saved', { name }), 'info'));
+  }
+
+  private loadFailed(error: unknown): void {
+    this.d.toast.show(this.d.localizer.t('export.loadFailed', { detail: errorDetail(error) }), 'error');
   }
 }

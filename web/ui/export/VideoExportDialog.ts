@@ -12,6 +12,7 @@ import { downloadBlob } from '../document/DocumentFileIo';
 import { button, element } from '../dom';
 import { methodWords } from '../methodWords';
 import type { Localizer } from '../strings';
+import { FormatChoice } from './FormatChoice';
 import './export.css';
 import './video.css';
 import { errorDetail } from '../../core/errorDetail';
@@ -39,9 +40,7 @@ const FILE_STEM = 'keyframes';
 export class VideoExportDialog {
   private readonly dialog: Dialog;
   private readonly intro = element('p', 'kf-dialog-text');
-  private readonly formats = element('fieldset', 'export-formats');
-  private readonly legend = element('legend');
-  private readonly choices = FORMATS.map((format) => ({ format, input: element('input'), label: element('label', 'export-format') }));
+  private readonly formats = new FormatChoice(FORMATS, 'video-format', 'mp4', () => this.fillOptions());
   private readonly fps = element('select');
   private readonly size = element('select');
   private readonly fpsLabel = element('label', 'video-option');
@@ -59,16 +58,6 @@ export class VideoExportDialog {
 
   constructor(parent: HTMLElement, private readonly localizer: Localizer) {
     this.dialog = new Dialog(parent, localizer, 'video.title', 'video-dialog');
-    this.formats.append(this.legend);
-    for (const { format, input, label } of this.choices) {
-      input.type = 'radio';
-      input.name = 'video-format';
-      input.value = format;
-      input.checked = format === 'mp4';
-      input.addEventListener('change', () => this.fillOptions());
-      label.append(input, document.createTextNode(''));
-      this.formats.append(label);
-    }
     this.fpsLabel.append(document.createTextNode(''), this.fps);
     this.sizeLabel.append(document.createTextNode(''), this.size);
     this.badge.type = 'checkbox';
@@ -81,7 +70,7 @@ export class VideoExportDialog {
     actions.append(this.start, this.cancel);
     this.bar.max = 1;
     this.problem.hidden = true;
-    this.dialog.body.append(this.intro, this.formats, options, this.summary, actions, this.bar, this.status, this.problem);
+    this.dialog.body.append(this.intro, this.formats.root, options, this.summary, actions, this.bar, this.status, this.problem);
     // Closing the dialog (Esc, ×, the backdrop) stops an export under way.
     this.dialog.root.addEventListener('close', () => this.abort?.abort());
     this.setBusy(false);
@@ -101,15 +90,10 @@ export class VideoExportDialog {
     this.start.focus();
   }
 
-  private get format(): VideoFormat {
-    return this.choices.find((c) => c.input.checked)?.format ?? 'mp4';
-  }
-
   private render(): void {
     const t = this.localizer.t.bind(this.localizer);
     this.intro.textContent = t('video.intro');
-    this.legend.textContent = t('video.format');
-    for (const { format, label } of this.choices) label.lastChild!.textContent = t(`video.${format}`);
+    this.formats.relabel(t('video.format'), (format) => t(`video.${format}`));
     this.fpsLabel.firstChild!.textContent = t('video.fps');
     this.sizeLabel.firstChild!.textContent = t('video.size');
     this.badgeLabel.lastChild!.textContent = t('video.badge');
@@ -122,7 +106,7 @@ export class VideoExportDialog {
   /** The rates and sizes the format offers, keeping the chosen ones where they still apply. */
   private fillOptions(): void {
     const t = this.localizer.t.bind(this.localizer);
-    const gif = this.format === 'gif';
+    const gif = this.formats.value === 'gif';
     const rates: readonly number[] = gif ? GIF_RATES : VIDEO_RATES;
     const fps = rates.includes(Number(this.fps.value)) ? Number(this.fps.value) : DEFAULT_FPS[gif ? 'gif' : 'video'];
     this.fps.replaceChildren(...rates.map((r) => new Option(t('video.fpsValue', { fps: r }), String(r), false, r === fps)));
@@ -143,14 +127,14 @@ export class VideoExportDialog {
     this.start.disabled = busy;
     this.cancel.hidden = !busy;
     this.bar.hidden = !busy;
-    for (const input of [...this.choices.map((c) => c.input), this.fps, this.size, this.badge]) input.disabled = busy;
+    for (const input of [...this.formats.inputs, this.fps, this.size, this.badge]) input.disabled = busy;
   }
 
   private async run(): Promise<void> {
     const s = this.source;
     if (!s || this.abort) return;
     const t = this.localizer.t.bind(this.localizer);
-    const format = this.format;
+    const format = this.formats.value;
     const fps = Number(this.fps.value);
     const size = format === 'gif' ? gifSize(Number(this.size.value)) : videoSize(this.size.value as VideoSizeName);
     this.problem.hidden = true;

@@ -6,6 +6,7 @@ import type { HomeworkSnapshot, InspectorSnapshot } from '../../app/TestHook';
 import type { HomeworkPanel } from './HomeworkPanel';
 import type { InspectorPanel } from './InspectorPanel';
 import { errorDetail } from '../../core/errorDetail';
+import { LazyChunk } from '../../core/LazyChunk';
 
 export interface HomeworkDeps {
   readonly store: DocumentStore;
@@ -28,11 +29,8 @@ const SNIFF_BYTES = 4096;
 /** A panel fetched on first use, and whether it is meant to be open. */
 interface Part<T> {
   open: boolean;
-  panel: T | null;
-  pending: Promise<T | null> | null;
+  readonly chunk: LazyChunk<T>;
 }
-
-const part = <T>(): Part<T> => ({ open: false, panel: null, pending: null });
 
 /**
  * The report tools (the lecture's homework): the UpdateModelMat inspector (U) and the check of a program's output (Y).
@@ -41,8 +39,8 @@ const part = <T>(): Part<T> => ({ open: false, panel: null, pending: null });
  */
 export class HomeworkLoader {
   private readonly column = element('div', 'homework-column');
-  private readonly inspector = part<InspectorPanel>();
-  private readonly check = part<HomeworkPanel>();
+  private readonly inspector = this.part(() => this.loadInspector());
+  private readonly check = this.part(() => this.loadCheck());
 
   constructor(private readonly deps: HomeworkDeps) {
     this.column.hidden = true;
@@ -59,13 +57,13 @@ export class HomeworkLoader {
 
   /** True while a panel's code is on its way. */
   get loading(): boolean {
-    return (this.inspector.open && !this.inspector.panel) || (this.check.open && !this.check.panel);
+    return (this.inspector.open && this.inspector.chunk.loading) || (this.check.open && this.check.chunk.loading);
   }
 
   toggleInspector(): void {
     this.inspector.open = !this.inspector.open;
     this.showColumn();
-    void this.load(this.inspector, () => this.loadInspector()).then((p) => {
+    void this.inspector.chunk.load().then((p) => {
       p?.setVisible(this.inspector.open);
       this.showColumn();
     });
@@ -78,8 +76,8 @@ export class HomeworkLoader {
   /** Brings the open panels up to the document and the playhead; once per frame. */
   frame(time: number): void {
     const track = this.deps.store.document.track;
-    this.inspector.panel?.update(track, time);
-    this.check.panel?.frame(track, time);
+    this.inspector.chunk.loaded?.update(track, time);
+    this.check.chunk.loaded?.frame(track, time);
   }
 
   /**
@@ -95,22 +93,22 @@ export class HomeworkLoader {
 
   /** Opens `file` in the check panel (which opens unless the file is refused). */
   async openOutput(file: File): Promise<void> {
-    const panel = await this.load(this.check, () => this.loadCheck());
+    const panel = await this.check.chunk.load();
     if (panel && (await panel.openFile(file))) void this.setHomeworkOpen(true);
   }
 
   inspectorSnapshot(): InspectorSnapshot | null {
-    return this.inspector.panel?.snapshot() ?? null;
+    return this.inspector.chunk.loaded?.snapshot() ?? null;
   }
 
   homeworkSnapshot(): HomeworkSnapshot | null {
-    return this.check.panel?.snapshot() ?? null;
+    return this.check.chunk.loaded?.snapshot() ?? null;
   }
 
   private setHomeworkOpen(open: boolean): Promise<HomeworkPanel | null> {
     this.check.open = open;
     this.showColumn();
-    return this.load(this.check, () => this.loadCheck()).then((p) => {
+    return this.check.chunk.load().then((p) => {
       p?.setVisible(this.check.open);
       this.showColumn();
       return p;
@@ -133,21 +131,18 @@ export class HomeworkLoader {
     }
   }
 
-  private load<T>(p: Part<T>, make: () => Promise<T>): Promise<T | null> {
-    p.pending ??= make().then(
-      (panel) => {
-        p.panel = panel;
+  private part<T>(make: () => Promise<T>): Part<T> {
+    const part: Part<T> = {
+      open: false,
+      chunk: new LazyChunk(() => make().then((panel) => {
         this.deps.scene.stage.invalidate();
         return panel;
-      },
-      (error: unknown) => {
-        p.pending = null;
-        p.open = false;
+      }), (error) => {
+        part.open = false;
         this.deps.notify(this.deps.localizer.t('homework.loadFailed', { detail: errorDetail(error) }), 'error');
-        return null;
-      },
-    );
-    return p.pending;
+      }),
+    };
+    return part;
   }
 
   private async loadInspector(): Promise<InspectorPanel> {

@@ -1,3 +1,4 @@
+import { LazyChunk } from '../../core/LazyChunk';
 import { PRESETS, type PresetId } from '../../state/presets';
 import { TeachState, type TeachFields } from '../../state/TeachState';
 import { element } from '../dom';
@@ -18,13 +19,20 @@ const VIEWS_OFF: Partial<TeachFields> = { compare: false, plots: false, construc
  */
 export class TeachingLoader {
   readonly state = new TeachState();
-  private views: TeachingViews | null = null;
-  private pending: Promise<TeachingViews | null> | null = null;
+  private readonly views: LazyChunk<TeachingViews>;
   private readonly status = element('p', 'teach-loading');
   /** The example opened last (−1: none yet). */
   private presetIndex = -1;
 
-  constructor(private readonly deps: TeachingLoaderDeps) {
+  constructor(deps: TeachingLoaderDeps) {
+    this.views = new LazyChunk(() => import('./TeachingViews').then(({ TeachingViews }) => {
+      const views = new TeachingViews({ ...deps, state: this.state });
+      deps.scene.stage.invalidate(); // draw them now, even when the playhead stands still
+      return views;
+    }), (error) => {
+      this.state.set(VIEWS_OFF);
+      deps.loadFailed(error);
+    });
     this.status.setAttribute('role', 'status');
     this.status.hidden = true;
     deps.dock.info.append(this.status);
@@ -36,7 +44,7 @@ export class TeachingLoader {
 
   /** True while the views' code is being fetched. */
   get loading(): boolean {
-    return this.pending !== null && this.views === null;
+    return this.views.loading;
   }
 
   toggleCompare(): void {
@@ -64,30 +72,20 @@ export class TeachingLoader {
   }
 
   frame(time: number): void {
-    this.views?.frame(time);
+    this.views.loaded?.frame(time);
   }
 
   /** What the views show, or null before they were first opened. */
   snapshot(): TeachingSnapshot | null {
-    return this.views?.snapshot() ?? null;
+    return this.views.loaded?.snapshot() ?? null;
   }
 
   private load(): Promise<TeachingViews | null> {
-    if (this.pending) return this.pending;
-    this.status.hidden = false;
-    this.pending = import('./TeachingViews').then(
-      ({ TeachingViews }) => {
-        this.views = new TeachingViews({ ...this.deps, state: this.state });
-        this.deps.scene.stage.invalidate(); // draw them now, even when the playhead stands still
-        return this.views;
-      },
-      (error: unknown) => {
-        this.pending = null;
-        this.state.set(VIEWS_OFF);
-        this.deps.loadFailed(error);
-        return null;
-      },
-    ).finally(() => (this.status.hidden = true));
-    return this.pending;
+    const views = this.views.load();
+    if (this.views.loading && this.status.hidden) {
+      this.status.hidden = false;
+      void views.then(() => (this.status.hidden = true));
+    }
+    return views;
   }
 }
