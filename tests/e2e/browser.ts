@@ -2,6 +2,7 @@ import { chromium, type Browser, type Frame, type Page } from 'playwright-core';
 import { afterAll, beforeAll, inject } from 'vitest';
 import type { KeyframeStudioHook } from '../../web/app/TestHook';
 import { CHROMIUM_ARGS, CHROMIUM_PATH } from './chromium';
+import { docsImageTimes, expectDocsImagesKept } from './docsImages';
 
 export { CHROMIUM_ARGS };
 
@@ -12,11 +13,14 @@ export function launchBrowser(): Promise<Browser> {
 /** One Chromium for the calling test file: launched before its tests, closed after them; call the result for it. */
 export function useBrowser(): () => Browser {
   let browser: Browser | undefined;
+  let docsImages = new Map<string, number>();
   beforeAll(async () => {
+    docsImages = docsImageTimes();
     browser = await launchBrowser();
   });
   afterAll(async () => {
     await browser?.close();
+    expectDocsImagesKept(docsImages);
   });
   return () => {
     if (!browser) throw new Error('useBrowser: the browser runs only inside the tests of the file');

@@ -22,9 +22,9 @@ const SCREENS: readonly Screen[] = [
   { name: '1920×1080 at 200 % zoom', width: 960, height: 540, scale: 2 },
 ];
 
-/** Screenshots for docs/ (committed) and for a person to look at. */
-const DOCS = join(process.cwd(), 'docs');
+/** Screenshots for a person to look at (not tracked); docs/ keeps three, remade by scripts/docs-images.mjs (KF_DOCS_IMAGES=1). */
 const SHOTS = join(process.cwd(), 'test-results', 'e2e');
+const DOCS = process.env.KF_DOCS_IMAGES === '1' ? join(process.cwd(), 'docs') : SHOTS;
 
 /** Key labels and the explanations that must be readable from the back of the hall while presenting. */
 const PRESENTED_WORDS = '.key-label, .preset-caption-text, .explainer-text, .plot-legend, .compare-hint';
