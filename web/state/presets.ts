@@ -146,9 +146,9 @@ function keysAlong(points: readonly Vec3[], tcb?: Vec3): Key[] {
   });
 }
 
-/** A zigzag with tension 0.8 on every key: the tangents shrink to a fifth and the path hugs the key polygon; Catmull-Rom (tension 0) beside it. */
+/** An up-and-down zigzag (seen side on) with tension 0.8 on every key: the tangents shrink to a fifth and the path hugs the key polygon; Catmull-Rom (tension 0) beside it. */
 function tcbTension(): Preset {
-  const keys = keysAlong([[-6, 2, -2], [-3, 2, 2], [0, 2, -2], [3, 2, 2], [6, 2, -2]], [0.8, 0, 0]);
+  const keys = keysAlong([[-6, 1, 0], [-3, 5, 0], [0, 1, 0], [3, 5, 0], [6, 1, 0]], [0.8, 0, 0]);
   return {
     id: 'tcb-tension',
     document: documentOf({ keys, position: 'hermite', orientation: 'slerp', tangents: 'tcb', eulerOrder: 'XYZ' }),
@@ -180,7 +180,7 @@ function tcbContinuity(): Preset {
  * and at the end of the descent and stay within the keys' heights. Catmull-Rom beside it.
  */
 function clampedOvershoot(): Preset {
-  const keys = keysAlong([[-6, 0.8, 0], [-3, 3.5, 0], [0, 3.4, 0], [3, 0.8, 0], [6, 0.8, 0]]);
+  const keys = keysAlong([[-4, 1, 0], [-2, 5, 0], [0, 4.7, 0], [2, 1, 0], [4, 1, 0]]);
   return {
     id: 'clamped-overshoot',
     document: documentOf({ keys, position: 'hermite', orientation: 'slerp', tangents: 'clamped', eulerOrder: 'XYZ' }),

@@ -337,8 +337,8 @@ const STRINGS = {
   },
   'preset.clamped-overshoot.title': { ja: 'オーバーシュートしない接線', en: 'Overshoot vs clamped' },
   'preset.clamped-overshoot.point': {
-    ja: 'キー2が一番高い点。Catmull-Rom (オレンジの破線) はキー2で水平にならず、一番高いキーより上へ、終わりの水平飛行では一番低いキーより下へはみ出します (オーバーシュート)。はみ出さない接線は座標ごとに山と谷で接線を 0 にし、キーの高さの範囲に収まります。グラフは高さ y。',
-    en: 'Key 2 is the peak. Catmull-Rom (orange dashes) is not level there: it rises above the highest key, and dips below the lowest in the level flight at the end (overshoot). Clamped tangents are flat at every peak and dip, coordinate by coordinate, and stay within the keys’ heights. The plot shows the height y.',
+    ja: 'キー2が山の頂上。Catmull-Rom (オレンジの破線) はそこで水平にならず、一番高いキーより上へ、最後の水平飛行では一番低いキーより下へはみ出します (オーバーシュート)。はみ出さない接線は座標ごとに山と谷で接線を 0 にし、キーの高さ y の範囲に収まります。',
+    en: 'Key 2 is the peak. Catmull-Rom (orange dashes) is not level there: it rises above the highest key, and dips below the lowest in the level flight at the end (overshoot). Clamped tangents are flat at each peak and dip, coordinate by coordinate, and stay within the keys’ heights y.',
   },
 
   'unsupported.title': { ja: 'このブラウザでは動作しません', en: 'This browser cannot run Keyframe Studio' },
