@@ -2,7 +2,7 @@
 // compare screenshots (decoded in the page itself, by its canvas, so no PNG decoder is needed here).
 import type { Browser, Page } from 'playwright-core';
 import type { KeyframeStudioHook } from '../../web/app/TestHook';
-import type { TeachingSnapshot } from '../../web/ui/teaching/TeachingViews';
+import type { TeachingSnapshot } from '../../web/app/hookSnapshots';
 import { openApp, readHook, type AppPage } from './browser';
 
 type Hook = KeyframeStudioHook;

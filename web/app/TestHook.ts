@@ -1,7 +1,6 @@
-import type { HomeworkReport } from '../homework/homeworkTypes';
 import type { CameraView, SavedDocument } from '../state/persistence/savedDocument';
 import type { StudioDocument } from '../state/document/StudioDocument';
-import type { TeachingSnapshot } from '../ui/teaching/TeachingViews';
+import type { HomeworkSnapshot, InspectorSnapshot, TeachingSnapshot } from './hookSnapshots';
 
 export interface ScreenPoint {
   readonly x: number;
@@ -30,7 +29,7 @@ export interface ScreenPoint {
  * - `timelineTimeToScreenX(t)`: the x of time t on the timeline (its y: `playheadScreenPosition().y`).
  * - `timelineKeyScreenPosition(i)`: key i's marker on the timeline, or null.
  * - `teaching()`: what the teaching views show (compare paths and ghosts, plot series and continuity
- *   badges, the construction and basis weights); see TeachingSnapshot in web/ui/teaching/TeachingViews.ts. Null
+ *   badges, the construction and basis weights); see TeachingSnapshot in ./hookSnapshots.ts. Null
  *   until the views are first opened (their code loads then) and on the pages without them.
  * - `teachingLoading()`: true while the teaching views' code is being fetched (wait for false, then read).
  * - `homework()`: the check of a program's output (HomeworkSnapshot), or null before an output was read.
@@ -63,31 +62,6 @@ export interface KeyframeStudioHook {
   homework(): HomeworkSnapshot | null;
   inspector(): InspectorSnapshot | null;
   homeworkLoading(): boolean;
-}
-
-/** The report check of a program's output: its report's figures (the diagnosis codes best first), and what is drawn. */
-export type HomeworkSnapshot = Pick<HomeworkReport, 'lines' | 'maxPositionError' | 'maxAngleErrorDeg' | 'firstDeviationTime' | 'diagnosis' | 'wrongSegments'> & {
-  /** The student's path and ghost in the 3D view. */
-  readonly student: { readonly visible: boolean; readonly pathPoints: number; readonly ghostMatrix: number[] };
-};
-
-/** What the UpdateModelMat inspector shows at the playhead (the trace of web/homework/updateModelMatTrace.ts). */
-export interface InspectorSnapshot {
-  readonly visible: boolean;
-  readonly time: number;
-  readonly segNo: number;
-  readonly s: number;
-  readonly bezierSegNo: number;
-  readonly bezierS: number;
-  readonly pointIndex: number[];
-  readonly weights: number[];
-  readonly p: number[];
-  readonly q: number[];
-  readonly dot: number;
-  readonly theta: number;
-  readonly mat: number[];
-  /** What its Copy button puts on the clipboard. */
-  readonly copyText: string;
 }
 
 /** The name of the performance mark set when the first frame is drawn (time since navigation start). */

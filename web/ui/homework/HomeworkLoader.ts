@@ -2,7 +2,7 @@ import type { StudioScene } from '../../scene/StudioScene';
 import type { DocumentStore } from '../../state/document/DocumentStore';
 import { element } from '../dom';
 import type { Localizer } from '../strings';
-import type { HomeworkSnapshot, InspectorSnapshot } from '../../app/TestHook';
+import type { HomeworkSnapshot, InspectorSnapshot } from '../../app/hookSnapshots';
 import type { HomeworkPanel } from './HomeworkPanel';
 import type { InspectorPanel } from './InspectorPanel';
 import { errorDetail } from '../../core/errorDetail';

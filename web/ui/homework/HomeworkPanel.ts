@@ -1,5 +1,5 @@
 import 'virtual:strings/homework'; // in a build, the words this chunk shows (scripts/chunkStrings.ts)
-import type { HomeworkSnapshot } from '../../app/TestHook';
+import type { HomeworkSnapshot } from '../../app/hookSnapshots';
 import type { Track } from '../../core/types';
 import { diagnoseHomework } from '../../homework/diagnoseHomework';
 import {

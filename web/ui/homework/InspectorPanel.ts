@@ -1,5 +1,5 @@
 import 'virtual:strings/inspector'; // in a build, the words this chunk shows (scripts/chunkStrings.ts)
-import type { InspectorSnapshot } from '../../app/TestHook';
+import type { InspectorSnapshot } from '../../app/hookSnapshots';
 import { ReferenceTrack } from '../../core/ReferenceTrack';
 import type { Track } from '../../core/types';
 import { formatSample, referenceSamplesCsv, sampleStepProblem } from '../../homework/referenceSamplesCsv';

@@ -1,4 +1,5 @@
 import uPlot from 'uplot';
+import type { BasisSnapshot } from '../../app/hookSnapshots';
 import 'uplot/dist/uPlot.min.css';
 import { bernsteinBasis, bsplineBasis, hermiteBasis } from '../../core/basis';
 import type { PositionMethod } from '../../core/types';
@@ -76,7 +77,7 @@ export class BasisPlot {
   }
 
   /** The functions drawn and the weights shown (for the test hook). */
-  describe(): { functions: number; weights: string[] } {
+  describe(): BasisSnapshot {
     return { functions: this.plot ? this.plot.series.length - 1 : 0, weights: [...this.chips.children].map((c) => c.textContent ?? '') };
   }
 

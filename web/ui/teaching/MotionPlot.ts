@@ -1,7 +1,10 @@
 import uPlot from 'uplot';
+import type { PlotMark, PlotSnapshot } from '../../app/hookSnapshots';
 import 'uplot/dist/uPlot.min.css';
 import { element, followPointer } from '../dom';
 import { lineSwatch } from './lineSwatch';
+
+export type { PlotMark };
 
 /** One plotted line: its name (for the hook), colour, dash pattern (CSS px) and values. */
 export interface PlotSeries {
@@ -10,16 +13,6 @@ export interface PlotSeries {
   readonly dash: readonly number[];
   readonly width: number;
   readonly values: Float64Array;
-}
-
-/** A badge at a key saying what jumps there ('C0', 'G1', 'C1', 'step'); `kind` picks its colour. */
-export interface PlotMark {
-  readonly time: number;
-  readonly kind: 'C0' | 'G1' | 'C1' | 'step';
-  /** What jumps, in words ("velocity jumps (C0)"). */
-  readonly text: string;
-  /** The badge where the words would run into the badge before: the class alone. */
-  readonly short: string;
 }
 
 /** The axes' look on the dark panels (shared with the basis plot). */
@@ -130,7 +123,7 @@ export class MotionPlot {
   }
 
   /** What is drawn: series names with their value ranges, and the badges (for the test hook). */
-  describe(): { shown: boolean; numbered: boolean; series: { label: string; count: number; min: number; max: number; sum: number }[]; marks: PlotMark[]; badges: string[]; keyNumbers: string[] } {
+  describe(): PlotSnapshot {
     const count = this.plot ? this.plot.data[0].length : 0;
     return {
       series: this.series.map((s) => {

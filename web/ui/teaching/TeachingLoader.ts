@@ -2,7 +2,8 @@ import { LazyChunk } from '../../core/LazyChunk';
 import { PRESETS, type PresetId } from '../../state/presets';
 import { TeachState, type TeachFields } from '../../state/TeachState';
 import { element } from '../dom';
-import type { TeachingDeps, TeachingSnapshot, TeachingViews } from './TeachingViews';
+import type { TeachingSnapshot } from '../../app/hookSnapshots';
+import type { TeachingDeps, TeachingViews } from './TeachingViews';
 
 export interface TeachingLoaderDeps extends Omit<TeachingDeps, 'state'> {
   /** The views' code could not be fetched (offline, a new version on the server): tell the user. */

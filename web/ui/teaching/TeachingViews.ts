@@ -1,5 +1,6 @@
 import 'virtual:strings/teaching'; // in a build, the words this chunk shows (scripts/chunkStrings.ts)
 import { Vector3, type Object3D } from 'three';
+import type { TeachingSnapshot } from '../../app/hookSnapshots';
 import type { Core } from '../../core/Core';
 import { ReferenceTrack } from '../../core/ReferenceTrack';
 import { ORIENTATION_METHODS, POSITION_METHODS, resolvedMethods, type OrientationMethod, type PositionMethod, type Track } from '../../core/types';
@@ -35,27 +36,6 @@ export interface TeachingDeps {
   seek(time: number): void;
   /** A preset's document is in the store: frame it, play it, say what it shows. */
   presetOpened(preset: Preset): void;
-}
-
-/** What the teaching views show, for the test hook (plain data). */
-export interface TeachingSnapshot {
-  readonly fields: TeachFields;
-  readonly mainTrajectoryVisible: boolean;
-  readonly animatedObjectVisible: boolean;
-  /** The path's orientation triads (hidden while comparing or showing the construction). */
-  readonly orientationTicksVisible: boolean;
-  readonly trajectories: ReturnType<CompareTrajectories['describe']>;
-  /** The Hermite path with the example's other tangents (fields.besideTangents). */
-  readonly beside: ReturnType<BesidePath['describe']>;
-  readonly ghosts: ReturnType<CompareGhosts['describe']>;
-  readonly plots: { readonly visible: boolean } & ReturnType<MotionPlots['describe']>;
-  readonly construction: {
-    readonly visible: boolean;
-    readonly segment: number; readonly s: number; readonly u: number; readonly weights: number[];
-  } & ReturnType<ConstructionOverlay['describe']> & { readonly basis: ReturnType<BasisPlot['describe']> };
-  readonly presets: readonly PresetId[];
-  /** The example whose caption is shown, or null. */
-  readonly caption: PresetId | null;
 }
 
 /**
