@@ -17,9 +17,11 @@ export const WORD_CHUNKS: Readonly<Record<string, { readonly root: string; reado
     words: [
       'action', 'app', 'back', 'banner', 'copy', 'dialog', 'export.loadFailed', 'file', 'gesture', 'help', 'hint',
       'homework.loadFailed', 'keyTools', 'video.loadFailed', 'legend', 'link', 'menu', 'notice', 'preset', 'slot', 'storage', 'teach',
-      'theme', 'tool',
+      'theme', 'tool', 'model', 'refusal', 'trackError', 'state', 'toast', 'crowd.invalid',
     ],
   },
+  // What the validator says of a refused or mended document: the editor's first load, the player's first refusal.
+  documentWords: { root: 'web/ui/documentMessages.ts', words: ['reason', 'expected', 'note'] },
   // Each of these loads on first use.
   shareEmbed: {
     root: 'web/ui/document/shareEmbedDialogs.ts',
@@ -28,12 +30,14 @@ export const WORD_CHUNKS: Readonly<Record<string, { readonly root: string; reado
   teaching: {
     root: 'web/ui/teaching/TeachingViews.ts',
     words: [
-      'basis', 'compare', 'construction', 'explain', 'mark', 'plots',
+      'basis', 'compare', 'construction', 'explain', 'mark', 'naive', 'plots',
       // An example's point is shown only in its caption, by the teaching views (the menu shows its title).
       'preset.bspline-loop.point', 'preset.bezier-joints.point', 'preset.euler-long-way.point', 'preset.gimbal-lock.point',
       'preset.negated-quaternion.point', 'preset.tcb-tension.point', 'preset.tcb-continuity.point', 'preset.clamped-overshoot.point',
     ],
   },
+  crowd: { root: 'web/ui/crowd/CrowdPage.ts', words: ['crowd'] },
+  offline: { root: 'web/ui/offline/offlineWorker.ts', words: ['update'] },
   exportDialog: { root: 'web/ui/export/ExportDialog.ts', words: ['export'] },
   motionFile: { root: 'web/ui/export/motionFile.ts', words: ['motion'] },
   videoExport: { root: 'web/ui/export/VideoExportDialog.ts', words: ['video'] },

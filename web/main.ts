@@ -45,7 +45,7 @@ async function start(): Promise<void> {
   const parts = { core, app, viewport: document.getElementById('viewport')!, overlay: document.getElementById('overlay')!, hook };
   if (mode.kind === 'embed') {
     const { EmbedPlayer } = await import('./ui/embed/EmbedPlayer');
-    new EmbedPlayer({ ...parts, options: mode.options }); // sets its own language (the host may fix it)
+    await EmbedPlayer.open({ ...parts, options: mode.options }); // sets its own language (the host may fix it)
     registerOfflineAfterFirstFrame(null);
     return;
   }

@@ -42,9 +42,9 @@ const PAGES = {
   crowd: 'web/ui/crowd/CrowdPage.ts',
 } as const;
 
-// The goals are 225, 180 and 170 KB. The player is not there yet (~190.0 with format version 2's reader): three.js's
-// core is one shared chunk of ~147 KB. These are ceilings: a change that makes a first load heavier fails here.
-const CEILING_KB = { editor: 225, embed: 190.5, crowd: 170 };
+// The goals: 225, 180 and 170 KB (three.js's renderer and core, one chunk every page shares, are ~140 of them). These
+// are ceilings: a change that makes a first load heavier fails here.
+const CEILING_KB = { editor: 225, embed: 180, crowd: 170 };
 
 const TEACHING = 'web/ui/teaching/TeachingViews.ts';
 
@@ -61,11 +61,14 @@ describe('bundle budget', () => {
     }
   });
 
-  it('the words only the editor shows come with the chunk that shows them, none in any page\'s first load', () => {
+  it('the words only some pages or chunks show come with the chunk that shows them, none in the code every page shares', () => {
     const ids = tableParts(readFileSync(join(process.cwd(), 'web/ui/strings.ts'), 'utf8')).parts.flatMap((p) => (p.id ? [p.id] : []));
     const text = (files: readonly string[]) => files.map((f) => readFileSync(join(dist, f), 'utf8')).join('\n');
     const holds = (code: string, id: string) => code.includes(`"${id}"`) || code.includes(`'${id}'`);
-    const firstLoads = Object.values(PAGES).map((page) => text(firstLoad(page).filter((f) => f !== manifest[PAGES.editor].file)));
+    // A page's first load may hold a chunk of words (the editor's, the document reasons on the editor's), never their copies.
+    const wordFiles = new Set(Object.values(WORD_CHUNKS).map((chunk) => manifest[chunk.root].file));
+    expect(firstLoad(PAGES.embed).filter((f) => wordFiles.has(f)), 'the player\'s first load holds no chunk of words').toEqual([]);
+    const firstLoads = Object.values(PAGES).map((page) => text(firstLoad(page).filter((f) => !wordFiles.has(f))));
     const moved = ids.filter((id) => wordChunk(id) !== null);
     expect(moved.length).toBeGreaterThan(100);
     for (const id of moved) {
@@ -81,6 +84,16 @@ describe('bundle budget', () => {
     for (const page of Object.values(PAGES)) expect(hasGizmo(firstLoad(page)), page).toBe(false);
     expect(manifest[PAGES.editor].dynamicImports, 'the editor\'s lazy chunks').toContain('web/scene/KeyGizmo.ts');
     expect(hasGizmo([manifest['web/scene/KeyGizmo.ts'].file])).toBe(true);
+  });
+
+  it('the player reads its link without fflate (the browser inflates it) and has no link encoder at start: fflate is in no first load but the editor\'s', () => {
+    const hasFflate = (files: readonly string[]) => files.some((f) => readFileSync(join(dist, f), 'utf8').includes('invalid block type'));
+    expect(hasFflate(firstLoad(PAGES.embed)), 'the player').toBe(false);
+    expect(hasFflate(firstLoad(PAGES.crowd)), 'the crowd page').toBe(false);
+    expect(hasFflate(firstLoad(PAGES.editor)), 'the editor').toBe(true);
+    const later = (manifest[PAGES.embed].dynamicImports ?? []).flatMap((key) => [...staticClosure([key])].map((k) => manifest[k].file));
+    expect(hasFflate(later), 'the player\'s editor link encodes after the first frame').toBe(true);
+    expect(manifest[PAGES.embed].dynamicImports, 'a refused link\'s words come on first use').toContain('web/ui/documentMessages.ts');
   });
 
   it('the teaching views and KaTeX\'s fonts are fetched only when asked for: the code with the first C, a font with the first formula (B)', async () => {

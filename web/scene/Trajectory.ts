@@ -1,5 +1,4 @@
-import { BoxGeometry, BufferAttribute, type BufferGeometry, Group, InstancedMesh, MeshBasicMaterial } from 'three';
-import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
+import { BoxGeometry, BufferGeometry, Float32BufferAttribute, Group, InstancedMesh, MeshBasicMaterial } from 'three';
 import { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import type { CompiledTrack } from '../core/Core';
 import type { Track } from '../core/types';
@@ -95,19 +94,23 @@ export class Trajectory {
   }
 }
 
-/** Three short bars along the model's axes (red X, green Y, longer blue Z = the front), coloured per vertex. */
+/**
+ * Three short bars along the model's axes (red X, green Y, longer blue Z = the front), coloured per vertex: their
+ * triangles one after another in one geometry (no index; an unlit material needs no normals).
+ */
 function triadGeometry(): BufferGeometry {
-  const bar = (sx: number, sy: number, sz: number, color: [number, number, number]): BufferGeometry => {
-    const g = new BoxGeometry(sx, sy, sz).translate(sx > 0.05 ? sx / 2 : 0, sy > 0.05 ? sy / 2 : 0, sz > 0.05 ? sz / 2 : 0);
-    const colors = new Float32Array(g.attributes.position.count * 3);
-    for (let i = 0; i < colors.length; i += 3) colors.set(color, i);
-    g.setAttribute('color', new BufferAttribute(colors, 3));
-    return g;
-  };
   const t = 0.03;
-  return mergeGeometries([
-    bar(0.3, t, t, [0.95, 0.3, 0.3]),
-    bar(t, 0.3, t, [0.35, 0.85, 0.4]),
-    bar(t, t, 0.45, [0.3, 0.55, 1.0]),
-  ]);
+  const bars: readonly (readonly [number, number, number, readonly number[]])[] = [
+    [0.3, t, t, [0.95, 0.3, 0.3]],
+    [t, 0.3, t, [0.35, 0.85, 0.4]],
+    [t, t, 0.45, [0.3, 0.55, 1.0]],
+  ];
+  const positions: number[] = [];
+  const colors: number[] = [];
+  for (const [sx, sy, sz, color] of bars) {
+    const box = new BoxGeometry(sx, sy, sz).translate(sx > 0.05 ? sx / 2 : 0, sy > 0.05 ? sy / 2 : 0, sz > 0.05 ? sz / 2 : 0).toNonIndexed();
+    positions.push(...box.attributes.position.array);
+    while (colors.length < positions.length) colors.push(...color);
+  }
+  return new BufferGeometry().setAttribute('position', new Float32BufferAttribute(positions, 3)).setAttribute('color', new Float32BufferAttribute(colors, 3));
 }

@@ -1,3 +1,4 @@
+import 'virtual:strings/documentWords'; // in a build, the words this chunk shows (scripts/chunkStrings.ts)
 import type { DocumentError, Note } from '../state/persistence/documentReasons';
 import { UnsavableDocument } from '../state/persistence/savableDocument';
 import { refusalMessage } from './messages';

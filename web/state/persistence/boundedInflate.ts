@@ -1,11 +1,5 @@
 import { Inflate } from 'fflate';
-
-export type InflateResult =
-  | { readonly ok: true; readonly bytes: Uint8Array }
-  | { readonly ok: false; readonly reason: 'tooLarge' | 'invalid' };
-
-/** Compressed bytes fed per step: deflate expands at most ~1032×, so one step adds ~1 MB at worst. */
-const STEP = 1024;
+import { concatChunks, INFLATE_STEP as STEP, type InflateResult } from './inflateResult';
 
 /**
  * Raw DEFLATE `data` expanded, stopping as soon as the output passes `maxBytes` (a deflate bomb
@@ -45,15 +39,5 @@ function expand(data: Uint8Array, maxBytes: number): InflateResult {
   }
   if (size > maxBytes) return { ok: false, reason: 'tooLarge' };
   if (!ended) return { ok: false, reason: 'invalid' };
-  return { ok: true, bytes: concat(chunks, size) };
-}
-
-function concat(chunks: readonly Uint8Array[], size: number): Uint8Array {
-  const bytes = new Uint8Array(size);
-  let at = 0;
-  for (const chunk of chunks) {
-    bytes.set(chunk, at);
-    at += chunk.length;
-  }
-  return bytes;
+  return { ok: true, bytes: concatChunks(chunks, size) };
 }

@@ -1,3 +1,4 @@
+import 'virtual:strings/crowd'; // in a build, the words this chunk shows (scripts/chunkStrings.ts)
 import { ConeGeometry, MeshStandardMaterial } from 'three';
 import type { Core } from '../../core/Core';
 import { CrowdScene } from '../../scene/CrowdScene';

@@ -2,6 +2,7 @@ import type { ActionRegistry } from './ActionRegistry';
 import { shortcutText, type ActionId } from './actionTable';
 import { element, iconButton } from '../dom';
 import type { IconName } from '../icons';
+import './toolbarIcons';
 import type { Localizer } from '../strings';
 import { PopupMenu } from './PopupMenu';
 

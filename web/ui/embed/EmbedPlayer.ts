@@ -1,14 +1,15 @@
 import type { Core } from '../../core/Core';
 import { createDocumentModel } from '../../app/DocumentModel';
 import { PlayerRuntime } from '../../app/PlayerRuntime';
-import { documentUrl } from '../../state/persistence/AddressBar';
-import { decodeHash } from '../../state/persistence/DocumentCodec';
+import type { documentUrl } from '../../state/persistence/AddressBar';
+import type { LinkResult } from '../../state/persistence/linkPayload';
+import { readLink } from '../../state/persistence/linkReader';
 import { fromSavedDocument, sceneOf, toSavedDocument } from '../../state/persistence/documentIo';
 import { DEFAULT_EDITOR_FIELDS } from '../../state/EditorState';
 import { defaultDocument } from '../../state/document/StudioDocument';
 import { createBuiltinModel } from '../../scene/builtinModels';
 import { element, keyLabelText } from '../dom';
-import { documentErrorText } from '../documentMessages';
+import type { documentErrorText } from '../documentMessages';
 import { EmbedApi, type MethodChoice, type PlayerState } from './EmbedApi';
 import { EmbedMethodMenu } from './EmbedMethodMenu';
 import { MethodBadge } from '../editor/MethodBadge';
@@ -51,12 +52,18 @@ export class EmbedPlayer {
   private readonly badge: MethodBadge | null = null;
   private readonly localizer: Localizer;
 
-  constructor(private readonly p: EmbedPlayerParts) {
+  /** The player of the link in the address; the words for a refused link are fetched first (no first load holds them). */
+  static async open(p: EmbedPlayerParts): Promise<EmbedPlayer> {
+    const link = await readLink(location.hash);
+    const refusalText = link.ok || link.empty ? null : (await import('../documentMessages')).documentErrorText;
+    return new EmbedPlayer(p, link, refusalText);
+  }
+
+  private constructor(private readonly p: EmbedPlayerParts, link: LinkResult, refusalText: typeof documentErrorText | null) {
     p.app.classList.add('embed');
     const localizer = new Localizer(p.options.language ?? detectLanguage(navigator.language));
     this.localizer = localizer;
     document.documentElement.lang = localizer.language;
-    const link = decodeHash(location.hash);
     this.runtime = new PlayerRuntime({
       viewport: p.viewport,
       store: createDocumentModel(p.core, link.ok ? fromSavedDocument(link.document) : defaultDocument()),
@@ -89,8 +96,8 @@ export class EmbedPlayer {
     sizes.observe(p.viewport);
     fit();
     this.scene.frameAll(this.store.document.track.keys);
-    this.addEditorLink(localizer);
-    if (!link.ok) this.addNotice(link.empty ? localizer.t('embed.missing') : localizer.t('embed.refused', { reason: documentErrorText(localizer, link.error) }));
+    const encodeEditorLink = this.addEditorLink(localizer);
+    if (!link.ok) this.addNotice(link.empty ? localizer.t('embed.missing') : localizer.t('embed.refused', { reason: refusalText!(localizer, link.error) }));
 
     this.api = new EmbedApi({
       play: () => this.play(), pause: () => this.pause(), seek: (t) => this.seek(t),
@@ -106,6 +113,7 @@ export class EmbedPlayer {
       this.connectHook();
       this.p.hook.resolve();
       this.api.announceReady();
+      encodeEditorLink();
     });
   }
 
@@ -182,19 +190,30 @@ export class EmbedPlayer {
     });
   }
 
-  /** "Open in Keyframe Studio": the editor with this document, in a new tab. */
-  private addEditorLink(localizer: Localizer): void {
+  /**
+   * "Open in Keyframe Studio": the editor with this document as shown (methods, camera), in a new tab. Its encoder
+   * (fflate's deflate) is no part of the first load: until it has come, after the first frame (call the result), the
+   * link is the editor with the address the player was given.
+   */
+  private addEditorLink(localizer: Localizer): () => void {
     const link = element('a', 'embed-open');
     link.target = '_blank';
     link.rel = 'noopener';
     localizer.bind(() => (link.textContent = localizer.t('embed.openEditor')));
+    const given = new URL(location.href);
+    given.search = '';
+    link.href = given.href;
+    let encode: typeof documentUrl | null = null;
     const update = (): void => {
-      link.href = documentUrl(location.href, toSavedDocument(this.store.document, { camera: readCamera(this.scene.stage) }), '');
+      if (encode) link.href = encode(location.href, toSavedDocument(this.store.document, { camera: readCamera(this.scene.stage) }), '');
     };
     link.addEventListener('pointerdown', update);
     link.addEventListener('focus', update);
-    update();
     this.p.overlay.append(link);
+    return () => void import('../../state/persistence/AddressBar').then((m) => {
+      encode = m.documentUrl;
+      update();
+    }, (error: unknown) => console.warn('Keyframe Studio: the editor link keeps the address it was given', error));
   }
 
   private addNotice(text: string): void {

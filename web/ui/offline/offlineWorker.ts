@@ -1,5 +1,6 @@
 // Registers the offline worker (web/sw/sw.ts, built as sw.js beside index.html; its scope is that folder) and,
 // on the editor and the crowd page, shows the prompt when a new version waits. Loaded after the first frame.
+import 'virtual:strings/offline'; // in a build, the words this chunk shows (scripts/chunkStrings.ts)
 import { Workbox } from 'workbox-window';
 import type { Localizer } from '../strings';
 import { UpdatePrompt } from './UpdatePrompt';
