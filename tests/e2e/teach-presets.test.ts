@@ -52,12 +52,13 @@ function distanceToKeyPolygon(track: Track, p: readonly number[]): number {
   }));
 }
 
-/** The construction panel shows the current tangents' formula (typeset, no KaTeX error) and their words containing `words`. */
-async function explainsTangents(page: Page, words: RegExp): Promise<void> {
+/** The construction panel shows the current tangents' formula (typeset, no KaTeX error), their words matching `words` and the numbers at the segment's keys matching `numbers`. */
+async function explainsTangents(page: Page, words: RegExp, numbers: RegExp): Promise<void> {
   const panel = page.locator('.explain-panel');
   await expect.poll(() => panel.locator('.explainer-formula.small .katex').count()).toBe(1);
   expect(await panel.locator('.katex-error').count()).toBe(0);
   expect(await panel.locator('.explainer-text.tangent').textContent()).toMatch(words);
+  await expect.poll(() => panel.locator('.explainer-numbers').textContent()).toMatch(numbers);
 }
 
 const ghost = async (page: Page, kind: 'position' | 'orientation', method: string) =>
@@ -148,7 +149,8 @@ const POINTS: Record<PresetId, (page: Page) => Promise<void>> = {
     expect(views.beside.visible).toBe(true);
     expect(views.beside.segments).toBeGreaterThan(100);
     expect(views.construction.arrows).toBe(2);
-    await explainsTangents(page, /Kochanek–Bartels/);
+    // At t = 1 the segment of keys 1 and 2: key 2's k = (1 − 0.8)/(3 − 1).
+    await explainsTangents(page, /Kochanek–Bartels/, /^(Key|キー) ?1: T = 0\.80.*k = —.*\n(Key|キー) ?2: T = 0\.80, C = 0\.00, B = 0\.00, k = 0\.10 /);
   },
   /** The speed plot marks the continuity −1 key (key 3) as C0, and no other key; the core arrives and leaves along the two chords. */
   'tcb-continuity': async (page) => {
@@ -186,5 +188,8 @@ const POINTS: Record<PresetId, (page: Page) => Promise<void>> = {
     expect(y.max).toBeLessThanOrEqual(high + 1e-9);
     expect(beside.max).toBeCloseTo(Math.max(...catmullRom), 2);
     expect(beside.min).toBeCloseTo(Math.min(...catmullRom), 2);
+    // The construction (B) explains the clamped tangents, per coordinate; at key 2 (the peak) y is flat.
+    await page.keyboard.press('b');
+    await explainsTangents(page, /per coordinate|座標ごと/, /(Key|キー) ?2: Catmull-Rom \(2\.00, 1\.85, 0\.00\) → .*\(2\.00, 0\.00, 0\.00\)/);
   },
 };

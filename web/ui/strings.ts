@@ -278,6 +278,8 @@ const STRINGS = {
     ja: 'Catmull-Rom の接線を座標ごと (x, y, z それぞれ別々) に制限して、どの区間も両端のキーの範囲からはみ出さない (オーバーシュートしない) ようにします。ある座標でキーが山か谷 (前後の傾き δ の符号が違うか 0) なら、その座標の接線は 0。そうでなければ前後の傾きの小さいほうの 3 倍までに抑えます (Fritsch–Carlson の条件)。両端のキーは区間の傾きのまま。座標ごとなので、斜めに進む道では Catmull-Rom と曲がり方が変わることがあります。',
     en: 'Catmull-Rom’s tangents limited per coordinate (x, y and z each on its own), so that no segment leaves the range of its two keys (no overshoot). Where a key is a peak or a dip in a coordinate (the slopes δ on either side differ in sign, or one is 0), that coordinate of its tangent is 0; elsewhere it is at most 3 times the smaller neighbouring slope (Fritsch–Carlson’s condition). The end keys keep their segment’s slope. Being per coordinate, it can bend a diagonal path differently from Catmull-Rom.',
   },
+  'explain.tcbKey': { ja: 'キー{n}: T = {t}, C = {c}, B = {b}, k = {k} → 出る接線 ({leaving})、入る接線 ({arriving})', en: 'Key {n}: T = {t}, C = {c}, B = {b}, k = {k} → leaving ({leaving}), arriving ({arriving})' },
+  'explain.clampedKey': { ja: 'キー{n}: Catmull-Rom ({catmullRom}) → 座標ごとに制限 ({leaving})', en: 'Key {n}: Catmull-Rom ({catmullRom}) → limited per coordinate ({leaving})' },
   'explain.none': { ja: '次のキーまで向きを変えず、キーで急に切り替わります。', en: 'Holds each key\'s orientation until the next key, then jumps.' },
   'explain.euler': {
     ja: '3つの角度をそれぞれ線形補間します。±180° をまたぐと遠回りし、中央の軸が 90° になるとジンバルロックが起きます。',

@@ -1,8 +1,11 @@
 import katex from 'katex';
 import 'katex/dist/katex.min.css';
+import type { ReferenceTrack } from '../../core/ReferenceTrack';
 import type { EulerOrder, OrientationMethod, PositionMethod, TangentMode } from '../../core/types';
+import { weightText } from '../../scene/weightText';
 import { element } from '../dom';
 import type { Localizer, StringId } from '../strings';
+import { keyTangents, type KeyTangents } from './keyTangents';
 
 /**
  * Each method's formula in TeX: our constants, never user data (the Euler order is one of the six names).
@@ -21,7 +24,7 @@ const TANGENT_TEX: Readonly<Record<TangentMode, string>> = {
   'forward-axis': String.raw`\mathbf v_i = R_i\begin{pmatrix}0\\0\\1\end{pmatrix}\frac{\lvert\mathbf p_{i+1}-\mathbf p_i\rvert}{t_{i+1}-t_i}`,
   'next-difference': String.raw`\mathbf v_i = \frac{\mathbf p_{i+1}-\mathbf p_i}{t_{i+1}-t_i}\quad(\mathbf v_{n-1} = \mathbf v_{n-2})`,
   // Per coordinate a ∈ {x, y, z}; the end keys keep their segment's slope.
-  clamped: String.raw`\begin{aligned}v_{i,a} &= \begin{cases}0 & \delta_{i-1,a}\,\delta_{i,a} \le 0\\ \operatorname{sign}(c_{i,a})\min\big(\lvert c_{i,a}\rvert,\ m_{i,a}\big) & \delta_{i-1,a}\,\delta_{i,a} > 0\end{cases}\\ m_{i,a} &= 3\min\big(\lvert\delta_{i-1,a}\rvert, \lvert\delta_{i,a}\rvert\big),\quad a \in \{x, y, z\}\\ \mathbf c_i &= \frac{\mathbf p_{i+1}-\mathbf p_{i-1}}{t_{i+1}-t_{i-1}},\quad \boldsymbol\delta_i = \frac{\mathbf p_{i+1}-\mathbf p_i}{t_{i+1}-t_i}\\ \mathbf v_0 &= \boldsymbol\delta_0,\quad \mathbf v_{n-1} = \boldsymbol\delta_{n-2}\end{aligned}`,
+  clamped: String.raw`\begin{aligned}v_{i,a} &= \begin{cases}0 & \delta_{i-1,a}\delta_{i,a} \le 0\\ \operatorname{sign}(c_{i,a})\min(\lvert c_{i,a}\rvert, m_{i,a}) & \delta_{i-1,a}\delta_{i,a} > 0\end{cases}\\ m_{i,a} &= 3\min\big(\lvert\delta_{i-1,a}\rvert, \lvert\delta_{i,a}\rvert\big),\quad a \in \{x, y, z\}\\ \mathbf c_i &= \frac{\mathbf p_{i+1}-\mathbf p_{i-1}}{t_{i+1}-t_{i-1}},\quad \boldsymbol\delta_i = \frac{\mathbf p_{i+1}-\mathbf p_i}{t_{i+1}-t_i}\\ \mathbf v_0 &= \boldsymbol\delta_0,\quad \mathbf v_{n-1} = \boldsymbol\delta_{n-2}\end{aligned}`,
   // T, C, B: the key's tension, continuity and bias (t is time here). k: the paper's (1−T)/2 per unit s, its factor
   // for uneven times, then per unit time (arriving, Δtᵢ₋₁ takes Δtᵢ's place: the same k), as the core computes it.
   tcb: String.raw`\begin{aligned}\mathbf v_i^{\text{out}} &= k_i\big[(1+C)(1+B)\,\mathbf d_i^-\\ &\qquad + (1-C)(1-B)\,\mathbf d_i^+\big]\\ \mathbf v_i^{\text{in}} &= k_i\big[(1-C)(1+B)\,\mathbf d_i^-\\ &\qquad + (1+C)(1-B)\,\mathbf d_i^+\big]\\ \mathbf d_i^- &= \mathbf p_i-\mathbf p_{i-1},\quad \mathbf d_i^+ = \mathbf p_{i+1}-\mathbf p_i\\ k_i &= \frac{1-T}{2}\cdot\frac{2\,\Delta t_i}{\Delta t_{i-1}+\Delta t_i}\cdot\frac{1}{\Delta t_i} = \frac{1-T}{t_{i+1}-t_{i-1}}\\ \Delta t_i &= t_{i+1}-t_i,\quad \mathbf v_0 = (1-T_0)\,\frac{\mathbf p_1-\mathbf p_0}{\Delta t_0}\\ \mathbf v_{n-1} &= (1-T_{n-1})\,\frac{\mathbf p_{n-1}-\mathbf p_{n-2}}{\Delta t_{n-2}}\end{aligned}`,
@@ -58,6 +61,9 @@ export class MethodExplainer {
   private readonly positionFormula = element('div', 'explainer-formula');
   private readonly tangentFormula = element('div', 'explainer-formula small');
   private readonly tangentText = element('p', 'explainer-text tangent');
+  /** The formula's numbers at the two keys of the segment under the playhead (TCB and clamped). */
+  private readonly tangentNumbers = element('p', 'explainer-numbers');
+  private shownKeys: { reference: ReferenceTrack | null; segment: number; language: string } = { reference: null, segment: -1, language: '' };
   private readonly orientationName = element('h3', 'explainer-name orientation');
   private readonly orientationText = element('p', 'explainer-text');
   private readonly orientationFormula = element('div', 'explainer-formula');
@@ -67,7 +73,7 @@ export class MethodExplainer {
     // No font is asked for here: KaTeX's fonts come when a formula is first shown, not with the views.
     // A wide formula scrolls sideways: it takes the focus, so the keyboard can scroll it too.
     for (const f of [this.positionFormula, this.tangentFormula, this.orientationFormula]) f.tabIndex = 0;
-    this.root.append(this.positionName, this.positionText, this.positionFormula, this.tangentFormula, this.tangentText, this.orientationName, this.orientationText, this.orientationFormula);
+    this.root.append(this.positionName, this.positionText, this.positionFormula, this.tangentFormula, this.tangentNumbers, this.tangentText, this.orientationName, this.orientationText, this.orientationFormula);
     parent.append(this.root);
   }
 
@@ -85,9 +91,32 @@ export class MethodExplainer {
     const words = TANGENT_WORDS[methods.tangents];
     this.tangentText.hidden = this.tangentFormula.hidden || words === undefined;
     this.tangentText.textContent = words && !this.tangentText.hidden ? t(words) : '';
+    this.tangentNumbers.hidden = this.tangentText.hidden;
+    this.shownKeys = { reference: null, segment: -1, language: '' };
     this.orientationName.textContent = t(`orientation.${methods.orientation}`);
     this.orientationText.textContent = t(`explain.${methods.orientation}`);
     render(this.orientationFormula, orientationTex(methods.orientation, methods.eulerOrder));
+  }
+
+  /** Writes the tangent formula's numbers at the keys of `segment` (only when it, the keys or the language change). */
+  showKeys(reference: ReferenceTrack, segment: number): void {
+    const language = this.localizer.language;
+    const shown = this.shownKeys;
+    if (this.tangentNumbers.hidden || reference.keyCount < 2 || (shown.reference === reference && shown.segment === segment && shown.language === language)) return;
+    this.shownKeys = { reference, segment, language };
+    const lines = [segment, segment + 1].map((i) => this.keyLine(keyTangents(reference, i), reference.tangentMode));
+    this.tangentNumbers.textContent = lines.join('\n');
+  }
+
+  private keyLine(numbers: KeyTangents, mode: TangentMode): string {
+    const t = this.localizer.t.bind(this.localizer);
+    const vector = (v: readonly number[]) => v.map(weightText).join(', ');
+    const n = numbers.key + 1;
+    if (mode === 'clamped') return t('explain.clampedKey', { n, catmullRom: vector(numbers.catmullRom), leaving: vector(numbers.leaving) });
+    const [tension, continuity, bias] = numbers.tcb.map(weightText);
+    return t('explain.tcbKey', {
+      n, t: tension, c: continuity, b: bias, k: numbers.k === null ? '—' : weightText(numbers.k), leaving: vector(numbers.leaving), arriving: vector(numbers.arriving),
+    });
   }
 }
 

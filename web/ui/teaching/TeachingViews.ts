@@ -234,6 +234,7 @@ export class TeachingViews {
       const p = this.tracks.currentCompiled.sample(time, this.pose);
       this.construction.update(this.reference, time, p.subarray(12, 15));
       this.basis.update(this.reference.track.position, this.construction.current, this.reference.keyCount);
+      this.explainer.showKeys(this.reference, this.construction.current.segment);
     }
   }
 
