@@ -3,7 +3,8 @@ import { eulerToQuat, quatToEuler } from '../../core/eulerAngles';
 import { normalizeKeyRotation, normalizeQuat } from '../../core/quaternion';
 import { resolvedMethods, type Quat, type Track, type Vec3 } from '../../core/types';
 import type { Edit } from '../../state/document/Edit';
-import { button, element } from '../dom';
+import { element } from '../dom';
+import { PanelHeader } from '../PanelHeader';
 import type { Localizer, StringId } from '../strings';
 import './keyFields.css';
 
@@ -62,8 +63,7 @@ export function typedNumber(text: string): number {
  * Fields follow the selection and every change (a drag too), except the one being typed in.
  */
 export class KeyFields {
-  private readonly heading = element('h2', 'key-fields-title');
-  private readonly closeButton: HTMLButtonElement;
+  private readonly header: PanelHeader;
   private readonly none = element('p', 'key-fields-none');
   private readonly hint = element('p', 'key-fields-hint');
   private readonly labels = new Map<Group, HTMLElement>();
@@ -78,11 +78,8 @@ export class KeyFields {
 
   /** `root`: the panel's element, made (and placed) before this code arrived; it is filled here. */
   constructor(readonly root: HTMLElement, private readonly localizer: Localizer, private readonly handlers: { edit(edit: Edit): boolean; close(): void }) {
-    this.closeButton = button('key-fields-close', () => handlers.close());
-    this.closeButton.textContent = '×';
-    const header = element('header', 'key-fields-header');
-    header.append(this.heading, this.closeButton);
-    this.root.append(header, this.none);
+    this.header = new PanelHeader('key-fields', () => handlers.close());
+    this.root.append(this.header.root, this.none);
     for (const { group, label, name: fieldName, axes, decimals } of GROUPS) {
       const row = element('div', `key-fields-row key-fields-${group}`);
       const name = element('span', 'key-fields-label');
@@ -219,10 +216,9 @@ export class KeyFields {
     const n = this.selected === null ? 0 : this.selected + 1;
     const order = this.track ? resolvedMethods(this.track).eulerOrder : 'XYZ';
     this.labelled = `${this.selected}|${order}`;
-    this.heading.textContent = n ? t('keyFields.title', { n }) : t('keyFields.titleNone');
-    this.root.setAttribute('aria-label', this.heading.textContent);
-    this.closeButton.title = t('dialog.close');
-    this.closeButton.setAttribute('aria-label', t('dialog.close'));
+    const title = n ? t('keyFields.title', { n }) : t('keyFields.titleNone');
+    this.header.relabel(title, t('dialog.close'));
+    this.root.setAttribute('aria-label', title);
     this.none.textContent = t('keyFields.none');
     this.hint.textContent = t('keyFields.hint');
     for (const label of this.labels.values()) label.textContent = t(label.dataset.label as StringId, { order });

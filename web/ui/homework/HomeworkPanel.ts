@@ -12,6 +12,7 @@ import { DocumentFilePicker } from '../document/DocumentFileIo';
 import type { StudioScene } from '../../scene/StudioScene';
 import type { DocumentStore } from '../../state/document/DocumentStore';
 import { button, element, formatSeconds } from '../dom';
+import { PanelHeader } from '../PanelHeader';
 import { isStringId, type Localizer, type StringId } from '../strings';
 import { MotionPlot } from '../teaching/MotionPlot';
 import { panelLines, setText, writeLine, type PanelLine } from './panelLines';
@@ -53,8 +54,7 @@ const PARAMETER_WORDS: Readonly<Record<string, (value: string) => StringId>> = {
  */
 export class HomeworkPanel {
   readonly root = element('aside', 'teach-panel homework-panel');
-  private readonly heading = element('h2', 'teach-panel-title');
-  private readonly closeButton: HTMLButtonElement;
+  private readonly header: PanelHeader;
   private readonly intro = element('p', 'hw-intro');
   private readonly openButton: HTMLButtonElement;
   private readonly exportButton: HTMLButtonElement;
@@ -81,10 +81,7 @@ export class HomeworkPanel {
   private readonly q = new Float64Array(4);
 
   constructor(parent: HTMLElement, private readonly deps: HomeworkPanelDeps) {
-    this.closeButton = button('teach-panel-close', deps.close);
-    this.closeButton.textContent = '×';
-    const header = element('header', 'teach-panel-header');
-    header.append(this.heading, this.closeButton);
+    this.header = new PanelHeader('teach-panel', deps.close);
     this.picker = new DocumentFilePicker(this.root, (file) => void this.openFile(file), '.txt,.csv,.dat,.out,text/plain,text/csv');
     this.openButton = button('hw-button homework-open', () => this.picker.open());
     this.exportButton = button('hw-button homework-export', () => deps.exportKeys());
@@ -97,12 +94,12 @@ export class HomeworkPanel {
     for (const p of [this.positionPlot, this.anglePlot]) p.setWidth(PLOT_WIDTH);
     this.results.append(this.fileLine, figures, this.tolerance, this.diagnosisHeading, this.diagnosis, plots);
     this.results.hidden = true;
-    this.root.append(header, this.intro, this.exportButton, this.openButton, this.status, this.results);
+    this.root.append(this.header.root, this.intro, this.exportButton, this.openButton, this.status, this.results);
     this.root.hidden = true;
     this.status.setAttribute('role', 'status');
     this.status.hidden = true;
-    this.heading.id = 'homework-title';
-    this.root.setAttribute('aria-labelledby', this.heading.id);
+    this.header.heading.id = 'homework-title';
+    this.root.setAttribute('aria-labelledby', this.header.heading.id);
     parent.append(this.root);
 
     const stage = deps.scene.stage;
@@ -258,9 +255,7 @@ export class HomeworkPanel {
 
   private relabel(): void {
     const t = this.deps.localizer.t.bind(this.deps.localizer);
-    this.heading.textContent = t('homework.title');
-    this.closeButton.title = t('homework.close');
-    this.closeButton.setAttribute('aria-label', t('homework.close'));
+    this.header.relabel(t('homework.title'), t('homework.close'));
     this.intro.textContent = t('homework.intro');
     this.openButton.textContent = t('homework.open');
     this.exportButton.textContent = t('menu.exportCpp');

@@ -7,6 +7,7 @@ import { createTrace, traceUpdateModelMat, type UpdateModelMatTrace } from '../.
 import { CopyField } from '../document/CopyField';
 import { downloadBlob } from '../document/DocumentFileIo';
 import { button, element } from '../dom';
+import { PanelHeader } from '../PanelHeader';
 import type { Localizer } from '../strings';
 import { fixed, formatVector, panelLines, setText, writeLine, type PanelLine } from './panelLines';
 import '../teaching/teaching.css';
@@ -36,8 +37,7 @@ const WEIGHT_NAMES: Readonly<Record<Track['position'], readonly string[]>> = {
  */
 export class InspectorPanel {
   readonly root = element('aside', 'teach-panel inspector-panel');
-  private readonly heading = element('h2', 'teach-panel-title');
-  private readonly closeButton: HTMLButtonElement;
+  private readonly header: PanelHeader;
   private readonly timeLine = element('p', 'insp-time');
   private readonly note = element('p', 'insp-note');
   private readonly segmentHeading = element('h3', 'insp-heading');
@@ -59,10 +59,7 @@ export class InspectorPanel {
   private shownTime = NaN;
 
   constructor(parent: HTMLElement, private readonly deps: InspectorDeps) {
-    this.closeButton = button('teach-panel-close', deps.close);
-    this.closeButton.textContent = '×';
-    const header = element('header', 'teach-panel-header');
-    header.append(this.heading, this.closeButton);
+    this.header = new PanelHeader('teach-panel', deps.close);
     const segment = element('div', 'insp-block');
     const position = element('div', 'insp-block');
     const orientation = element('div', 'insp-block');
@@ -90,11 +87,11 @@ export class InspectorPanel {
     this.csvButton = button('hw-button insp-csv', () => this.saveCsv());
     const csv = element('div', 'insp-csv-row');
     csv.append(this.stepLabel, this.csvButton);
-    this.root.append(header, this.timeLine, this.note, this.segmentHeading, segment, this.positionHeading, position,
+    this.root.append(this.header.root, this.timeLine, this.note, this.segmentHeading, segment, this.positionHeading, position,
       this.orientationHeading, orientation, this.matHeading, grid, this.copy.root, csv);
     // The panel is named by its title (two asides are open at once).
-    this.heading.id = 'inspector-title';
-    this.root.setAttribute('aria-labelledby', this.heading.id);
+    this.header.heading.id = 'inspector-title';
+    this.root.setAttribute('aria-labelledby', this.header.heading.id);
     this.root.hidden = true;
     parent.append(this.root);
     deps.localizer.bind(() => this.relabel());
@@ -234,9 +231,7 @@ export class InspectorPanel {
 
   private relabel(): void {
     const t = this.deps.localizer.t.bind(this.deps.localizer);
-    this.heading.textContent = t('inspector.title');
-    this.closeButton.title = t('inspector.close');
-    this.closeButton.setAttribute('aria-label', t('inspector.close'));
+    this.header.relabel(t('inspector.title'), t('inspector.close'));
     this.segmentHeading.textContent = t('inspector.segment');
     this.matHeading.textContent = t('inspector.mat');
     this.stepText.textContent = t('inspector.step');

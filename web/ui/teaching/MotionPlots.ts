@@ -6,6 +6,7 @@ import { BESIDE_TANGENTS_STYLE, NAIVE_SLERP_STYLE, ORIENTATION_STYLES, POSITION_
 import { weightText } from '../../scene/weightText';
 import type { PlotId, TeachFields } from '../../state/TeachState';
 import { button, element } from '../dom';
+import { PanelHeader } from '../PanelHeader';
 import { MotionPlot, type PlotMark, type PlotSeries } from './MotionPlot';
 import { ACCELERATION, ANGULAR_VELOCITY, fillMagnitude, fillPosition, magnitudeAt, MotionTimeline, VELOCITY } from './motionSeries';
 import type { Localizer, StringId } from '../strings';
@@ -44,8 +45,7 @@ const BESIDE_TOLERANCE = 1e-6;
  */
 export class MotionPlots {
   readonly root = element('aside', 'teach-panel motion-plots');
-  private readonly heading = element('h2', 'teach-panel-title');
-  private readonly closeButton: HTMLButtonElement;
+  private readonly header: PanelHeader;
   private readonly legend = element('p', 'plot-legend');
   private readonly showAllButton: HTMLButtonElement;
   /** Under the angular plot in the q and −q example: the segment's dot product and what each slerp makes of it. */
@@ -62,11 +62,8 @@ export class MotionPlots {
   private positionLegend = '';
 
   constructor(parent: HTMLElement, private readonly localizer: Localizer, handlers: { seek(time: number): void; close(): void; showAll(): void }) {
-    this.closeButton = button('teach-panel-close', handlers.close);
-    this.closeButton.textContent = '×';
-    const header = element('header', 'teach-panel-header');
-    header.append(this.heading, this.closeButton);
-    this.root.append(header);
+    this.header = new PanelHeader('teach-panel', handlers.close);
+    this.root.append(this.header.root);
     const body = element('div', 'motion-plot-list');
     this.showAllButton = button('plots-show-all', handlers.showAll);
     this.showAllButton.hidden = true;
@@ -213,9 +210,7 @@ export class MotionPlots {
 
   private relabel(): void {
     const t = this.localizer.t.bind(this.localizer);
-    this.heading.textContent = t('plots.title');
-    this.closeButton.title = t('plots.close');
-    this.closeButton.setAttribute('aria-label', t('plots.close'));
+    this.header.relabel(t('plots.title'), t('plots.close'));
     this.legend.textContent = t('plots.legend');
     this.showAllButton.textContent = t('plots.showAll');
     this.naiveSegment = -1; // rewrite the note in the new language
