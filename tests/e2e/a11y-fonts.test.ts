@@ -48,6 +48,7 @@ describe.each([{ width: 1280, height: 800 }, { width: 1920, height: 1080 }])('at
     await app.selectKeyOnTimeline(2);
     for (const key of ['c', 'p', 'b']) await app.press(key);
     await page.waitForFunction(() => !window.__keyframeStudio!.teachingLoading());
+    await page.locator('.explain-panel .katex').first().waitFor({ state: 'visible' }); // KaTeX comes with the first formula
     await openAllFolders(page);
     await app.frame();
     await app.screenshot(`fonts-${width}-panels`);

@@ -96,11 +96,12 @@ describe('bundle budget', () => {
     expect(manifest[PAGES.embed].dynamicImports, 'a refused link\'s words come on first use').toContain('web/ui/documentMessages.ts');
   });
 
-  it('the teaching views and KaTeX\'s fonts are fetched only when asked for: the code with the first C, a font with the first formula (B)', async () => {
+  it('the teaching views, KaTeX and its fonts are fetched only when asked for: the views\' code with the first C, KaTeX and a font with the first formula (B), not with the plots (P)', async () => {
     const requests: string[] = [];
     const record = async (page: Page) => void page.on('request', (r) => requests.push(new URL(r.url()).pathname));
     const { page, errors } = await openApp(browser(), '', { reducedMotion: 'reduce', beforeLoad: record });
     const teachingJs = manifest[TEACHING].file;
+    const katexJs = manifest['web/ui/teaching/katexTypeset.ts'].file;
     const katexFont = (path: string) => /KaTeX_[^/]*\.(woff2?|ttf)$/.test(path);
     const fetched = (file: string) => requests.some((r) => r.endsWith(`/${file}`));
     const settled = () => page.waitForFunction(() => !window.__keyframeStudio!.teachingLoading());
@@ -120,14 +121,18 @@ describe('bundle budget', () => {
     expect((await readHook(page, (h) => h.teaching()))?.fields.compare).toBe(true);
     await page.locator('.compare-panel').waitFor({ state: 'visible' });
     expect(requests.filter(katexFont), 'compare mode shows no formula: no font yet').toEqual([]);
+    await page.keyboard.press('p');
+    await page.locator('.motion-plots').waitFor({ state: 'visible' });
+    expect(fetched(katexJs), 'neither compare mode nor the plots fetch KaTeX').toBe(false);
 
     await page.keyboard.press('b');
     await page.locator('.explain-panel .katex').first().waitFor({ state: 'visible' });
     await page.waitForFunction(() => document.fonts.status === 'loaded');
     expect(requests.filter(katexFont).length, 'the formula fetches its fonts').toBeGreaterThan(0);
+    expect(fetched(katexJs), 'the first formula fetches KaTeX').toBe(true);
     expect(errors).toEqual([]);
     await page.context().close();
-  });
+  }, 120_000); // four fetches on first use, each waited for: a loaded machine takes its time
 
   it('a failed fetch of the teaching views says so, switches them off, and the next C tries again', async () => {
     let block = true;

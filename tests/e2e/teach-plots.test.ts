@@ -118,7 +118,7 @@ describe('how the curve is built', () => {
     const pose = await read(page, (h, t) => h.sampleCore(t), await read(page, (h) => h.time()));
     const result = bezier.points.find((p) => p.role === 'result')!;
     result.position.forEach((v, k) => expect(v).toBeCloseTo(pose[12 + k], 5));
-    expect(await page.locator('.explain-panel .katex').count()).toBeGreaterThanOrEqual(2);
+    await expect.poll(() => page.locator('.explain-panel .katex').count()).toBeGreaterThanOrEqual(2); // KaTeX comes with the first formula
     expect(await page.locator('.explain-panel .explainer-name').first().textContent()).toBe('Bézier');
 
     await page.keyboard.press('2'); // Hermite: two tangent arrows

@@ -1,5 +1,4 @@
-import katex from 'katex';
-import 'katex/dist/katex.min.css';
+import { LazyChunk } from '../../core/LazyChunk';
 import type { ReferenceTrack } from '../../core/ReferenceTrack';
 import type { EulerOrder, OrientationMethod, PositionMethod, TangentMode } from '../../core/types';
 import { weightText } from '../../scene/weightText';
@@ -53,7 +52,7 @@ export interface ExplainedMethods {
   readonly eulerOrder: EulerOrder;
 }
 
-/** A short explanation (Japanese or English) of the current position and orientation method, with formulas typeset by KaTeX. */
+/** A short explanation (Japanese or English) of the current position and orientation method, with formulas typeset by KaTeX (fetched with the first). */
 export class MethodExplainer {
   readonly root = element('section', 'method-explainer');
   private readonly positionName = element('h3', 'explainer-name');
@@ -120,6 +119,18 @@ export class MethodExplainer {
   }
 }
 
+/** KaTeX, fetched with the first formula shown (compare mode and the plots show none). */
+const katex = new LazyChunk(() => import('./katexTypeset'), (error) => console.warn('Keyframe Studio: KaTeX could not be fetched; the formulas show as TeX', error));
+/** The formula each target is to show: one asked for while KaTeX comes replaces the one asked for before. */
+const wanted = new WeakMap<HTMLElement, string>();
+
 function render(target: HTMLElement, tex: string): void {
-  katex.render(tex, target, { displayMode: true, throwOnError: false, output: 'htmlAndMathml' });
+  wanted.set(target, tex);
+  const loaded = katex.loaded;
+  if (loaded) return loaded.typesetNow(target, tex);
+  void katex.load().then((chunk) => {
+    if (wanted.get(target) !== tex) return;
+    if (chunk) chunk.typesetNow(target, tex);
+    else target.textContent = tex; // offline before it was cached; the next formula asks again
+  });
 }
