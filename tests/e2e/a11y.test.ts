@@ -39,6 +39,7 @@ describe('axe finds no critical or serious violation', () => {
     expect(await axeViolations(page), 'the editor').toEqual([]);
     for (const key of ['c', 'p', 'b']) await app.press(key);
     await page.waitForFunction(() => !window.__keyframeStudio!.teachingLoading());
+    await page.locator('.explain-panel .katex').first().waitFor({ state: 'visible' }); // KaTeX comes with the first formula
     await app.frame();
     expect(await axeViolations(page), 'every teaching view open').toEqual([]);
     await app.press('?');
