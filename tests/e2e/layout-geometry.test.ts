@@ -1,13 +1,16 @@
 // The layout never hides the scene: at projector, laptop, tablet and phone sizes (and at 150 % and 200 % browser
 // zoom), normal and presenting, with the panels open in turn, every key of the document is in the 3D view (no
 // toolbar, panel, note or timeline over it) and every toolbar button is free; on phones the timeline's track is
-// the window's width with its markers a finger apart; presenting, key labels and explanations are ≥ 20 px.
+// the window's width with its markers a finger apart; presenting, key labels and explanations are ≥ 20 px. Every
+// example (each as it opens, Page Down after Page Down) opens at most one panel, leaves the 3D view a free area
+// that nothing covers, and shows the compare legend's words at 13 px at least.
 import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { useBrowser } from './browser';
-import { layoutProblems, openAt, panelsOpen, settle, smallestFont, type Screen } from './layout-helpers';
+import { PRESETS } from '../../web/state/presets';
+import { exampleProblems, layoutProblems, openAt, panelsOpen, settle, smallestFont, type Screen } from './layout-helpers';
 
 const browser = useBrowser();
 
@@ -39,6 +42,19 @@ async function setPanels(page: Page, want: { compare: boolean; plots: boolean; c
   await settle(page);
 }
 
+/** Steps through every example with Page Down (a presenter's clicker), each checked as it opens. */
+async function examplesProblems(page: Page, phone: boolean, label: string): Promise<string[]> {
+  const problems: string[] = [];
+  for (const preset of PRESETS) {
+    await page.keyboard.press('PageDown');
+    await page.waitForFunction((id) => window.__keyframeStudio!.teaching()?.caption === id, preset.id, { timeout: 30_000 });
+    await settle(page);
+    const found = [...await exampleProblems(page, preset.teach.compare), ...await layoutProblems(page, phone)];
+    for (const p of found) problems.push(`${label}, example ${preset.id}: ${p}`);
+  }
+  return problems;
+}
+
 const NONE = { compare: false, plots: false, construction: false, settings: false };
 const ALL = { compare: true, plots: true, construction: true, settings: true };
 
@@ -60,6 +76,7 @@ describe('layout geometry', () => {
       if (screen.width === 390) await page.screenshot({ path: join(DOCS, 'layout-phone-390x844.png') });
       mkdirSync(SHOTS, { recursive: true });
       await page.screenshot({ path: join(SHOTS, `layout-${screen.width}x${screen.height}-all.png`) });
+      if (!screen.scale) problems.push(...await examplesProblems(page, screen.phone ?? false, 'examples'));
 
       await page.keyboard.press('g');
       await setPanels(page, { ...ALL, settings: false });
@@ -68,6 +85,8 @@ describe('layout geometry', () => {
       expect(await smallestFont(page, PRESENTED_WORDS)).toBeGreaterThanOrEqual(20);
       if (screen.width === 1920) await page.screenshot({ path: join(DOCS, 'layout-presenting-1920x1080.png') });
       await page.screenshot({ path: join(SHOTS, `layout-${screen.width}x${screen.height}-presenting.png`) });
+      // The clicker goes on from the last example to the first.
+      if (screen.width === 1920) problems.push(...await examplesProblems(page, false, 'presenting'));
 
       expect(problems).toEqual([]);
       expect(errors).toEqual([]);

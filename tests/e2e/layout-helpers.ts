@@ -50,7 +50,8 @@ export async function panelsOpen(page: Page): Promise<{ compare: boolean; plots:
 }
 
 /**
- * What is wrong with the layout, each as a sentence: a key of the document whose point on screen is not in the 3D
+ * What is wrong with the layout, each as a sentence: a toolbar, panel, note or the timeline over the free area of
+ * the 3D view; a key of the document whose point on screen is not in the 3D
  * view (another element on top, or inside the box of a toolbar, panel, note or the timeline, or off the window); a
  * toolbar button outside the window or under another element at its centre; with `phone`, timeline markers
  * closer than 24 px or a track narrower than 90 % of the window.
@@ -62,16 +63,21 @@ export function layoutProblems(page: Page, phone: boolean): Promise<string[]> {
     const name = (e: Element | null): string => (e ? `<${e.tagName.toLowerCase()} class="${e.getAttribute('class') ?? ''}">` : 'nothing');
     const inside = (r: DOMRect, x: number, y: number): boolean => x >= r.left && x <= r.right && y >= r.top && y <= r.bottom;
     const shown = (e: Element): boolean => e.getClientRects().length > 0 && getComputedStyle(e).visibility !== 'hidden';
-    /** What is seen of `e`: inside the dock (it scrolls), only the part within the dock's box. */
-    const dock = document.querySelector('.dock')?.getBoundingClientRect();
+    /** What is seen of `e`: inside the dock or the notes (they scroll), only the part within their box. */
     const seen = (e: Element): DOMRect => {
       const r = e.getBoundingClientRect();
-      if (!dock || !e.parentElement?.closest('.dock')) return r;
-      const top = Math.max(r.top, dock.top);
-      return new DOMRect(r.left, top, r.width, Math.max(0, Math.min(r.bottom, dock.bottom) - top));
+      const scroller = e.parentElement?.closest('.dock, .dock-info');
+      if (!scroller) return r;
+      const box = scroller.getBoundingClientRect();
+      const top = Math.max(r.top, box.top);
+      return new DOMRect(r.left, top, r.width, Math.max(0, Math.min(r.bottom, box.bottom) - top));
     };
     const ui = [...document.querySelectorAll('.toolbar, .dock > *, .dock-info > *, .timeline, .toast, .popup-menu')]
       .filter(shown).map((e) => [e, seen(e)] as const).filter(([, r]) => r.width > 0 && r.height > 0);
+    const free = document.querySelector('.scene-free')!.getBoundingClientRect();
+    for (const [e, r] of ui) {
+      if (Math.min(r.right, free.right) - Math.max(r.left, free.left) > 0.5 && Math.min(r.bottom, free.bottom) - Math.max(r.top, free.top) > 0.5) problems.push(`${name(e)} is over the free area of the 3D view`);
+    }
     const keys = hook.document().track.keys;
     keys.forEach((_, i) => {
       const p = hook.keyScreenPosition(i)!;
@@ -113,4 +119,36 @@ export function smallestFont(page: Page, selector: string): Promise<number> {
     }
     return least;
   }, selector);
+}
+
+/**
+ * What is wrong with the layout of the example open now, each as a sentence: more than one panel in view (the
+ * settings apart, which only a column keeps open beside a panel), a free area for the 3D view under a third of the
+ * width or a fifth of the height, a compare legend that is not in view or whose words are under 13 px.
+ */
+export function exampleProblems(page: Page, compare: boolean): Promise<string[]> {
+  return page.evaluate((compare) => {
+    const problems: string[] = [];
+    const shown = (e: Element): boolean => e.getClientRects().length > 0 && getComputedStyle(e).visibility !== 'hidden';
+    const dock = document.querySelector('.dock')!;
+    const panels = [...dock.children].filter((e) => shown(e) && !e.matches('.dock-tabs, .dock-settings, .dock-pinned'));
+    if (panels.length > 1) problems.push(`${panels.length} panels in view: ${panels.map((e) => e.className).join(', ')}`);
+    const settings = document.querySelector('.lil-gui.menu');
+    const sheet = document.querySelector('#overlay')!.classList.contains('dock-sheet');
+    if (sheet && panels.length > 0 && settings && !settings.classList.contains('lil-closed')) problems.push('the settings are open on the sheet beside a panel');
+    const free = document.querySelector('.scene-free')!.getBoundingClientRect();
+    if (free.width < 0.3 * innerWidth || free.height < 0.2 * innerHeight) problems.push(`the free area is ${Math.round(free.width)}×${Math.round(free.height)}`);
+    const legend = document.querySelector('.compare-panel');
+    if (compare) {
+      if (!legend || !shown(legend)) return [...problems, 'the compare legend is not shown'];
+      const r = legend.getBoundingClientRect();
+      if (r.top < 0 || r.left < 0 || r.right > innerWidth + 0.5 || r.bottom > innerHeight + 0.5) problems.push('the compare legend is outside the window');
+      for (const e of legend.querySelectorAll('*')) {
+        if (!shown(e) || ![...e.childNodes].some((n) => n.nodeType === Node.TEXT_NODE && n.textContent!.trim())) continue;
+        const size = parseFloat(getComputedStyle(e).fontSize) * ((e as HTMLElement).currentCSSZoom || 1);
+        if (size < 13) problems.push(`the legend's "${e.textContent}" is ${size} px`);
+      }
+    } else if (legend && shown(legend)) problems.push('a compare legend is shown without compare mode');
+    return problems;
+  }, compare);
 }

@@ -68,14 +68,24 @@ describe('compare mode', () => {
     expect(hidden.trajectories.filter((t) => t.visible)).toHaveLength(POSITION_METHODS.length - 1);
     expect(hidden.ghosts.find((g) => g.kind === 'position' && g.method === 'bspline')!.visible).toBe(false);
     expect(await chip.getAttribute('aria-pressed')).toBe('false');
+    expect(await chip.isVisible(), 'the folded legend names the methods shown').toBe(false);
     expect(await changedFraction(page, shown, await page.screenshot(), SCENE)).toBeGreaterThan(0.001);
 
     await page.locator('.compare-chip[data-method="euler"]').click();
     const noEuler = await teaching(page);
     expect(noEuler.ghosts.filter((g) => g.kind === 'orientation' && g.visible).map((g) => g.method)).toEqual(['none', 'slerp']);
 
+    // "All methods" unfolds the legend to the hidden ones too, with the hint; a click shows one again.
+    const more = page.locator('.compare-more');
+    expect(await more.getAttribute('aria-expanded')).toBe('false');
+    await more.click();
+    expect(await more.getAttribute('aria-expanded')).toBe('true');
+    expect(await page.locator('.compare-hint').isVisible()).toBe(true);
     await chip.click();
     expect((await teaching(page)).trajectories.every((t) => t.visible)).toBe(true);
+    expect(await chip.getAttribute('aria-pressed')).toBe('true');
+    await more.click();
+    expect(await page.locator('.compare-hint').isVisible()).toBe(false);
     expect(errors).toEqual([]);
     await page.context().close();
   });

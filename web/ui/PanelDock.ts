@@ -18,7 +18,8 @@ const SHEET_WIDTH = 760;
 
 /**
  * Where the editor's panels go, so that none floats over the 3D view: a column at the right on wide screens, a
- * bottom sheet on narrow ones (one open panel at a time; the others wait behind a tab, the settings fold). Any
+ * bottom sheet on narrow ones. Either shows one open panel at a time, the others waiting behind a tab (an example
+ * may open two views); the settings, which fold, stay under it in the column and fold on a sheet. Any
  * panel element can be added. The overlay becomes a grid: the toolbar row, a row for notes under it (`info`:
  * badge, example caption, hints, banners), the free area and the dock; the free area is measured and reported
  * (`onFreeArea`), so the camera frames the scene in what is left.
@@ -30,8 +31,12 @@ export class PanelDock {
   private readonly tabs = element('div', 'dock-tabs');
   private readonly free = element('div', 'scene-free');
   private readonly entries: DockEntry[] = [];
-  /** The panel opened last: the one a sheet shows. */
+  /** Notes that go with the panels (the compare legend): no panel, never behind a tab. */
+  private readonly pinned: HTMLElement[] = [];
+  /** The panel opened last: the one a sheet shows (the settings too). */
   private front: DockEntry | null = null;
+  /** The panel that does not fold opened last: the one the column shows. */
+  private frontPanel: DockEntry | null = null;
   private readonly openNow = new Set<DockEntry>();
   private sheet = false;
   private readonly observer = new MutationObserver(() => this.update());
@@ -65,6 +70,22 @@ export class PanelDock {
     this.update();
   }
 
+  /**
+   * Keeps `note` in view with the panels, whichever is in front: at the top of the column, or under the badge on a
+   * sheet (whose panel may have room for its title only). It shows while it is not `hidden`.
+   */
+  pin(note: HTMLElement): void {
+    this.pinned.push(note);
+    note.classList.add('dock-pinned');
+    this.observer.observe(note, { attributes: true, attributeFilter: ['hidden'] });
+    this.placePinned();
+    this.update();
+  }
+
+  private placePinned(): void {
+    for (const note of this.pinned) (this.sheet ? this.info : this.root).append(note);
+  }
+
   /** Whether the dock is a bottom sheet now. */
   get isSheet(): boolean {
     return this.sheet;
@@ -75,6 +96,7 @@ export class PanelDock {
     if (sheet === this.sheet) return;
     this.sheet = sheet;
     this.overlay.classList.toggle('dock-sheet', sheet);
+    this.placePinned();
     if (sheet) this.foldAll();
     this.update();
   }
@@ -88,24 +110,31 @@ export class PanelDock {
     return e.isOpen ? e.isOpen() : !e.element.hidden;
   }
 
-  /** After a panel opened or closed: the newest is in front; on a sheet the others fold or wait behind tabs. */
+  /** After a panel opened or closed: the newest is in front, the others wait behind tabs; on a sheet the settings fold. */
   private update(): void {
     const open = this.entries.filter((e) => this.isOpen(e));
     const opened = open.filter((e) => !this.openNow.has(e));
-    for (const e of opened) this.front = e;
+    for (const e of opened) this.bringToFront(e);
     this.openNow.clear();
     for (const e of open) this.openNow.add(e);
-    if (this.front && !this.openNow.has(this.front)) this.front = open.find((e) => !e.fold) ?? open[0] ?? null;
+    if (this.frontPanel && !this.openNow.has(this.frontPanel)) this.frontPanel = open.filter((e) => !e.fold).pop() ?? null;
+    if (this.front && !this.openNow.has(this.front)) this.front = this.frontPanel ?? open[0] ?? null;
     const sheet = this.isSheet;
     if (sheet && this.front) for (const e of open) if (e !== this.front && e.fold) e.fold();
-    const waiting = sheet ? open.filter((e) => e !== this.front && !e.fold) : [];
+    const shown = sheet ? this.front : this.frontPanel;
+    const waiting = open.filter((e) => e !== shown && !e.fold);
     for (const e of this.entries) e.element.classList.toggle('dock-waiting', waiting.includes(e));
     this.showTabs(waiting);
     // Nothing open but folded panels: the dock shrinks to its title bars beside the toolbar.
-    this.root.classList.toggle('dock-idle', open.length === 0);
+    this.root.classList.toggle('dock-idle', open.length === 0 && (sheet || this.pinned.every((n) => n.hidden)));
     this.measure();
     // A panel just opened further down the column scrolls into view.
     if (this.front && opened.includes(this.front)) this.reveal(this.front.element);
+  }
+
+  private bringToFront(e: DockEntry): void {
+    this.front = e;
+    if (!e.fold) this.frontPanel = e;
   }
 
   /** Scrolls the dock (only the dock: the page never scrolls) so that the top of `panel` is in view. */
@@ -120,7 +149,7 @@ export class PanelDock {
     this.tabs.hidden = waiting.length === 0;
     this.tabs.replaceChildren(...waiting.map((e) => {
       const b = button('dock-tab', () => {
-        this.front = e;
+        this.bringToFront(e);
         this.update();
       });
       b.textContent = e.name?.() ?? e.element.querySelector('h2, .lil-title')?.textContent ?? '…';

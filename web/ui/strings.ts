@@ -221,6 +221,7 @@ const STRINGS = {
   'compare.orientation': { ja: '向き', en: 'Orientation' },
   'compare.toggle': { ja: '{method}: クリックで表示/非表示', en: '{method}: click to show or hide' },
   'compare.close': { ja: '比較を終える (C)', en: 'Stop comparing (C)' },
+  'compare.more': { ja: 'すべての手法', en: 'All methods' },
 
   'plots.title': { ja: '動きのグラフ', en: 'Motion plots' },
   'plots.position': { ja: '位置', en: 'Position' },

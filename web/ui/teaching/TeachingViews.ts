@@ -110,8 +110,8 @@ export class TeachingViews {
     this.basis = new BasisPlot(figure, localizer);
     figure.append(this.explainLegend);
     this.explainPanel.hidden = true;
-    // Docked in this order: the compare legend, the plots, the construction.
-    dock.add({ element: this.legend.root, name: () => localizer.t('menu.compare') });
+    // The legend is no panel: it stays in view beside whichever is open. Docked in this order: the plots, the construction.
+    dock.pin(this.legend.root);
     for (const panel of [this.plots.root, this.explainPanel]) dock.add({ element: panel });
     const closeCaption = button('teach-panel-close', () => this.showCaption(null));
     closeCaption.textContent = '×';
