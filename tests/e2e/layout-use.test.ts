@@ -83,6 +83,88 @@ describe('layout in use', () => {
     await page.context().close();
   }, 120_000);
 
+  it('phone: a finger swipes a long timeline sideways (the playhead and the keys stay), a tap seeks, a marker drag retimes', async () => {
+    const doc = defaultDocument();
+    // 30 keys a quarter second apart: the track is longer than the window, its markers a fingertip apart.
+    const keys = Array.from({ length: 30 }, (_, i) => ({ ...doc.track.keys[0], time: 1 + i / 4, position: [i * 0.3 - 4.5, 1.5, 0] as [number, number, number] }));
+    const link = linkTo('', toSavedDocument({ ...doc, track: { ...doc.track, keys } }, {}));
+    const { page, errors } = await openAt(browser(), { name: 'phone', width: 390, height: 844, touch: true, phone: true }, link);
+    await settle(page);
+    const cdp = await page.context().newCDPSession(page);
+    /** One finger from `from` to `to` in steps of about 16 ms (a tap when they are the same), as the touch screen sends it. */
+    const finger = async (from: { x: number; y: number }, to: { x: number; y: number }, steps = 8): Promise<void> => {
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [from] });
+      for (let i = 1; i <= steps && (to.x !== from.x || to.y !== from.y); i++) {
+        await page.waitForTimeout(16);
+        await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: from.x + ((to.x - from.x) * i) / steps, y: from.y + ((to.y - from.y) * i) / steps }] });
+      }
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    };
+    const track = page.locator('.tl-track');
+    const scroll = () => track.evaluate((t) => t.scrollLeft);
+    /** Waits until the track has stopped gliding, and says where it stopped. */
+    const still = async (): Promise<number> => {
+      let before = NaN;
+      await expect.poll(async () => {
+        const now = await scroll();
+        const stopped = now === before;
+        before = now;
+        return stopped;
+      }, { interval: 100, timeout: 10_000 }).toBe(true);
+      return before;
+    };
+    const time = () => page.evaluate(() => window.__keyframeStudio!.time());
+    const keyTimes = () => page.evaluate(() => window.__keyframeStudio!.document().track.keys.map((k) => k.time));
+    const box = (await track.boundingBox())!;
+    const scrollWidth = await track.evaluate((t) => t.scrollWidth);
+    expect(scrollWidth).toBeGreaterThan(2 * box.width);
+    expect(await layoutProblems(page, true)).toEqual([]); // markers ≥ 24 px apart
+    const onRuler = box.y + 12; // above the markers' lane
+    const startTime = await time();
+    const startScroll = await scroll();
+    const timesBefore = await keyTimes();
+
+    // A swipe to the left scrolls the track on to later times by at least the swipe; nothing else moves.
+    await finger({ x: box.x + box.width - 60, y: onRuler }, { x: box.x + 80, y: onRuler });
+    const swiped = await still();
+    expect(swiped - startScroll).toBeGreaterThanOrEqual(box.width - 140 - 8);
+    expect(await time()).toBe(startTime);
+    expect(await keyTimes()).toEqual(timesBefore);
+    expect(await page.evaluate(() => window.__keyframeStudio!.selectedKey())).toBe(null);
+    // And back to the right, again without moving the playhead.
+    await finger({ x: box.x + 100, y: onRuler }, { x: box.x + 220, y: onRuler });
+    const back = await still();
+    expect(back).toBeLessThan(swiped - 100);
+    expect(await time()).toBe(startTime);
+
+    // A tap seeks to the time under the finger.
+    const seen = async (t: number) => page.evaluate((t) => window.__keyframeStudio!.timelineTimeToScreenX(t), t);
+    const xs = await Promise.all(timesBefore.map(seen));
+    const middle = xs.findIndex((x) => x > box.x + box.width / 2);
+    const target = timesBefore[middle] + 0.1;
+    const x = await seen(target);
+    expect(x).toBeGreaterThan(box.x + 30);
+    expect(x).toBeLessThan(box.x + box.width - 30);
+    await finger({ x, y: onRuler }, { x, y: onRuler });
+    await expect.poll(time).toBeCloseTo(target, 1);
+    expect(Math.abs((await time()) - target)).toBeLessThan(0.02);
+    expect(await scroll()).toBe(back);
+
+    // Dragging a marker retimes its key (by the drag over the track's scale), and the marker stays under the
+    // finger, also when the closer keys lengthen the track.
+    const index = timesBefore.findIndex((t) => t > target + 0.3);
+    const marker = (await page.evaluate((i) => window.__keyframeStudio!.timelineKeyScreenPosition(i), index))!;
+    const pxPerSecond = (await seen(1)) - (await seen(0));
+    await finger(marker, { x: marker.x + 12, y: marker.y }, 4);
+    await expect.poll(async () => (await keyTimes())[index]).not.toBe(timesBefore[index]);
+    expect((await keyTimes())[index] - timesBefore[index]).toBeCloseTo(12 / pxPerSecond, 2);
+    expect(await track.evaluate((t) => t.scrollWidth)).toBeGreaterThan(scrollWidth);
+    const dropped = (await page.evaluate((i) => window.__keyframeStudio!.timelineKeyScreenPosition(i), index))!;
+    expect(Math.abs(dropped.x - (marker.x + 12))).toBeLessThan(2);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  }, 120_000);
+
   it('a link with ?present opens in presentation mode; the light theme is a preference that stays, not a document field', async () => {
     const { page, errors } = await openAt(browser(), { name: 'projector', width: 1920, height: 1080 }, '?present');
     expect(await page.evaluate(() => document.documentElement.classList.contains('presenting'))).toBe(true);

@@ -3,6 +3,7 @@ import { MIN_KEY_GAP } from '../state/document/StudioDocument';
 import { button, element, followPointer, formatSeconds, timeText } from './dom';
 import { icon } from './icons';
 import type { Localizer } from './strings';
+import { TrackSwipe } from './TrackSwipe';
 
 export interface TimelineHandlers {
   /** The playhead was put at `time` by the user. */
@@ -26,6 +27,8 @@ const MIN_TOUCH_MARKER_GAP = 28;
 const MAX_SCROLLED_WIDTH = 40_000;
 /** A marker press that moves less than this is a click (select), more a drag (retime). */
 const DRAG_THRESHOLD = 3;
+/** A finger this close to the playhead (CSS pixels) drags it, even on a track that scrolls. */
+const PLAYHEAD_GRAB = 20;
 const TIME_SNAP = 0.1;
 /** The slider's keyboard steps in seconds: an arrow key, Page Up / Page Down. */
 const ARROW_STEP = 0.1;
@@ -70,6 +73,7 @@ export class Timeline {
   /** The shortest time between two keys (Infinity for one key). */
   private closestGap = Infinity;
   private readonly touch = window.matchMedia('(pointer: coarse)').matches;
+  private readonly swipe = new TrackSwipe(this.track, (x) => this.handlers.seek(this.xToTime(x)));
 
   private keys: readonly Key[] = [];
   private selected: number | null = null;
@@ -82,6 +86,8 @@ export class Timeline {
   /** The view end is kept while a marker is dragged, so the scale does not move under the pointer. */
   private dragging = false;
   private shownTime = NaN;
+  /** The track's width the markers were last placed for. */
+  private drawnWidth = 0;
   /** The scale the ruler was last drawn for ("end|width"), so a drag does not rebuild it every step. */
   private rulerScale = '';
 
@@ -117,10 +123,11 @@ export class Timeline {
   /** Shows the document's keys and the selection. */
   setKeys(keys: readonly Key[], selected: number | null): void {
     this.keys = keys;
-    this.closestGap = Infinity;
-    for (let i = 1; i < keys.length; i++) this.closestGap = Math.min(this.closestGap, keys[i].time - keys[i - 1].time);
     this.selected = selected;
+    // The scale stays while a marker is dragged, so that it stays under the pointer.
     if (!this.dragging) {
+      this.closestGap = Infinity;
+      for (let i = 1; i < keys.length; i++) this.closestGap = Math.min(this.closestGap, keys[i].time - keys[i - 1].time);
       this.viewStart = Math.min(0, Math.floor(keys[0].time));
       this.viewEnd = Math.max(this.viewStart + 2, Math.ceil(keys[keys.length - 1].time + 1));
     }
@@ -142,10 +149,15 @@ export class Timeline {
     }
     this.time = time;
     if (time === this.shownTime) return;
+    this.showTime(time, this.touch && !this.swipe.moving);
+  }
+
+  /** Moves the playhead to `time`; with `follow`, a track longer than its box scrolls to it. */
+  private showTime(time: number, follow: boolean): void {
     this.shownTime = time;
     const x = this.timeToX(time);
     this.playhead.style.transform = `translateX(${x}px)`;
-    if (this.touch) this.keepInView(x);
+    if (follow) this.keepInView(x);
     const text = timeText(this.localizer, time);
     this.readout.textContent = text;
     this.ruler.setAttribute('aria-valuenow', String(roundTime(time)));
@@ -200,6 +212,11 @@ export class Timeline {
   /** Places the ruler, the markers and the span; the track's width is read once, before any write. */
   private layout(): void {
     const width = this.trackWidth;
+    // A track that scrolls keeps the selected key's marker where it was when the scale changes (a retime changes
+    // the closest gap).
+    const marker = this.touch && width !== this.drawnWidth && this.selected !== null ? this.markers[this.selected] : undefined;
+    const anchor = marker?.style.left ? parseFloat(marker.style.left) - this.track.scrollLeft : null;
+    this.drawnWidth = width;
     if (this.touch) for (const part of [this.ruler, this.lane]) part.style.width = `${width + 2 * PADDING}px`;
     this.drawRuler(width);
     this.markers.forEach((m, i) => {
@@ -217,8 +234,8 @@ export class Timeline {
     const last = this.timeToX(this.keys[this.keys.length - 1]?.time ?? 0, width);
     this.span.style.left = `${first}px`;
     this.span.style.width = `${last - first}px`;
-    this.shownTime = NaN;
-    this.setTime(this.time, this.playing);
+    if (anchor !== null) this.track.scrollLeft = this.timeToX(this.keys[this.selected!].time, width) - anchor;
+    this.showTime(this.time, this.touch && anchor === null);
   }
 
   private drawRuler(width: number): void {
@@ -299,11 +316,16 @@ export class Timeline {
     });
   }
 
-  /** Press and drag anywhere on the track (not on a marker) to move the playhead. */
+  /**
+   * Press and drag anywhere on the track (not on a marker) to move the playhead. A finger on a track that scrolls
+   * swipes it instead (a tap seeks), unless it takes the playhead itself.
+   */
   private listenScrub(): void {
     this.track.addEventListener('pointerdown', (e) => {
       if (e.button !== 0) return;
       e.preventDefault();
+      const scrolls = this.track.scrollWidth > this.track.clientWidth + 1;
+      if (e.pointerType === 'touch' && scrolls && Math.abs(e.clientX - this.timeToScreenX(this.time)) > PLAYHEAD_GRAB) return this.swipe.begin(e);
       this.track.classList.add('scrubbing');
       this.handlers.seek(this.xToTime(e.clientX));
       followPointer(this.track, e, (ev) => this.handlers.seek(this.xToTime(ev.clientX)), () => this.track.classList.remove('scrubbing'));
