@@ -7,8 +7,10 @@ export default defineConfig({
   // Relative base: the built site works from any sub-folder of a web server.
   base: './',
   publicDir: 'public',
-  // The manifest lists each page's chunks: tests/e2e/bundle-budget.test.ts sums what a first load fetches.
-  build: { outDir: 'dist', target: 'es2022', chunkSizeWarningLimit: 1500, manifest: true },
+  // The manifest lists each page's chunks: tests/e2e/bundle-budget.test.ts sums what a first load fetches. No
+  // modulepreload polyfill in every first load: the browsers without modulepreload (Safari 16, Firefox 114) still
+  // load each page's chunks, only not all at once.
+  build: { outDir: 'dist', target: 'es2022', chunkSizeWarningLimit: 1500, manifest: true, modulePreload: { polyfill: false } },
   plugins: [
     // Words only the editor shows come with the chunk that shows them, not in every page's first load.
     chunkStrings(fileURLToPath(new URL('./web/ui/strings.ts', import.meta.url))),
