@@ -102,7 +102,7 @@ describe('layout in use', () => {
     };
     const track = page.locator('.tl-track');
     const scroll = () => track.evaluate((t) => t.scrollLeft);
-    /** Waits until the track has stopped gliding, and says where it stopped. */
+    /** Waits until the track stands still, and says where. */
     const still = async (): Promise<number> => {
       let before = NaN;
       await expect.poll(async () => {
