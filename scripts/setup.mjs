@@ -4,7 +4,8 @@
 //   node scripts/setup.mjs --browser  also Chromium and g++ (for the browser and C++ export tests in `npm test`)
 // Only Node's own modules are used here: this runs before node_modules exists.
 import { execFileSync, spawnSync } from 'node:child_process';
-import { existsSync, statSync } from 'node:fs';
+import { createHash } from 'node:crypto';
+import { existsSync, lstatSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -29,13 +30,29 @@ function run(cmd, args, extraEnv = {}) {
   execFileSync(cmd, args, { stdio: 'inherit', cwd: root, env: { ...process.env, ...extraEnv } });
 }
 
-/** npm packages from the lock file, when node_modules is missing or older than the lock. */
+/**
+ * npm packages from the lock file, when node_modules is missing or was installed from another lock. The lock's hash
+ * is stamped into node_modules after `npm ci` (a checkout's file times say nothing about the lock's content).
+ */
 function ensureNodeModules() {
-  const lock = join(root, 'package-lock.json');
-  const installed = join(root, 'node_modules', '.package-lock.json');
-  if (existsSync(installed) && statSync(installed).mtimeMs >= statSync(lock).mtimeMs) return;
+  const modules = join(root, 'node_modules');
+  const stamp = join(modules, '.keyframe-studio-lock');
+  const hash = createHash('sha256').update(readFileSync(join(root, 'package-lock.json'))).digest('hex');
+  if (existsSync(stamp) && readFileSync(stamp, 'utf8').trim() === hash) return;
+  // A link to another checkout's install is that checkout's to update: `npm ci` here would empty it for both.
+  if (existsSync(modules) && lstatSync(modules).isSymbolicLink()) {
+    say('node_modules is a link to another install: not reinstalling it (run npm ci there if the locks differ)');
+    return;
+  }
+  // An install made before the stamp existed, from this lock or a newer one.
+  const installed = join(modules, '.package-lock.json');
+  if (!existsSync(stamp) && existsSync(installed) && statSync(installed).mtimeMs >= statSync(join(root, 'package-lock.json')).mtimeMs) {
+    writeFileSync(stamp, `${hash}\n`);
+    return;
+  }
   say('installing npm packages from package-lock.json (npm ci)');
   run('npm', ['ci', '--no-audit', '--no-fund']);
+  writeFileSync(stamp, `${hash}\n`);
 }
 
 let aptUpdated = false;
