@@ -67,6 +67,36 @@ export function randomKeys(random: Random): { keys: Key[]; scale: number } {
   return { keys, scale };
 }
 
+/** A rotation by `degrees` about a coordinate axis. */
+function aboutAxis(axis: number, degrees: number): Quat {
+  const q: Quat = [0, 0, 0, Math.cos((degrees * Math.PI) / 360)];
+  q[axis] = Math.sin((degrees * Math.PI) / 360);
+  return q;
+}
+
+/**
+ * Keys that stress squad: 1 to 6 keys with gaps from 1e-6 s to 1e5 s (a tiny one beside a huge one), rotations
+ * that turn back and forth by exactly 180° about one axis (opposite inner points), by nearly 180°, not at all, or
+ * anyhow, stored as q or −q.
+ */
+export function squadStressKeys(random: Random): { keys: Key[]; scale: number } {
+  const count = 1 + Math.floor(random() * 6);
+  const axis = Math.floor(random() * 3);
+  const keys: Key[] = [];
+  let time = uniform(random, -10, 10);
+  let rotation = random() < 0.5 ? ([0, 0, 0, 1] as Quat) : randomQuat(random);
+  for (let i = 0; i < count; i++) {
+    if (i > 0) {
+      const turn = pick(random, [180, 180, -180, 179.999, 180 - 1e-7, 0, 90, uniform(random, -180, 180)]);
+      rotation = multiply(rotation, random() < 0.7 ? aboutAxis(axis, turn) : aboutAxis(Math.floor(random() * 3), turn));
+      time += 10 ** uniform(random, -6, 5);
+    }
+    const sign = random() < 0.3 ? -1 : 1;
+    keys.push({ time, position: [i, (i % 2) * 3, 0], rotation: rotation.map((c) => sign * c) as Quat });
+  }
+  return { keys, scale: count + 3 };
+}
+
 /** Before, exactly at, inside (also a hair after and before each key) and after the keys. */
 export function sampleTimes(random: Random, keys: readonly Key[]): number[] {
   const first = keys[0].time;

@@ -5,7 +5,7 @@ import { afterAll, describe, expect, it } from 'vitest';
 import { ReferenceTrack } from '../../web/core/reference';
 import type { CoreVariant, Track } from '../../web/core/index';
 import { CORE_VARIANTS, loadBothCores, TOLERANCE } from '../support/core';
-import { COMBINATIONS, randomKeys, sampleTimes } from '../support/adversarialTracks';
+import { COMBINATIONS, squadStressKeys, randomKeys, sampleTimes } from '../support/adversarialTracks';
 import { mulberry32 } from './random';
 
 const TRACKS_PER_COMBINATION = 250;
@@ -56,6 +56,44 @@ describe('the WASM core agrees with the TS reference', () => {
       expect(worstHere.simd).toBeLessThanOrEqual(TOLERANCE);
     },
   );
+
+  it('squad on keys that stress it (opposite inner points, 1e-6 s beside 1e5 s gaps, 1 and 2 keys): poses and angular velocity', () => {
+    const random = mulberry32(0x50ad);
+    const pose = new Float64Array(16);
+    const expected = new Float64Array(16);
+    const motion = new Float64Array(9);
+    const omega = new Float64Array(3);
+    let worstPose = 0;
+    let worstOmega = 0;
+    for (let n = 0; n < 300; n++) {
+      const { keys, scale } = squadStressKeys(random);
+      const track: Track = { keys, position: 'linear', orientation: 'squad' };
+      const reference = new ReferenceTrack(track);
+      for (const core of cores) {
+        const compiled = core.compile(track);
+        for (const time of sampleTimes(random, keys)) {
+          reference.sample(time, expected);
+          compiled.sample(time, pose);
+          for (let k = 0; k < 16; k++) worstPose = Math.max(worstPose, Math.abs(pose[k] - expected[k]) / scale);
+          compiled.sampleMotion(time, 'right', motion);
+          reference.angularVelocityAt(omega, time, 'right');
+          // Relative to the segment's own rate of turning: at a turning point (back and forth by 180°) ω itself is ~0.
+          const segment = reference.segmentForDerivative(time, 'right');
+          const span = segment && keys.length > 1 ? reference.squadSpans[segment.index] : null;
+          const rate = span ? (2 * (span.keys.theta + span.inner.theta)) / (reference.times[segment!.index + 1] - reference.times[segment!.index]) : 0;
+          const size = Math.hypot(omega[0], omega[1], omega[2]) + rate;
+          // The difference quotient's rounding, ~1e-16 / (2δ d) rad/s (δ = 1e-5), on top: both sides round alike but not equally.
+          const d = segment ? reference.times[segment.index + 1] - reference.times[segment.index] : 1;
+          const gap = Math.hypot(motion[6] - omega[0], motion[7] - omega[1], motion[8] - omega[2]);
+          worstOmega = Math.max(worstOmega, Math.max(0, gap - 1e-10 / d) / (1 + size));
+        }
+        compiled.dispose();
+      }
+    }
+    record('squad stress', 'scalar', worstPose, `poses; ω relative ${worstOmega.toExponential(2)}`);
+    expect(worstPose).toBeLessThanOrEqual(TOLERANCE);
+    expect(worstOmega).toBeLessThanOrEqual(1e-8);
+  });
 
   afterAll(() => {
     console.log(`worst |core - reference| / (max |position| + 1), ${TRACKS_PER_COMBINATION} tracks per combination:`);

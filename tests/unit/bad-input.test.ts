@@ -28,7 +28,7 @@ const CASES: [string, Track, TrackErrorCode, number, RegExp][] = [
   ['a time beyond 1e6 s', track([key(0), key(1e6 + 1e-3)]), TrackErrorCode.TimeOutOfRange, 1, /key 1: time is outside -1000000 … 1000000 s/],
   ['a coordinate beyond 1e6', track([key(0, { position: [0, 0, 1e7] })]), TrackErrorCode.PositionOutOfRange, 0, /key 0: position has a coordinate outside -1000000 … 1000000/],
   ['unknown position method', track([key(0)], { position: 'cubic' }), TrackErrorCode.UnknownPositionMethod, -1, /unknown position method/],
-  ['unknown orientation method', track([key(0)], { orientation: 'squad' }), TrackErrorCode.UnknownOrientationMethod, -1, /unknown orientation method/],
+  ['unknown orientation method', track([key(0)], { orientation: 'nlerp' }), TrackErrorCode.UnknownOrientationMethod, -1, /unknown orientation method/],
   ['unknown tangent mode', track([key(0)], { tangents: 'auto' }), TrackErrorCode.UnknownTangentMode, -1, /unknown Hermite tangent mode/],
   ['unknown Euler order', track([key(0)], { eulerOrder: 'XXY' }), TrackErrorCode.UnknownEulerOrder, -1, /unknown Euler order/],
 ];

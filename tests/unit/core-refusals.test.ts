@@ -2,7 +2,9 @@
 // including for documents that are not Tracks at all (wrong types, wrong lengths, strings); the batch refuses
 // the same tracks the same way.
 import { describe, expect, it } from 'vitest';
-import { TrackError, TrackErrorCode, type Track } from '../../web/core/index';
+import { readFileSync } from 'node:fs';
+import { TrackError, TrackErrorCode, WASM_FILES, type Track } from '../../web/core/index';
+import { instantiateCore, SAMPLE_NULL_OUTPUT } from '../../web/core/wasmLoader';
 import { CORE_VARIANTS, loadBothCores } from '../support/core';
 
 const cores = await loadBothCores();
@@ -54,14 +56,14 @@ const REFUSED: [string, unknown, TrackErrorCode, number][] = [
   ['unknown position method', doc(twoKeys, { position: 'cubic' }), TrackErrorCode.UnknownPositionMethod, -1],
   ['position method missing', { keys: twoKeys, orientation: 'none' }, TrackErrorCode.UnknownPositionMethod, -1],
   ['position method a number', doc(twoKeys, { position: 0 }), TrackErrorCode.UnknownPositionMethod, -1],
-  ['unknown orientation method', doc(twoKeys, { orientation: 'squad' }), TrackErrorCode.UnknownOrientationMethod, -1],
+  ['unknown orientation method', doc(twoKeys, { orientation: 'nlerp' }), TrackErrorCode.UnknownOrientationMethod, -1],
   ['unknown tangent mode', doc(twoKeys, { tangents: 'auto' }), TrackErrorCode.UnknownTangentMode, -1],
   ['null tangent mode', doc(twoKeys, { tangents: null }), TrackErrorCode.UnknownTangentMode, -1],
   ['unknown Euler order', doc(twoKeys, { eulerOrder: 'xyz' }), TrackErrorCode.UnknownEulerOrder, -1],
   ['not an object', 'linear', TrackErrorCode.UnknownPositionMethod, -1],
   ['null', null, TrackErrorCode.UnknownPositionMethod, -1],
   // The order: methods before keys; per key time, position, rotation, then increasing-ness.
-  ['methods before keys', doc([], { orientation: 'squad' }), TrackErrorCode.UnknownOrientationMethod, -1],
+  ['methods before keys', doc([], { orientation: 'nlerp' }), TrackErrorCode.UnknownOrientationMethod, -1],
   ['position method before orientation', doc([], { position: 'x', orientation: 'y', tangents: 'z', eulerOrder: 'w' }), TrackErrorCode.UnknownPositionMethod, -1],
   ['tangents before the Euler order', doc([], { tangents: 'z', eulerOrder: 'w' }), TrackErrorCode.UnknownTangentMode, -1],
   ['time before position', doc([key(NaN, { position: [NaN] })]), TrackErrorCode.NonFiniteTime, 0],
@@ -144,5 +146,24 @@ describe.each(cores)('the $variant core refuses', (core) => {
     for (const [, bad] of REFUSED) expect(() => core.compile(bad as Track)).toThrow(TrackError);
     const pose = core.sample(doc([key(0), key(2, { position: [2, 4, 6] })], { position: 'linear' }), 1);
     expect(Array.from(pose.subarray(12, 15))).toEqual([1, 2, 3]);
+  });
+});
+
+describe.each(CORE_VARIANTS)('the raw %s exports', (variant) => {
+  it('refuse a null output pointer for a pose or a curve (and write nothing at address 0)', async () => {
+    const { exports, doubles } = await instantiateCore(readFileSync(new URL(`../../public/wasm/${WASM_FILES[variant]}`, import.meta.url)));
+    const keys = exports.kf_alloc(2 * 11 * 8);
+    doubles.at(keys, 22).set([0, 1, 2, 3, 0, 0, 0, 1, 0, 0, 0, 1, 4, 5, 6, 0, 0, 0, 1, 0, 0, 0]);
+    const track = exports.kf_track_create(keys, 2, 0, 2, 0, 0);
+    expect(track).not.toBe(0);
+    const low = Array.from(new Uint8Array(exports.memory.buffer, 0, 128));
+    expect(exports.kf_track_sample(track, 0.5, 0)).toBe(SAMPLE_NULL_OUTPUT);
+    expect(exports.kf_track_sample_curve(track, 0, 1, 4, 0)).toBe(SAMPLE_NULL_OUTPUT);
+    expect(Array.from(new Uint8Array(exports.memory.buffer, 0, 128))).toEqual(low);
+    const out = exports.kf_alloc(16 * 8);
+    expect(exports.kf_track_sample(track, 0.5, out)).toBe(0);
+    expect(exports.kf_track_sample_curve(track, 0, 1, 2, out)).toBe(0);
+    expect(Array.from(doubles.at(out, 6))).toEqual([1, 2, 3, 4, 5, 6]);
+    exports.kf_track_destroy(track);
   });
 });

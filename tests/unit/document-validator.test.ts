@@ -73,7 +73,7 @@ const CASES: Case[] = [
   { name: 'keys 0.9e-6 s apart at 1e6 s', result: parse(withTrack({ keys: [key(999999), key(999999.9999991), key(1e6)] })), reason: 'keysTooClose', path: 'track.keys[2].time', params: { key: 3, previous: 2 } },
   { name: 'a time beyond the limit', result: parse(withKey(2, { time: 1e6 + 1 })), reason: 'outOfRange', path: 'track.keys[2].time', params: { key: 3, min: -1e6, max: 1e6 } },
   { name: 'an unknown position method', result: parse(withTrack({ position: 'cubic' })), reason: 'unknownMethod', path: 'track.position', params: { field: 'position', value: 'cubic' } },
-  { name: 'an unknown orientation method', result: parse(withTrack({ orientation: 'squad' })), reason: 'unknownMethod', path: 'track.orientation', params: { field: 'orientation', value: 'squad' } },
+  { name: 'an unknown orientation method', result: parse(withTrack({ orientation: 'nlerp' })), reason: 'unknownMethod', path: 'track.orientation', params: { field: 'orientation', value: 'nlerp' } },
   { name: 'an unknown tangent mode', result: parse(withTrack({ tangents: 'auto' })), reason: 'unknownMethod', path: 'track.tangents' },
   { name: 'an unknown Euler order', result: parse(withTrack({ eulerOrder: 'XXY' })), reason: 'unknownMethod', path: 'track.eulerOrder' },
   { name: 'a method as a number', result: parse(withTrack({ position: 3 })), reason: 'unknownMethod', path: 'track.position', params: { field: 'position', value: 'number' } },

@@ -5,6 +5,9 @@ import { ContinuityScratch, orientationContinuityAt, positionContinuityAt } from
 import type { Key, Quat, Track, Vec3 } from '../../web/core/index';
 import { TANGENT_MODES } from '../../web/core/types';
 import { CORE_VARIANTS, loadBothCores } from '../support/core';
+import { ReferenceTrack } from '../../web/core/reference';
+import { rotationVector } from '../../web/core/ReferenceTrack';
+import { quat } from 'gl-matrix';
 import { quatFromYawPitchRoll } from '../../web/state/document/StudioDocument';
 import { mulberry32 } from './random';
 
@@ -96,5 +99,52 @@ describe.each(cores)('the $variant core\'s continuity at the keys', (core) => {
     const steady = [0, 40, 80, 120].map((a, i) => key(i + 1, [i, 0, 0], aboutY(a)));
     expect(orientationsAt({ keys: steady, position: 'linear', orientation: 'slerp' })).toEqual(['C1', 'C1']);
     expect(orientationsAt({ keys: steady, position: 'linear', orientation: 'euler', eulerOrder: 'YXZ' })).toEqual(['C1', 'C1']);
+  });
+});
+
+/** The one-sided angular velocities at `time` from the reference's poses alone: the turn over ε before and after it. */
+function oneSidedOmegas(track: ReferenceTrack, time: number, epsilon: number): [Float64Array, Float64Array] {
+  const at = (t: number) => track.rotationAt(new Float64Array(4), t);
+  const turn = (from: quat, to: quat) => rotationVector(new Float64Array(3), quat.multiply(new Float64Array(4), to, quat.conjugate(new Float64Array(4), from)));
+  const scale = (v: Float64Array) => v.map((c) => c / epsilon) as Float64Array;
+  return [scale(turn(at(time - epsilon), at(time)) as Float64Array), scale(turn(at(time), at(time + epsilon)) as Float64Array)];
+}
+
+describe('squad at the keys', () => {
+  const gap = (a: ArrayLike<number>, b: ArrayLike<number>) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+  const size = (a: ArrayLike<number>) => Math.hypot(a[0], a[1], a[2]);
+
+  it.each([false, true])('passes through every key, and its one-sided angular velocities agree at the inner keys where slerp\'s differ (uneven times: %s)', (uneven) => {
+    const random = mulberry32(uneven ? 0x5ad2 : 0x5ad1);
+    for (let n = 0; n < TRIALS; n++) {
+      const keys = genericKeys(random, 5, uneven);
+      const squad = new ReferenceTrack({ keys, position: 'linear', orientation: 'squad' });
+      const slerp = new ReferenceTrack({ keys, position: 'linear', orientation: 'slerp' });
+      keys.forEach((k, i) => {
+        const q = squad.rotationAt(new Float64Array(4), k.time);
+        expect(Math.abs(quat.dot(q, squad.rotations[i]))).toBeCloseTo(1, 12);
+      });
+      for (const k of keys.slice(1, -1)) {
+        const epsilon = 1e-6;
+        const [left, right] = oneSidedOmegas(squad, k.time, epsilon);
+        expect(gap(left, right)).toBeLessThan(1e-4 * (1 + size(left)));
+        const [slerpLeft, slerpRight] = oneSidedOmegas(slerp, k.time, epsilon);
+        expect(gap(slerpLeft, slerpRight)).toBeGreaterThan(0.05 * size(slerpLeft));
+        // The reference's own ω on each side (the core's formula) agrees with the poses'.
+        expect(gap(squad.angularVelocityAt(new Float64Array(3), k.time, 'left'), left)).toBeLessThan(1e-4 * (1 + size(left)));
+        expect(gap(squad.angularVelocityAt(new Float64Array(3), k.time, 'right'), right)).toBeLessThan(1e-4 * (1 + size(right)));
+      }
+    }
+  });
+
+  it.each(cores)('the $variant core marks squad C1 at every inner key and C0 at the ends, even and uneven times', (core) => {
+    const random = mulberry32(0x5ad3);
+    const scratch = new ContinuityScratch();
+    for (let n = 0; n < TRIALS; n++) {
+      const keys = genericKeys(random, 5, n % 2 === 1);
+      const compiled = core.compile({ keys, position: 'linear', orientation: 'squad' });
+      expect(keys.map((k) => orientationContinuityAt(compiled, k.time, scratch))).toEqual(['C0', 'C1', 'C1', 'C1', 'C0']);
+      compiled.dispose();
+    }
   });
 });

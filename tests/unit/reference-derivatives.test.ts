@@ -36,7 +36,7 @@ describe('reference derivatives', () => {
     }), { numRuns: 200 });
   });
 
-  it.each(['slerp', ...EULER_ORDERS.map((o) => `euler/${o}`)])('%s: angular velocity matches the rotation over a small step', (method) => {
+  it.each(['slerp', 'squad', ...EULER_ORDERS.map((o) => `euler/${o}`)])('%s: angular velocity matches the rotation over a small step', (method) => {
     const [orientation, order] = method.split('/') as [Track['orientation'], Track['eulerOrder']];
     fc.assert(fc.property(keysArb(2, 6), fc.nat(), s, (keys, pick, u) => {
       const track = new ReferenceTrack({ keys, position: 'linear', orientation, eulerOrder: order });

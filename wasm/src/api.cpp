@@ -43,15 +43,17 @@ KF_EXPORT(kf_last_error_key) int32_t kf_last_error_key() { return lastRefusal.ke
 
 KF_EXPORT(kf_track_destroy) void kf_track_destroy(kf::Track* track) { kf::destroyTrack(track); }
 
-// A null track has no keys to sample.
+// A null track has no keys to sample; a null output pointer (address 0) is refused rather than written through.
 KF_EXPORT(kf_track_sample) int32_t kf_track_sample(const kf::Track* track, double time, double* out16) {
   if (track == nullptr) return int32_t(kf::Error::NoKeys);
+  if (out16 == nullptr) return int32_t(kf::SampleError::NullOutput);
   return int32_t(kf::samplePose(*track, time, out16));
 }
 
 KF_EXPORT(kf_track_sample_curve)
 int32_t kf_track_sample_curve(const kf::Track* track, double t0, double t1, int32_t count, double* out3n) {
   if (track == nullptr) return int32_t(kf::Error::NoKeys);
+  if (out3n == nullptr) return int32_t(kf::SampleError::NullOutput);
   return int32_t(kf::sampleCurve(*track, t0, t1, count, out3n));
 }
 

@@ -9,6 +9,13 @@ import { TrackError, TrackErrorCode } from './TrackError';
 import { resolvedMethods, type EulerOrder, type TangentMode, type Track } from './types';
 import { validateTrack } from './validateTrack';
 import { v3, v4 } from './float64';
+import { rotationVector, slerpShortest } from './slerpMath';
+import { hemisphereChain, makeSquadSpan, squad, squadInnerPoints, type SquadSpan } from './squad';
+
+export { rotationVector, slerpArc, slerpShortest } from './slerpMath';
+
+/** Squad's derivative step in h (wasm/src/runtime/derivatives.cpp's kSquadStep). */
+const SQUAD_STEP = 1e-5;
 
 /**
  * The plain statement of the interpolation math in double precision: the oracle the WASM core is
@@ -30,6 +37,11 @@ export class ReferenceTrack {
   readonly eulers: vec3[];
   readonly eulerOrder: EulerOrder;
   readonly tangentMode: TangentMode;
+  /** Squad only (else empty): the keys' rotations in one hemisphere chain, and each one's inner quadrangle point. */
+  readonly squadKeys: quat[];
+  readonly squadInner: quat[];
+  /** Squad only: each segment's two arcs. */
+  readonly squadSpans: SquadSpan[];
 
   private readonly weights = new Float64Array(4);
   private readonly group: BezierGroup = { first: 0, last: 0 };
@@ -51,6 +63,9 @@ export class ReferenceTrack {
     const solved = track.position === 'bspline-interpolating' ? solveInterpolatingBSpline(this.positions) : this.positions;
     this.controlPoints = bsplineWithPhantoms(solved);
     this.eulers = this.rotations.map((q) => quatToEuler(v3(), q, this.eulerOrder) as vec3);
+    this.squadKeys = track.orientation === 'squad' ? hemisphereChain(this.rotations) : [];
+    this.squadInner = track.orientation === 'squad' ? squadInnerPoints(this.squadKeys, this.times) : [];
+    this.squadSpans = this.squadKeys.slice(1).map((q1, i) => makeSquadSpan(this.squadKeys[i], q1, this.squadInner[i], this.squadInner[i + 1]));
   }
 
   get keyCount(): number {
@@ -154,7 +169,14 @@ export class ReferenceTrack {
       }
       case 'slerp':
         return slerpShortest(out, r[i], r[i + 1], s);
+      case 'squad':
+        return this.squadOnSegment(out, i, s);
     }
+  }
+
+  /** Segment i's squad at local h (which may lie a little outside [0, 1]: its formula extends smoothly). */
+  squadOnSegment(out: quat, i: number, h: number): quat {
+    return squad(out, this.squadSpans[i], h);
   }
 
   /** Writes the angular velocity (world frame, radians per unit time) of the orientation at `time` into `out`. */
@@ -170,6 +192,7 @@ export class ReferenceTrack {
       const relative = quat.multiply(v4(), b, quat.invert(v4(), a));
       return vec3.scale(out, rotationVector(out, relative, false), 1 / d);
     }
+    if (this.track.orientation === 'squad') return this.squadAngularVelocity(out, i, s, d);
     // Euler: R = R_A(e_A) R_B(e_B) R_C(e_C) for order "ABC"; ω = ė_A·A + ė_B·R_A B + ė_C·R_A R_B C.
     const e = vec3.lerp(this.euler, this.eulers[i], this.eulers[i + 1], s);
     const rate = vec3.scale(v3(), vec3.sub(v3(), this.eulers[i + 1], this.eulers[i]), 1 / d);
@@ -182,6 +205,17 @@ export class ReferenceTrack {
       quat.multiply(frame, frame, quat.setAxisAngle(v4(), axis, e[k]));
     }
     return out;
+  }
+
+  /**
+   * Squad's ω as the core computes it: a central difference in h of segment i's own formula, the turn from
+   * q(h − δ) to q(h + δ) over 2δ·d with δ = 1e-5 (error ~1e-11 of ω; see wasm/src/runtime/derivatives.cpp).
+   */
+  private squadAngularVelocity(out: vec3, i: number, h: number, d: number): vec3 {
+    const ahead = this.squadOnSegment(v4(), i, h + SQUAD_STEP);
+    const behind = this.squadOnSegment(v4(), i, h - SQUAD_STEP);
+    const turn = quat.multiply(v4(), ahead, quat.conjugate(behind, behind));
+    return vec3.scale(out, rotationVector(out, turn), 1 / (2 * SQUAD_STEP * d));
   }
 
   /**
@@ -292,49 +326,4 @@ export function weightedSum(out: vec3, points: readonly vec3[], first: number, w
   vec3.zero(out);
   for (let k = 0; k < count; k++) vec3.scaleAndAdd(out, out, points[first + k], w[k]);
   return out;
-}
-
-/**
- * The rotation vector (axis × angle) of unit quaternion q, accurate for small angles too. `shortest`
- * takes q or -q, whichever turns less (angle in [0, π]); otherwise q's own way (the slerp path's,
- * where a 180° turn has w = 0 up to rounding).
- */
-export function rotationVector(out: vec3, q: ArrayLike<number>, shortest = true): vec3 {
-  const sign = shortest && q[3] < 0 ? -1 : 1;
-  const sine = Math.hypot(q[0], q[1], q[2]);
-  const angle = 2 * Math.atan2(sine, sign * q[3]);
-  // angle / sine → 2 / w as the angle → 0.
-  const k = sine > 1e-12 ? (sign * angle) / sine : 2 / (sign * q[3]);
-  return vec3.set(out, k * q[0], k * q[1], k * q[2]);
-}
-
-/** sin(x)/x, accurate near 0. */
-function sinc(x: number): number {
-  if (Math.abs(x) < 1e-3) {
-    const x2 = x * x;
-    return 1 - x2 / 6 + (x2 * x2) / 120;
-  }
-  return Math.sin(x) / x;
-}
-
-/**
- * Spherical linear interpolation along the shorter arc (b is negated when a·b < 0). The angle comes
- * from atan2 of |b-a| and |b+a| and the weights through sinc, so equal and nearly equal
- * quaternions need no special case.
- */
-export function slerpShortest(out: quat, a: quat, bIn: quat, s: number): quat {
-  return slerpArc(out, a, quat.dot(a, bIn) < 0 ? vec4.negate(v4(), bIn) : bIn, s);
-}
-
-/** Spherical linear interpolation from a to b along the great arc between them as given (the long way when a·b < 0). */
-export function slerpArc(out: quat, a: quat, b: quat, s: number): quat {
-  const diff = vec4.distance(b, a);
-  const sum = vec4.length(vec4.add(v4(), b, a));
-  const theta = 2 * Math.atan2(diff, sum);
-  const denom = sinc(theta);
-  const wa = ((1 - s) * sinc((1 - s) * theta)) / denom;
-  const wb = (s * sinc(s * theta)) / denom;
-  quat.scale(out, a, wa);
-  vec4.scaleAndAdd(out, out, b, wb);
-  return quat.normalize(out, out);
 }

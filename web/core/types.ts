@@ -16,7 +16,7 @@ export type PositionMethod = 'linear' | 'hermite' | 'bezier' | 'bspline' | 'bspl
 /** The lecture's own methods (the homework's catalogue); the full types add what animation tools add beyond it. */
 export type LectureOrientationMethod = 'none' | 'euler' | 'slerp';
 export type LectureTangentMode = 'catmull-rom' | 'forward-axis' | 'next-difference' | 'sample-code-axis';
-export type OrientationMethod = LectureOrientationMethod;
+export type OrientationMethod = LectureOrientationMethod | 'squad';
 export type TangentMode = LectureTangentMode | 'clamped' | 'tcb';
 export type EulerOrder = 'XYZ' | 'YXZ' | 'ZXY' | 'ZYX' | 'YZX' | 'XZY';
 
@@ -32,7 +32,7 @@ export interface Track {
 
 /** Every method, in the order of the core's enums (the index is the wire code). */
 export const POSITION_METHODS: readonly PositionMethod[] = ['linear', 'hermite', 'bezier', 'bspline', 'bspline-interpolating'];
-export const ORIENTATION_METHODS: readonly OrientationMethod[] = ['none', 'euler', 'slerp'];
+export const ORIENTATION_METHODS: readonly OrientationMethod[] = ['none', 'euler', 'slerp', 'squad'];
 export const TANGENT_MODES: readonly TangentMode[] = ['catmull-rom', 'forward-axis', 'next-difference', 'sample-code-axis', 'clamped', 'tcb'];
 export const LECTURE_TANGENT_MODES: readonly LectureTangentMode[] = ['catmull-rom', 'forward-axis', 'next-difference', 'sample-code-axis'];
 export const LECTURE_ORIENTATION_METHODS: readonly LectureOrientationMethod[] = ['none', 'euler', 'slerp'];

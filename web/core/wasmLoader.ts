@@ -20,6 +20,8 @@ export interface CoreExports {
 
 /** The ABI version this loader speaks (kAbiVersion in wasm/src/api.cpp). */
 export const CORE_ABI_VERSION = 2;
+/** kf::SampleError::NullOutput: what kf_track_sample and kf_track_sample_curve return for an output pointer of 0. */
+export const SAMPLE_NULL_OUTPUT = 202;
 
 const FUNCTIONS: readonly (keyof CoreExports)[] = [
   'kf_abi_version', 'kf_alloc', 'kf_free', 'kf_track_create', 'kf_last_error', 'kf_last_error_key',

@@ -38,6 +38,7 @@ export const ORIENTATION_STYLES: Readonly<Record<OrientationMethod, MethodStyle>
   none: style(0xbbbbbb, null, [2, 3], 'cross'), // grey: nothing is interpolated
   euler: style(0xd55e00, null, [8, 4], 'star'), // vermillion: the one that misbehaves
   slerp: style(0x3d9bdb, null, [], 'hexagon'), // Okabe–Ito blue (0072b2), lightened to read on the dark stage
+  squad: style(0x6633ff, { size: 0.3, gap: 0.12 }, [12, 3, 2, 3], 'diamond'), // violet: slerp's blue, apart in lightness and hue
 };
 
 /** Naive slerp (no check of the dot product's sign), beside slerp in the q and −q example: a warning yellow. */

@@ -49,6 +49,7 @@ const STRINGS = {
   'orientation.none': { ja: '補間なし', en: 'None' },
   'orientation.euler': { ja: 'オイラー角', en: 'Euler angles' },
   'orientation.slerp': { ja: '四元数 (球面線形補間)', en: 'Quaternion slerp' },
+  'orientation.squad': { ja: '球面四角形補間（squad）', en: 'Quaternion squad' },
 
   'badge.position': { ja: '位置', en: 'Position' },
   'badge.orientation': { ja: '向き', en: 'Orientation' },
@@ -289,6 +290,10 @@ const STRINGS = {
   'explain.slerp': {
     ja: '単位四元数の球面上で最短の弧をたどります。回転軸も角速度も一定。q と −q は同じ回転です。',
     en: 'Follows the shortest arc on the sphere of unit quaternions: a fixed axis at a constant rate. q and −q are the same rotation.',
+  },
+  'explain.squad': {
+    ja: '球面線形補間を3回組み合わせ、キーの間に内側の点 sᵢ を置いて曲がり方をなめらかにします。キーを必ず通り、内側のキーで角速度が連続します (C1)。球面線形補間はキーで角速度が急に変わります。',
+    en: 'Three slerps combined, with an inner point sᵢ beside each key that rounds the turn: it passes through every key and the angular velocity is continuous at the inner keys (C1), where slerp\'s jumps.',
   },
   'construction.legend': {
     ja: '3D表示: ◇ 制御点と今の重み、● de Casteljau の点、→ 接線、◎ 現在位置 (補間コア)。',

@@ -43,6 +43,15 @@ void setSlerp(PoseRecord& record, const SlerpSpan& span) {
   setRow(record, kRotation2, span.theta, 0, 0, 0);
 }
 
+// Squad's two arcs, already in the lanes' form.
+void setSquad(PoseRecord& record, const SquadSpan& span) {
+  setQuat(record, kRotation0, span.keys.a);
+  setQuat(record, kRotation1, span.keys.c);
+  setRow(record, kRotation2, span.keys.theta, span.inner.theta, 0, 0);
+  setQuat(record, kRotation3, span.inner.a);
+  setQuat(record, kRotation4, span.inner.c);
+}
+
 void setEuler(PoseRecord& record, Vec3 a, Vec3 b, EulerOrder order) {
   setRow(record, kRotation0, a.x, a.y, a.z, 0);
   setRow(record, kRotation1, b.x - a.x, b.y - a.y, b.z - a.z, 0);
@@ -54,6 +63,7 @@ void setRotation(PoseRecord& record, const RotationSpan& span, Kernel kernel, Eu
   switch (kernel) {
     case Kernel::Euler: setEuler(record, span.euler.a, span.euler.b, order); break;
     case Kernel::Slerp: setSlerp(record, span.slerp); break;
+    case Kernel::Squad: setSquad(record, span.squad); break;
     case Kernel::Step:
     case Kernel::Count: setQuat(record, kRotation0, span.step); break;
   }
@@ -75,6 +85,9 @@ void setHold(PoseRecord& record, const double* endPose, const Track& track, Kern
   if (kernel == Kernel::Euler) {
     const Vec3 angles = first ? edge.euler.a : edge.euler.b;
     setEuler(record, angles, angles, track.methods.eulerOrder);
+  } else if (kernel == Kernel::Squad) {
+    const Quat end = first ? edge.squad.keys.a : arcAt(edge.squad.keys, 1);
+    setSquad(record, makeSquadSpan(end, end, end, end));
   } else {
     const Quat end = first ? edge.slerp.a : edge.slerp.b;
     setSlerp(record, makeSlerpSpan(end, end));
@@ -86,6 +99,7 @@ Kernel kernelOf(const Track& track) {
   switch (track.methods.orientation) {
     case OrientationMethod::Euler: return Kernel::Euler;
     case OrientationMethod::Slerp: return Kernel::Slerp;
+    case OrientationMethod::Squad: return Kernel::Squad;
     case OrientationMethod::None:
     case OrientationMethod::Count: break;
   }

@@ -9,7 +9,7 @@ namespace {
 
 constexpr int32_t kMaxSlots = 1 << 24;  // 16 floats a slot: the matrices stay far below 4 GB
 
-constexpr size_t kArrayAlignment = alignof(PoseRecord);  // 128: whole cache-line pairs
+constexpr size_t kArrayAlignment = alignof(PoseRecord);  // 32: every record's rows stay 16-byte aligned for SIMD loads
 
 // An aligned array of `count` Ts holding the first `keep` of `old` (which is freed); nullptr if out of memory.
 template <class T>

@@ -104,6 +104,7 @@ int32_t sweepBatch(Batch& batch, double time) {
   bool finite = sweepBucket<L, Kernel::Step>(b[int32_t(Kernel::Step)], clock, batch.matrices);
   finite &= sweepBucket<L, Kernel::Euler>(b[int32_t(Kernel::Euler)], clock, batch.matrices);
   finite &= sweepBucket<L, Kernel::Slerp>(b[int32_t(Kernel::Slerp)], clock, batch.matrices);
+  finite &= sweepBucket<L, Kernel::Squad>(b[int32_t(Kernel::Squad)], clock, batch.matrices);
   return status(finite ? Error::None : Error::NonFiniteSampleTime);
 }
 

@@ -16,6 +16,12 @@ struct F4 {
 inline F4 operator+(F4 a, F4 b) { return F4(wasm_f32x4_add(a.v, b.v)); }
 inline F4 operator-(F4 a, F4 b) { return F4(wasm_f32x4_sub(a.v, b.v)); }
 inline F4 operator*(F4 a, F4 b) { return F4(wasm_f32x4_mul(a.v, b.v)); }
+inline F4 operator/(F4 a, F4 b) { return F4(wasm_f32x4_div(a.v, b.v)); }
+inline F4 laneSqrt(F4 a) { return F4(wasm_f32x4_sqrt(a.v)); }
+// x where x > floor, else floor, as the scalar laneMax (pmax(a, b) is a < b ? b : a, NaN giving a).
+inline F4 laneMax(F4 x, float floor) { return F4(wasm_f32x4_pmax(wasm_f32x4_splat(floor), x.v)); }
+// 1 in the lanes where x > edge, else 0 (a mask ANDed with 1.0f's bits).
+inline F4 above(F4 x, float edge) { return F4(wasm_v128_and(wasm_f32x4_gt(x.v, wasm_f32x4_splat(edge)), wasm_f32x4_splat(1.0f))); }
 
 // Rows a..d become columns (a[k], b[k], c[k], d[k]) -> row k: 8 shuffles, which engines map to unpack/movlhps.
 inline void transpose(v128_t& a, v128_t& b, v128_t& c, v128_t& d) {

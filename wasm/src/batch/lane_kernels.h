@@ -46,6 +46,40 @@ inline Lane4<F> slerpQuat(const Lane4<F>& a, const Lane4<F>& c, F theta, F s) {
   return {cosine * a.x + sine * c.x, cosine * a.y + sine * c.y, cosine * a.z + sine * c.z, cosine * a.w + sine * c.w};
 }
 
+template <class F>
+inline F dot4(const Lane4<F>& a, const Lane4<F>& b) {
+  return (a.x * b.x + a.y * b.y) + (a.z * b.z + a.w * b.w);
+}
+
+// Squad (common/squad.h) from its two arcs: p = slerp(q0, q1, s), r = slerp(s0, s1, s) (an arc of up to pi: the
+// wide sin/cos), then slerp(p, r, w) with
+// w = 2s(1-s) <= 1/2, which lies on the arc from p to the midpoint m of p and r: with psi the angle p..m, half the
+// outer angle (measured <= 0.78, see SquadSpan), q = cos(2w psi) p + sin(2w psi)/sin(psi) (m - (p.m) p), where
+// m - (p.m) p = (r - (p.r) p) / |p + r| and sin(2w psi)/sin(psi) = 2w sinc(2w psi) / sinc(psi); psi =
+// atan(|r - p| / |r + p|). Every polynomial stays within its range, no branch; |p + r|^2 is kept >= 1e-30 so
+// that even p = -r would give a finite matrix.
+template <class F>
+inline Lane4<F> squadQuat(const Lane4<F>& q0, const Lane4<F>& c, const Lane4<F>& thetas, const Lane4<F>& s0,
+                          const Lane4<F>& cInner, F s, F u) {
+  const Lane4<F> p = slerpQuat(q0, c, thetas.x, s);
+  F sineInner, cosineInner;
+  sinCosWide(s * thetas.y, sineInner, cosineInner);
+  const Lane4<F> r{cosineInner * s0.x + sineInner * cInner.x, cosineInner * s0.y + sineInner * cInner.y,
+                   cosineInner * s0.z + sineInner * cInner.z, cosineInner * s0.w + sineInner * cInner.w};
+  const Lane4<F> sum{p.x + r.x, p.y + r.y, p.z + r.z, p.w + r.w};
+  const Lane4<F> difference{r.x - p.x, r.y - p.y, r.z - p.z, r.w - p.w};
+  const F sum2 = laneMax(dot4(sum, sum), 1e-30f);
+  const F psi = atanReduced(laneSqrt(dot4(difference, difference) / sum2));
+  const F twiceW = 4.0f * (s * u);
+  const F angle = twiceW * psi;
+  F sine, cosine;
+  sinCos(angle, sine, cosine);
+  const F k = twiceW * sinOverX(angle) / (sinOverX(psi) * laneSqrt(sum2));
+  const F pr = dot4(p, r);
+  return {cosine * p.x + k * (r.x - pr * p.x), cosine * p.y + k * (r.y - pr * p.y), cosine * p.z + k * (r.z - pr * p.z),
+          cosine * p.w + k * (r.w - pr * p.w)};
+}
+
 // Column-major 4x4 of rotation q and translation p, as quat.h's composePose, for a q whose length is within
 // ~1e-6 of 1 (float keys, polynomial sin/cos): 4 - 2|q|^2 is 2/|q|^2 to first order, so the matrix is that of
 // q normalized up to ~1e-12, for the price of a dot product and no division.
@@ -79,6 +113,9 @@ inline void evaluatePose(const PoseRecord* const* records, typename L::F s, type
     q = eulerQuat(L::row(records, kRotation0), L::row(records, kRotation1), L::row(records, kRotation2), s);
   } else if constexpr (K == Kernel::Slerp) {
     q = slerpQuat(L::row(records, kRotation0), L::row(records, kRotation1), L::first(records, kRotation2), s);
+  } else if constexpr (K == Kernel::Squad) {
+    q = squadQuat(L::row(records, kRotation0), L::row(records, kRotation1), L::row(records, kRotation2),
+                  L::row(records, kRotation3), L::row(records, kRotation4), s, u);
   } else {
     q = L::row(records, kRotation0);
   }

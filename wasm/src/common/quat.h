@@ -16,6 +16,13 @@ inline Quat operator*(double k, Quat a) { return {k * a.x, k * a.y, k * a.z, k *
 inline double dot(Quat a, Quat b) { return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w; }
 inline double length(Quat a) { return std::sqrt(dot(a, a)); }
 inline Quat normalized(Quat a) { return (1.0 / length(a)) * a; }
+inline Quat conjugate(Quat a) { return {-a.x, -a.y, -a.z, a.w}; }
+
+// Hamilton product a b (x, y, z, w as three.js): b's turn first, then a's.
+inline Quat multiply(Quat a, Quat b) {
+  return {a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y, a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+          a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w, a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z};
+}
 
 // Normalizes a key's rotation. In the normal range this is bit for bit the TS reference's (gl-matrix)
 // formula, so both derive identical matrix elements and take the same Euler branches. A squared length

@@ -34,7 +34,11 @@ struct PositionScratch {
 void buildPositionCubics(const RawKey* keys, const Quat* rotations, int32_t keyCount, Methods methods,
                          PositionScratch scratch, Segment* segments);
 
-// Every segment's orientation data (step rotation, Euler angles or hemisphere-fixed slerp ends).
+// Every segment's orientation data (step rotation, Euler angles, hemisphere-fixed slerp ends or squad's arcs).
+// Reads the segments' durations.
 void buildRotationSpans(const Quat* rotations, int32_t keyCount, Methods methods, Segment* segments);
+
+// Squad's arcs of every segment (offline/squad_points.cpp), from the keys' rotations and the segments' durations.
+void buildSquadSpans(const Quat* rotations, int32_t keyCount, Segment* segments);
 
 }  // namespace kf

@@ -31,6 +31,7 @@ void buildRotationSpans(const Quat* rotations, int32_t keyCount, Methods methods
   switch (methods.orientation) {
     case OrientationMethod::Euler: eulerSpans(rotations, keyCount, methods.eulerOrder, segments); break;
     case OrientationMethod::Slerp: slerpSpans(rotations, keyCount, segments); break;
+    case OrientationMethod::Squad: buildSquadSpans(rotations, keyCount, segments); break;
     case OrientationMethod::None:
     case OrientationMethod::Count: steps(rotations, keyCount, segments); break;
   }

@@ -31,18 +31,24 @@ Place locateForDerivative(const Track& track, double t, Side side) {
 Vec3 firstDerivative(const Cubic& p, double s) { return p.c[1] + s * (2 * p.c[2] + s * (3 * p.c[3])); }
 Vec3 secondDerivative(const Cubic& p, double s) { return 2 * p.c[2] + s * (6 * p.c[3]); }
 
-// Hamilton product a b (x, y, z, w as three.js).
-Quat multiply(Quat a, Quat b) {
-  return {a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y, a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
-          a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w, a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z};
-}
-
 // slerp(a, b, s) = (b a⁻¹)^s a turns at a constant rate about the axis of b a⁻¹: ω = axis · 2θ / d.
 // |vector part of b a⁻¹| = sin θ, so axis · 2θ = vector · 2 / sinc θ, which stays exact as θ → 0.
 Vec3 slerpAngularVelocity(const SlerpSpan& span, double duration) {
-  const Quat relative = multiply(span.b, Quat{-span.a.x, -span.a.y, -span.a.z, span.a.w});
+  const Quat relative = multiply(span.b, conjugate(span.a));
   const double k = 2 * span.invSincTheta / duration;
   return {k * relative.x, k * relative.y, k * relative.z};
+}
+
+// Squad's ω by a central difference in h of the segment's own formula (which extends smoothly past its ends, so
+// a key's one-sided ω is its segment's): the turn from q(h - δ) to q(h + δ) over 2δ d. Its error is about
+// δ²/6 |q'''| (~1e-11 of ω for δ = 1e-5) plus rounding, ~1e-16 / (2δ d) = 5e-12 / d rad/s: far below the
+// continuity marks' 1e-6 (web/core/continuity.ts) and the plots' resolution.
+constexpr double kSquadStep = 1e-5;
+
+Vec3 squadAngularVelocity(const SquadSpan& span, double h, double duration) {
+  Quat turn = multiply(squad(span, h + kSquadStep), conjugate(squad(span, h - kSquadStep)));
+  if (turn.w < 0) turn = -1.0 * turn;  // a small turn: the ends' signs are the same curve's
+  return (2 / (2 * kSquadStep * duration)) * quatLog(turn);
 }
 
 double component(Vec3 v, int axis) { return axis == 0 ? v.x : axis == 1 ? v.y : v.z; }
@@ -76,6 +82,7 @@ Vec3 eulerAngularVelocity(const EulerSpan& span, EulerOrder order, double s, dou
 Vec3 angularVelocity(const Segment& segment, Methods methods, double s) {
   switch (methods.orientation) {
     case OrientationMethod::Slerp: return slerpAngularVelocity(segment.rotation.slerp, segment.duration);
+    case OrientationMethod::Squad: return squadAngularVelocity(segment.rotation.squad, s, segment.duration);
     case OrientationMethod::Euler:
       return eulerAngularVelocity(segment.rotation.euler, methods.eulerOrder, s, segment.duration);
     case OrientationMethod::None:

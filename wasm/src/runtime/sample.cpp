@@ -30,6 +30,7 @@ Quat rotationAt(const Segment& segment, Methods methods, double s) {
   switch (methods.orientation) {
     case OrientationMethod::Euler: return quatFromEuler((1 - s) * span.euler.a + s * span.euler.b, methods.eulerOrder);
     case OrientationMethod::Slerp: return slerp(span.slerp, s);
+    case OrientationMethod::Squad: return squad(span.squad, s);
     case OrientationMethod::None:
     case OrientationMethod::Count: break;
   }

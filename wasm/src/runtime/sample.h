@@ -7,6 +7,11 @@
 
 namespace kf {
 
+// Why a sample query was refused beyond a kf::Error (201 is derivatives.h's UnknownSide).
+enum class SampleError : int32_t {
+  NullOutput = 202,  // kf_track_sample or kf_track_sample_curve given no place to write
+};
+
 // The pose at time t as a column-major 4x4 (three.js Matrix4.elements order) into out[0..15].
 Error samplePose(const Track& track, double t, double* out);
 

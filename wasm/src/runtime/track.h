@@ -6,6 +6,7 @@
 #include "common/methods.h"
 #include "common/quat.h"
 #include "common/slerp.h"
+#include "common/squad.h"
 #include "common/vec3.h"
 
 namespace kf {
@@ -20,6 +21,7 @@ union RotationSpan {
   Quat step;  // 'none': the first key's rotation holds over the whole segment
   EulerSpan euler;
   SlerpSpan slerp;
+  SquadSpan squad;
 };
 
 // One key interval [t_i, t_{i+1}).
