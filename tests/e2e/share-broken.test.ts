@@ -5,6 +5,7 @@ import { zlibSync } from 'fflate';
 import { describe, expect, inject, it } from 'vitest';
 import { encodeBase64url } from '../../web/state/persistence/base64url';
 import { encodeToHash } from '../../web/state/persistence/DocumentCodec';
+import { CURRENT_VERSION } from '../../web/state/persistence/savedDocument';
 import { App } from './appDriver';
 import { useBrowser } from './browser';
 import { closeToasts, linkTo, reopen, sharedDocument, storedDocument, toastText } from './share-helpers';
@@ -32,8 +33,8 @@ const BAD_LINKS: readonly { name: string; hash: string; message: string }[] = [
   { name: 'not JSON', hash: rawHash('{"v":1,"track":'), message: `The shared link could not be opened: the link does not hold JSON. ${SAVED}` },
   { name: 'oversized', hash: `#d=${'A'.repeat(200_001)}`, message: `The shared link could not be opened: the link is too long (at most 200000 characters). ${SAVED}` },
   {
-    name: 'newer version', hash: rawHash(JSON.stringify({ ...sharedDocument(), v: 3 })),
-    message: `The shared link could not be opened: it was made by a newer version of Keyframe Studio (format 3; this version reads up to 2). Please open it with the current version. ${SAVED}`,
+    name: 'newer version', hash: rawHash(JSON.stringify({ ...sharedDocument(), v: CURRENT_VERSION + 1 })),
+    message: `The shared link could not be opened: it was made by a newer version of Keyframe Studio (format ${CURRENT_VERSION + 1}; this version reads up to ${CURRENT_VERSION}). Please open it with the current version. ${SAVED}`,
   },
   {
     name: 'decreasing times', hash: rawHash(JSON.stringify({ ...sharedDocument(), track: { ...sharedDocument().track, keys: [...sharedDocument().track.keys].reverse() } })),

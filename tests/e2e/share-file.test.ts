@@ -4,6 +4,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { serializeDocument } from '../../web/state/persistence/DocumentCodec';
+import { CURRENT_VERSION } from '../../web/state/persistence/savedDocument';
 import { App } from './appDriver';
 import { useBrowser } from './browser';
 import { closeToasts, sharedDocument, toastText } from './share-helpers';
@@ -70,7 +71,7 @@ describe('.json files', () => {
 
     const bad: readonly { name: string; text: string; message: string }[] = [
       { name: 'cut.json', text: serializeDocument(doc).slice(0, 200), message: '“cut.json” could not be opened: it is not JSON text. The scene was not changed.' },
-      { name: 'new.json', text: JSON.stringify({ ...doc, v: 3 }), message: '“new.json” could not be opened: it was made by a newer version of Keyframe Studio (format 3; this version reads up to 2). Please open it with the current version. The scene was not changed.' },
+      { name: 'new.json', text: JSON.stringify({ ...doc, v: CURRENT_VERSION + 1 }), message: `“new.json” could not be opened: it was made by a newer version of Keyframe Studio (format ${CURRENT_VERSION + 1}; this version reads up to ${CURRENT_VERSION}). Please open it with the current version. The scene was not changed.` },
       { name: 'nokeys.json', text: JSON.stringify({ ...doc, track: { ...doc.track, keys: [] } }), message: '“nokeys.json” could not be opened: track.keys: the track has no keys. The scene was not changed.' },
       { name: '<b>x</b>.json', text: 'not json', message: '“<b>x</b>.json” could not be opened: it is not JSON text. The scene was not changed.' },
     ];

@@ -4,7 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { decodeHash, encodeToHash, parseDocumentText, serializeDocument } from '../../web/state/persistence/DocumentCodec';
 import { parseDocument } from '../../web/state/persistence/documentSchema';
 import { canonicalize } from '../../web/state/persistence/canonicalDocument';
-import type { SavedDocument } from '../../web/state/persistence/savedDocument';
+import { CURRENT_VERSION, type SavedDocument } from '../../web/state/persistence/savedDocument';
 import { DEFAULT_VIEW } from '../../web/state/document/StudioDocument';
 import type { Key, Track } from '../../web/core/types';
 
@@ -58,8 +58,8 @@ describe('format version 2', () => {
     expect(dropped.ok && dropped.document.v).toBe(1);
   });
 
-  it('refuses version 3 as newer', () => {
-    const result = parseDocument(json(3, { keys: KEYS, position: 'linear', orientation: 'none' }));
-    expect(!result.ok && result.error).toMatchObject({ reason: 'newerVersion', params: { version: 3, supported: 2 } });
+  it('refuses a version after the current one as newer', () => {
+    const result = parseDocument(json(CURRENT_VERSION + 1, { keys: KEYS, position: 'linear', orientation: 'none' }));
+    expect(!result.ok && result.error).toMatchObject({ reason: 'newerVersion', params: { version: CURRENT_VERSION + 1, supported: CURRENT_VERSION } });
   });
 });

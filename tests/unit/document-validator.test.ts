@@ -5,6 +5,7 @@ import { encodeBase64url } from '../../web/state/persistence/base64url';
 import { decodeHash, type LinkResult, MAX_DOCUMENT_BYTES, MAX_FILE_LENGTH, MAX_HASH_LENGTH, parseDocumentText } from '../../web/state/persistence/DocumentCodec';
 import { ERROR_REASONS, type ErrorReason, type ReasonParams } from '../../web/state/persistence/documentReasons';
 import { MAX_KEYS, parseDocument } from '../../web/state/persistence/documentSchema';
+import { CURRENT_VERSION } from '../../web/state/persistence/savedDocument';
 import { SMALLEST_KEY_GAP } from '../../web/core/trackLimits';
 import { LECTURE_TANGENT_MODES, TANGENT_MODES } from '../../web/core/types';
 import { reasonText } from '../../web/ui/documentMessages';
@@ -43,7 +44,7 @@ const CASES: Case[] = [
   { name: 'v = 0', result: parse(doc({ v: 0 })), reason: 'notADocument', path: '' },
   { name: 'v = 1.5', result: parse(doc({ v: 1.5 })), reason: 'notADocument', path: '' },
   { name: 'an inherited v', result: parse(Object.create(doc())), reason: 'notADocument', path: '' },
-  { name: 'v = 3', result: parse({ v: 3, something: 'else' }), reason: 'newerVersion', path: 'v', params: { version: 3, supported: 2 } },
+  { name: 'v = CURRENT_VERSION + 1', result: parse({ v: CURRENT_VERSION + 1, something: 'else' }), reason: 'newerVersion', path: 'v', params: { version: CURRENT_VERSION + 1, supported: CURRENT_VERSION } },
   { name: 'no track', result: parse({ v: 1 }), reason: 'missingField', path: 'track', params: { field: 'track' } },
   { name: 'a key without time', result: parse(withTrack({ keys: [key(1), { position: [0, 0, 0], rotation: [0, 0, 0, 1] }] })), reason: 'missingField', path: 'track.keys[1].time', params: { key: 2, field: 'time' } },
   { name: 'no camera target', result: parse(doc({ camera: { position: [1, 2, 3] } })), reason: 'missingField', path: 'camera.target' },

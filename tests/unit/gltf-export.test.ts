@@ -117,6 +117,10 @@ describe('glTF export', () => {
     expect(euler).toMatchObject({ interpolation: 'LINEAR', exact: false });
     expect(euler.insertedKeys).toBeGreaterThan(0);
     expect(euler.maxErrorDegrees).toBeLessThan(EULER_TOLERANCE_DEGREES);
+    const squad = (await report({ orientation: 'squad' })).orientation;
+    expect(squad).toMatchObject({ interpolation: 'LINEAR', exact: false });
+    expect(squad.insertedKeys).toBeGreaterThan(0);
+    expect(squad.maxErrorDegrees).toBeLessThan(EULER_TOLERANCE_DEGREES);
     expect((await report({ keys: KEY_SETS.negative } as Partial<Combination>)).timeShift).toBe(2);
   });
 

@@ -40,7 +40,7 @@ function expectSameTrack(got: Track, want: Track): void {
 }
 
 describe('glTF motion in', () => {
-  const representable = COMBINATIONS.filter((c) => c.orientation !== 'euler');
+  const representable = COMBINATIONS.filter((c) => c.orientation !== 'euler' && c.orientation !== 'squad');
   for (const combination of representable) {
     it(`${combination.position}${combination.tangents ? `/${combination.tangents}` : ''} + ${combination.orientation}: exported and opened again, the same document`, async () => {
       for (const keys of Object.values(KEY_SETS)) {
@@ -53,8 +53,8 @@ describe('glTF motion in', () => {
     });
   }
 
-  it('Euler angles come back as slerp: with a linear position through every resampled key, exactly; else the distance is said', async () => {
-    const euler = (position: Track['position']) => trackOf(KEY_SETS.even, COMBINATIONS.find((c) => c.position === position && c.orientation === 'euler')!);
+  it.each(['euler', 'squad'] as const)('%s comes back as slerp: with a linear position through every resampled key, exactly; else the distance is said', async (orientation) => {
+    const euler = (position: Track['position']) => trackOf(KEY_SETS.even, COMBINATIONS.find((c) => c.position === position && c.orientation === orientation)!);
     const linear = await exportGltf(model, euler('linear'), 'glb');
     const back = importMotion(readGlb(linear.data as Uint8Array));
     expect(back.track).toMatchObject({ position: 'linear', orientation: 'slerp' });

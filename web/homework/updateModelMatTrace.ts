@@ -173,6 +173,10 @@ function traceOrientation(out: UpdateModelMatTrace, track: ReferenceTrack, time:
       vec4.scaleAndAdd(out.q, out.q, out.q1Used, out.w1);
       quat.normalize(out.q, out.q);
       return;
+    case 'squad':
+      // Not a lecture method: no step of the sample program's to show, only the app's q (the inspector says so).
+      track.rotationAt(out.q, time);
+      return;
   }
 }
 

@@ -4,7 +4,7 @@ import { GltfExportError } from './GltfExportError';
 import { positionSampler, type GltfInterpolation, type MotionSampler } from './positionSampler';
 import { rotationSampler } from './rotationSampler';
 
-/** The largest angle error an Euler-angle orientation may have once resampled, in degrees. */
+/** The largest angle error an Euler-angle or squad orientation may have once resampled, in degrees. */
 export const EULER_TOLERANCE_DEGREES = 0.05;
 
 /** One glTF sampler as it is written: float times and values. */

@@ -25,12 +25,12 @@ const MAX_DEPTH = 24;
 /**
  * The orientation as glTF keys. None: STEP on the keys (exact). Slerp: LINEAR, which glTF defines as the
  * shortest-arc slerp (exact; a key is added halfway through a turn of nearly 180°, where the short way
- * is undecided). Euler angles are no quaternion path: LINEAR keys resampled adaptively until the largest
- * angle error is under `tolerance` radians.
+ * is undecided). Euler angles and squad are no path glTF has: LINEAR keys resampled adaptively until the
+ * largest angle error is under `tolerance` radians.
  */
 export function rotationSampler(ref: ReferenceTrack, tolerance: number): RotationSampler {
   const method = ref.keyCount === 1 ? 'none' : ref.track.orientation;
-  if (method === 'euler') return eulerSampler(ref, tolerance);
+  if (method === 'euler' || method === 'squad') return resampledSampler(ref, tolerance);
   const times: number[] = [];
   const quats: number[][] = [];
   ref.rotations.forEach((q, i) => {
@@ -47,7 +47,8 @@ export function rotationSampler(ref: ReferenceTrack, tolerance: number): Rotatio
   };
 }
 
-function eulerSampler(ref: ReferenceTrack, tolerance: number): RotationSampler {
+/** LINEAR keys at the document's keys and, within each key interval, halving it until the slerp between keys is within `tolerance`. */
+function resampledSampler(ref: ReferenceTrack, tolerance: number): RotationSampler {
   const times = [ref.times[0]];
   const quats = [[...ref.rotationAt(v4(), ref.times[0])]];
   let maxError = 0;

@@ -8,7 +8,7 @@ import {
   documentError, documentNote, type DocumentError, type ErrorReason, type Expected, type Note, type ReasonParams,
 } from './documentReasons';
 import { DEFAULT_VIEW, MAX_PLAYBACK_SPEED, MIN_PLAYBACK_SPEED } from '../document/StudioDocument';
-import { CURRENT_VERSION, type FormatVersion, type SavedDocument } from './savedDocument';
+import { CURRENT_VERSION, V3_ORIENTATION_METHODS, type FormatVersion, type SavedDocument } from './savedDocument';
 
 /**
  * The saved and shared document format and its one validator, `parseDocument`: every document that
@@ -16,7 +16,8 @@ import { CURRENT_VERSION, type FormatVersion, type SavedDocument } from './saved
  *
  * Versions: 1 has the lecture's methods only; 2 adds the tangent modes beyond them ('clamped', 'tcb')
  * and each key's optional `tcb: [tension, continuity, bias]`, each in [−1, 1]. A version 1 document is
- * read as version 1 always was (a `tcb` in it is an unknown field, dropped). There is no version 0
+ * read as version 1 always was (a `tcb` in it is an unknown field, dropped). 3 adds the orientation 'squad'
+ * (V3_ORIENTATION_METHODS), unknown to versions 1 and 2. There is no version 0
  * (nothing was saved before 1), so a bare Track without the `{ v: 1 }` wrapper is 'notADocument'. A later
  * format bumps `v` and adds its reading here; this build refuses it as 'newerVersion' instead of guessing.
  */
@@ -138,7 +139,8 @@ function trackOf(key: typeof keyV1 | typeof keyV2, orientations: readonly string
 }
 
 const trackV1 = trackOf(keyV1, LECTURE_ORIENTATION_METHODS, LECTURE_TANGENT_MODES);
-const trackV2 = trackOf(keyV2, ORIENTATION_METHODS, TANGENT_MODES);
+const trackV2 = trackOf(keyV2, ORIENTATION_METHODS.filter((m) => !V3_ORIENTATION_METHODS.includes(m)), TANGENT_MODES);
+const trackV3 = trackOf(keyV2, ORIENTATION_METHODS, TANGENT_MODES);
 
 const view = record({
   showTrajectory: flag('showTrajectory'),
@@ -159,7 +161,7 @@ const model = record({
   name: v.pipe(v.string(expected('modelName')), v.regex(MODEL_NAME, expected('modelName'))),
 });
 
-function documentSchema<V extends FormatVersion>(version: V, track: typeof trackV1 | typeof trackV2) {
+function documentSchema<V extends FormatVersion>(version: V, track: typeof trackV1 | typeof trackV2 | typeof trackV3) {
   return record({
     v: v.literal(version, because('notADocument')), // checked first by readVersion
     track,
@@ -172,6 +174,7 @@ function documentSchema<V extends FormatVersion>(version: V, track: typeof track
 const DOCUMENT_SCHEMAS: Readonly<Record<FormatVersion, v.GenericSchema<unknown, SavedDocument>>> = {
   1: documentSchema(1, trackV1),
   2: documentSchema(2, trackV2),
+  3: documentSchema(3, trackV3),
 };
 
 /** The document `json` holds (a fresh object, unknown fields dropped), or why it cannot be loaded. Never throws. */

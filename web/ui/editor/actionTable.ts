@@ -45,18 +45,19 @@ export function perValue<P extends string, V extends string, T>(prefix: P, value
 const key = (k: string, shown = k): KeyBinding => ({ key: k, shown });
 const letter = (ch: string): KeyBinding => key(ch, ch.toUpperCase());
 const digit = (n: number): KeyBinding => ({ code: [`Digit${n}`, `Numpad${n}`], shift: false, shown: String(n) });
+const shiftDigit = (n: number): KeyBinding => ({ code: [`Digit${n}`, `Numpad${n}`], shift: true, shown: `Shift+${n}` });
 const ctrl = (ch: string, shift?: boolean): KeyBinding => ({ key: ch, mod: 'ctrl', shift, shown: `Ctrl+${shift ? 'Shift+' : ''}${ch.toUpperCase()}` });
 
 /**
  * Every action with its keys, in the help's order: the one table of ids and keys. As in the lecture's
  * demo the number keys switch methods: 1–5 the position method (linear, Hermite, Bézier, B-spline,
  * interpolating B-spline), 6 the Hermite tangents, 7–9 the orientation method (none, Euler, slerp),
- * 0 the Euler order.
+ * 0 the Euler order. Squad, beyond the lecture, is Shift+9, beside slerp.
  */
 export const BINDINGS = {
   ...perValue('position', POSITION_METHODS, (_, i) => [digit(i + 1)]),
   toggleTangents: [digit(6)],
-  ...perValue('orientation', ORIENTATION_METHODS, (_, i) => [digit(i + 7)]),
+  ...perValue('orientation', ORIENTATION_METHODS, (method, i) => [method === 'squad' ? shiftDigit(9) : digit(i + 7)]),
   cycleEulerOrder: [digit(0)],
   playPause: [{ code: ['Space'], shown: 'Space' }],
   toStart: [key('Home')],

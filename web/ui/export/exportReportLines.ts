@@ -12,7 +12,7 @@ export function exportReportLines(l: Localizer, report: MotionReport): string[] 
     lines.push(l.t('export.exact', { what: l.t('export.orientation'), method: orientationMethod, interpolation: orientation.interpolation, keys: orientation.keys }) + inserted);
   } else {
     lines.push(l.t('export.resampled', {
-      what: l.t('export.orientation'), method: orientationMethod, interpolation: orientation.interpolation,
+      what: l.t('export.orientation'), method: orientationMethod, why: l.t(methods.orientation === 'squad' ? 'export.why.squad' : 'export.why.euler'), interpolation: orientation.interpolation,
       keys: orientation.keys, inserted: orientation.insertedKeys, error: orientation.maxErrorDegrees.toFixed(3),
     }));
   }

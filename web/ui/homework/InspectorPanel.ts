@@ -189,6 +189,9 @@ export class InspectorPanel {
     const write = (name: string, value = '', weight = '') => writeLine(lines[n++], name, value, weight);
     if (t.keyCount === 1 || t.orientation === 'none') {
       write(`q = keyframes[${t.keyCount === 1 ? 0 : t.heldKey}].ori`, formatVector(t.q, 4));
+    } else if (t.orientation === 'squad') {
+      write(l.t('inspector.notLecture'));
+      write('q', formatVector(t.q, 4));
     } else if (t.orientation === 'euler') {
       const order = this.reference?.eulerOrder ?? '';
       write(`e0 = keyframes[${i}].ori (${order})`, euler(t.euler0));
