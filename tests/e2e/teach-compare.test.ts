@@ -73,7 +73,7 @@ describe('compare mode', () => {
 
     await page.locator('.compare-chip[data-method="euler"]').click();
     const noEuler = await teaching(page);
-    expect(noEuler.ghosts.filter((g) => g.kind === 'orientation' && g.visible).map((g) => g.method)).toEqual(['none', 'slerp']);
+    expect(noEuler.ghosts.filter((g) => g.kind === 'orientation' && g.visible).map((g) => g.method)).toEqual(ORIENTATION_METHODS.filter((m) => m !== 'euler'));
 
     // "All methods" unfolds the legend to the hidden ones too, with the hint; a click shows one again.
     const more = page.locator('.compare-more');

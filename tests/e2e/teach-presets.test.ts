@@ -192,4 +192,52 @@ const POINTS: Record<PresetId, (page: Page) => Promise<void>> = {
     await page.keyboard.press('b');
     await explainsTangents(page, /per coordinate|座標ごと/, /(Key|キー) ?2: Catmull-Rom \(2\.00, 1\.85, 0\.00\) → .*\(2\.00, 0\.00, 0\.00\)/);
   },
+  /** At each inner key the core's squad turns at the same rate just before and after (from its poses); slerp's rate jumps by over 20 %. The angular plot marks no jump. */
+  'squad-smooth': async (page) => {
+    const { track } = presetById('squad-smooth').document;
+    const epsilon = 1e-5;
+    const inner = track.keys.slice(1, -1).map((k) => k.time);
+    const times = inner.flatMap((t) => [t - epsilon, t, t + epsilon]);
+    const rotationOf = (m: ArrayLike<number>) => quatFromMatrix(m);
+    const squad = (await read(page, (h, ts) => ts.map((t) => h.sampleCore(t)), times)).map(rotationOf);
+    const slerp = new ReferenceTrack({ ...track, orientation: 'slerp' });
+    const slerpAt = times.map((t) => rotationOf(slerp.sample(t, new Float64Array(16))));
+    const jump = (q: number[][], k: number) => {
+      const [left, right] = [turnRate(q[3 * k], q[3 * k + 1], epsilon), turnRate(q[3 * k + 1], q[3 * k + 2], epsilon)];
+      return Math.hypot(left[0] - right[0], left[1] - right[1], left[2] - right[2]) / Math.hypot(...left);
+    };
+    inner.forEach((_, k) => {
+      expect(jump(squad, k)).toBeLessThan(1e-3);
+      expect(jump(slerpAt, k)).toBeGreaterThan(0.2);
+    });
+    const angular = (await teaching(page)).plots.angular;
+    expect(angular.series.map((s) => s.label)).toEqual(['slerp', 'squad']);
+    expect(angular.marks).toEqual([]);
+    // The construction (B) shows the segment's two inner points as tripods at keys 1 and 2, and squad's formula.
+    await page.keyboard.press('b');
+    await expect.poll(async () => (await teaching(page)).construction.tripods).toBe(2);
+    const innerPoints = (await teaching(page)).construction.points.filter((p) => p.role === 'inner');
+    expect(innerPoints.map((p) => p.text)).toEqual(['s1', 's2']);
+    expect(innerPoints[1].position).toEqual(track.keys[1].position);
+    await expect.poll(() => page.locator('.explain-panel .katex').count()).toBeGreaterThan(0);
+    expect(await page.locator('.explain-panel .katex-error').count()).toBe(0);
+    expect(await page.locator('.explain-panel').textContent()).toMatch(/slerp/);
+  },
 };
+
+/** The unit quaternion (x, y, z, w) of a column-major pose's rotation (w ≥ 0 for these gentle turns' poses; the sign cancels in turnRate). */
+function quatFromMatrix(m: ArrayLike<number>): number[] {
+  const w = Math.sqrt(Math.max(0, 1 + m[0] + m[5] + m[10])) / 2;
+  return [(m[6] - m[9]) / (4 * w), (m[8] - m[2]) / (4 * w), (m[1] - m[4]) / (4 * w), w];
+}
+
+/** The world angular velocity turning a into b over dt: the rotation vector of b a⁻¹ over dt. */
+function turnRate(a: number[], b: number[], dt: number): number[] {
+  const [ax, ay, az, aw] = [-a[0], -a[1], -a[2], a[3]];
+  const [bx, by, bz, bw] = b;
+  let r = [bw * ax + bx * aw + by * az - bz * ay, bw * ay - bx * az + by * aw + bz * ax, bw * az + bx * ay - by * ax + bz * aw, bw * aw - bx * ax - by * ay - bz * az];
+  if (r[3] < 0) r = r.map((c) => -c);
+  const sine = Math.hypot(r[0], r[1], r[2]);
+  const k = sine > 0 ? (2 * Math.atan2(sine, r[3])) / sine / dt : 2 / dt;
+  return [k * r[0], k * r[1], k * r[2]];
+}

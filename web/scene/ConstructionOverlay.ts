@@ -4,10 +4,11 @@ import { bernsteinBasis, bsplineBasis, hermiteBasis } from '../core/basis';
 import { bezierGroup, bezierGroupParameter, type BezierGroup } from '../core/bezierGroups';
 import type { ReferenceTrack } from '../core/ReferenceTrack';
 import { FatPolyline } from './FatPolyline';
+import { SquadTripods } from './SquadTripods';
 import { weightText } from './weightText';
 
 /** What a construction point is: a control point (with its weight), a de Casteljau point, a solved B-spline point, the result. */
-export type PointRole = 'control' | 'casteljau' | 'solved' | 'result';
+export type PointRole = 'control' | 'casteljau' | 'solved' | 'result' | 'inner';
 
 /** Where the playhead is in the construction (rewritten in place on every update). */
 export interface ConstructionState {
@@ -40,6 +41,7 @@ type Point = { readonly [index: number]: number };
  * arrows (length tangent × tangentScale/3, the equivalent Bézier handles); the Bézier group's points and de Casteljau's
  * intermediate lines and points at the current u; the B-spline's four control points and, for the interpolating
  * one, every solved control point linked to the key it reproduces. Each control point carries its current weight.
+ * With squad orientation, the segment's two inner quadrangle points sᵢ as tripods at their keys.
  * The geometry is the TS reference's (the teaching statement of the math); the result point is the core's pose.
  */
 export class ConstructionOverlay {
@@ -66,10 +68,11 @@ export class ConstructionOverlay {
   private readonly turn = new Quaternion();
   private readonly state: ConstructionState = { segment: 0, s: 0, u: 0, degree: 3, firstKey: 0, count: 0, weights: this.weights };
   private resolution: [number, number] = [1, 1];
+  private readonly tripods = new SquadTripods(0.9);
 
   constructor() {
     this.root.name = 'construction';
-    this.root.add(this.solvedPolygon.line, this.polygon.line, ...this.levels.map((l) => l.line));
+    this.root.add(this.solvedPolygon.line, this.polygon.line, ...this.levels.map((l) => l.line), this.tripods.root);
     const headGeometry = new ConeGeometry(ARROW_HEAD * 0.55, ARROW_HEAD * 1.6, 14).translate(0, -ARROW_HEAD * 0.8, 0);
     const headMaterial = new MeshBasicMaterial({ color: 0xff7ab8, toneMapped: false });
     for (let k = 0; k < 2; k++) {
@@ -87,6 +90,7 @@ export class ConstructionOverlay {
   setResolution(width: number, height: number): void {
     for (const l of this.lines) l.setResolution(width, height);
     for (const l of this.links) l.setResolution(width, height);
+    this.tripods.setResolution(width, height);
     this.resolution = [width, height];
   }
 
@@ -117,17 +121,19 @@ export class ConstructionOverlay {
       case 'bspline':
       case 'bspline-interpolating': this.bspline(reference, index, s); break;
     }
+    if (reference.track.orientation === 'squad') this.innerPoints(reference, index);
     this.point('result', result, '');
     this.finishPoints();
   }
 
   /** The used points (role, position) and lines (for the test hook). */
-  describe(): { points: { role: string; position: number[]; text: string }[]; casteljauLevels: number; arrows: number; links: number } {
+  describe(): { points: { role: string; position: number[]; text: string }[]; casteljauLevels: number; arrows: number; links: number; tripods: number } {
     return {
       points: this.points.slice(0, this.usedPoints).map((p) => ({ role: p.element.dataset.role ?? '', position: p.position.toArray(), text: p.element.dataset.label ?? '' })),
       casteljauLevels: this.levels.filter((l) => l.line.visible).length,
       arrows: this.arrows.filter((a) => a.shaft.line.visible).length,
       links: this.usedLinks,
+      tripods: this.tripods.shown,
     };
   }
 
@@ -188,6 +194,15 @@ export class ConstructionOverlay {
     if (reference.track.position === 'bspline-interpolating') this.solved(reference);
     this.controlPolygon(c, i, 4);
     this.setState(i, s, s, 3, i - 1, 4);
+  }
+
+  /** Squad's inner points s of the segment's keys i and i + 1, as tripods at the keys, each labelled s and its key's number. */
+  private innerPoints(reference: ReferenceTrack, i: number): void {
+    for (let k = 0; k < 2; k++) {
+      const at = reference.positions[i + k];
+      this.tripods.show(k, at, reference.squadInner[i + k]);
+      this.point('inner', at, `s${i + k + 1}`);
+    }
   }
 
   /** Every solved control point C_k (with phantoms) as a faint polygon, each linked to the key P_k it makes the curve pass. */
@@ -278,6 +293,7 @@ export class ConstructionOverlay {
     for (const l of this.lines) l.line.visible = false;
     for (const l of this.links) l.line.visible = false;
     for (const a of this.arrows) a.head.visible = false;
+    this.tripods.hide();
   }
 
   /** Hides the points of the pool not used this time. */

@@ -5,7 +5,7 @@ import { DEFAULT_VIEW, freezeDocument, quatFromYawPitchRoll, type StudioDocument
 import { DEFAULT_TEACH_FIELDS, type TeachFields } from './TeachState';
 
 export type PresetId = 'bspline-loop' | 'bezier-joints' | 'euler-long-way' | 'gimbal-lock' | 'negated-quaternion'
-  | 'tcb-tension' | 'tcb-continuity' | 'clamped-overshoot';
+  | 'tcb-tension' | 'tcb-continuity' | 'clamped-overshoot' | 'squad-smooth';
 
 /**
  * An example: its document and the teaching views that show its point, no more — only the plots it is about
@@ -189,9 +189,30 @@ function clampedOvershoot(): Preset {
   };
 }
 
+/**
+ * A plane weaving and banking through five keys at even times, each turn about another axis: slerp turns at a
+ * constant rate within each segment and changes rate and axis at every key (its angular velocity jumps there);
+ * squad rounds the turns through its inner points, so its angular velocity is continuous at the keys. Compared beside slerp.
+ */
+function squadSmooth(): Preset {
+  const keys = [
+    key(1, [-4, 1.5, 0], 60, 0, 0), key(2, [-2, 2, -1.5], 110, -15, 35), key(3, [0, 2.5, 0], 40, 10, -30),
+    key(4, [2, 2, 1.5], 120, -20, 25), key(5, [4, 1.5, 0], 70, 0, 0),
+  ];
+  return {
+    id: 'squad-smooth',
+    document: documentOf({ keys, position: 'hermite', orientation: 'squad', tangents: 'catmull-rom', eulerOrder: 'XYZ' }),
+    teach: {
+      ...DEFAULT_TEACH_FIELDS, compare: true, plots: true, shownPlots: ['angular'],
+      hiddenPositions: ['linear', 'hermite', 'bezier', 'bspline', 'bspline-interpolating'], hiddenOrientations: ['none', 'euler'],
+    },
+  };
+}
+
 /** Every example, in menu order. */
 export const PRESETS: readonly Preset[] = [
   bsplineLoop(), bezierJoints(), eulerLongWay(), gimbalLock(), negatedQuaternion(), tcbTension(), tcbContinuity(), clampedOvershoot(),
+  squadSmooth(),
 ];
 
 /** The preset `id`. */

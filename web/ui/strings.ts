@@ -348,6 +348,11 @@ const STRINGS = {
     ja: 'キー2が山の頂上。Catmull-Rom (オレンジの破線) はそこで水平にならず、一番高いキーより上へ、最後の水平飛行では一番低いキーより下へはみ出します (オーバーシュート)。はみ出さない接線は座標ごとに山と谷で接線を 0 にし、キーの高さ y の範囲に収まります。',
     en: 'Key 2 is the peak. Catmull-Rom (orange dashes) is not level there: it rises above the highest key, and dips below the lowest in the level flight at the end (overshoot). Clamped tangents are flat at each peak and dip, coordinate by coordinate, and stay within the keys’ heights y.',
   },
+  'preset.squad-smooth.title': { ja: '球面線形補間はキーで曲がり、squad は曲がらない', en: 'Slerp turns at the keys, squad does not' },
+  'preset.squad-smooth.point': {
+    ja: '同じキーの向きを2通りに補間します。球面線形補間は区間ごとに一定の角速度で回り、キーごとに回転軸と速さが急に変わります (角速度のグラフの段差)。球面四角形補間（squad）は各キーのそばに内側の点 sᵢ を置いて曲がり方をならし、キーを通りながら角速度が連続します (C1)。',
+    en: 'The same keys’ orientations interpolated two ways. Slerp turns at a constant rate in each segment and changes its axis and rate suddenly at every key (the steps in the angular velocity plot). Squad rounds the turns with an inner point sᵢ beside each key: it passes through the keys and its angular velocity is continuous there (C1).',
+  },
 
   'unsupported.title': { ja: 'このブラウザでは動作しません', en: 'This browser cannot run Keyframe Studio' },
   'unsupported.webgl2': { ja: 'WebGL 2 が使えません (3D表示に必要です)。', en: 'WebGL 2 is not available (needed for the 3D view).' },
