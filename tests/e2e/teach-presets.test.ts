@@ -218,7 +218,7 @@ const POINTS: Record<PresetId, (page: Page) => Promise<void>> = {
     await expect.poll(async () => (await teaching(page)).construction.tripods).toBe(2);
     const innerPoints = (await teaching(page)).construction.points.filter((p) => p.role === 'inner');
     expect(innerPoints.map((p) => p.text)).toEqual(['s1', 's2']);
-    expect(innerPoints[1].position).toEqual(track.keys[1].position);
+    innerPoints[1].position.forEach((v, c) => expect(v).toBeCloseTo(track.keys[1].position[c] + (c === 1 ? 0.6 : 0), 6));
     await expect.poll(() => page.locator('.explain-panel .katex').count()).toBeGreaterThan(0);
     expect(await page.locator('.explain-panel .katex-error').count()).toBe(0);
     expect(await page.locator('.explain-panel').textContent()).toMatch(/slerp/);

@@ -32,6 +32,8 @@ const MAX_POINTS = 48;
 const ARROW_HEAD = 0.22;
 const CASTELJAU_COLORS = [0x7ee787, 0xffb547] as const;
 const UP = new Vector3(0, 1, 0);
+/** How far above its key an inner point's label sits (clear of the key's weight label). */
+const INNER_LABEL_RISE = 0.6;
 
 /** A world point, readable without allocation. */
 type Point = { readonly [index: number]: number };
@@ -196,12 +198,13 @@ export class ConstructionOverlay {
     this.setState(i, s, s, 3, i - 1, 4);
   }
 
-  /** Squad's inner points s of the segment's keys i and i + 1, as tripods at the keys, each labelled s and its key's number. */
+  /** Squad's inner points s of the segment's keys i and i + 1, as tripods at the keys, each labelled s and its key's number above it. */
   private innerPoints(reference: ReferenceTrack, i: number): void {
     for (let k = 0; k < 2; k++) {
       const at = reference.positions[i + k];
       this.tripods.show(k, at, reference.squadInner[i + k]);
-      this.point('inner', at, `s${i + k + 1}`);
+      for (let c = 0; c < 3; c++) this.tipXyz[c] = at[c] + (c === 1 ? INNER_LABEL_RISE : 0);
+      this.point('inner', this.tipXyz, `s${i + k + 1}`);
     }
   }
 

@@ -41,7 +41,7 @@ function orientationTex(method: OrientationMethod, order: EulerOrder): string {
       return String.raw`\begin{aligned}\mathbf e(s) &= (1-s)\,\mathbf e_i + s\,\mathbf e_{i+1}\\ R &= R_${a}(e_${a.toLowerCase()})\,R_${b}(e_${b.toLowerCase()})\,R_${c}(e_${c.toLowerCase()})\end{aligned}`;
     }
     case 'slerp': return String.raw`\begin{aligned}q(s) &= \frac{\sin((1-s)\theta)}{\sin\theta}\,q_i + \frac{\sin(s\theta)}{\sin\theta}\,q_{i+1}\\ \cos\theta &= \lvert q_i\cdot q_{i+1}\rvert\end{aligned}`;
-    case 'squad': return String.raw`\begin{aligned}q(h) &= \operatorname{slerp}\big(\operatorname{slerp}(q_i, q_{i+1}, h),\ \operatorname{slerp}(s_i, s_{i+1}, h),\ 2h(1-h)\big)\quad (h = s)\\ s_i &= q_i\exp\!\Big(-\frac{d_i\log(q_i^{-1}q_{i-1}) + d_{i-1}\log(q_i^{-1}q_{i+1})}{2\,(d_{i-1}+d_i)}\Big),\quad d_i = t_{i+1}-t_i\end{aligned}`;
+    case 'squad': return String.raw`\begin{aligned}q(h) &= \operatorname{slerp}\big(\operatorname{slerp}(q_i, q_{i+1}, h),\\ &\qquad\operatorname{slerp}(s_i, s_{i+1}, h),\ 2h(1-h)\big)\quad (h = s)\\ s_i &= q_i\exp\!\Big(-\frac{d_i L_- + d_{i-1} L_+}{2\,(d_{i-1}+d_i)}\Big)\\ L_\mp &= \log(q_i^{-1}q_{i\mp1}),\quad d_i = t_{i+1}-t_i\end{aligned}`;
   }
 }
 
