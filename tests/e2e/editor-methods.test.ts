@@ -17,6 +17,7 @@ const ORIENTATIONS: readonly { method: OrientationMethod; label: string; key: st
   { method: 'none', label: 'None', key: '7' },
   { method: 'euler', label: 'Euler angles', key: '8' },
   { method: 'slerp', label: 'Quaternion slerp', key: '9' },
+  { method: 'squad', label: 'Quaternion squad', key: 'Shift+9' },
 ];
 /** What key 6 chooses after the key front, with its menu text: the lecture's 方法1 and 方法2. */
 const TANGENTS_AFTER_FORWARD_AXIS = [
@@ -58,7 +59,7 @@ function expectAllDifferent(values: readonly number[][], names: readonly string[
 }
 
 describe('interpolation methods', () => {
-  it('all 5 × 3 method pairs, chosen in the menu and by number keys, pose the object as the core does', async () => {
+  it('all 5 × 4 method pairs, chosen in the menu and by number keys, pose the object as the core does', async () => {
     const { app, time } = await openAtFixedTime();
     expect(await app.menuSelect('Euler order').isDisabled(), 'the Euler order only applies to Euler angles').toBe(true);
 
