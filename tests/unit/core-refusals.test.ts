@@ -154,7 +154,7 @@ describe.each(CORE_VARIANTS)('the raw %s exports', (variant) => {
     const { exports, doubles } = await instantiateCore(readFileSync(new URL(`../../public/wasm/${WASM_FILES[variant]}`, import.meta.url)));
     const keys = exports.kf_alloc(2 * 11 * 8);
     doubles.at(keys, 22).set([0, 1, 2, 3, 0, 0, 0, 1, 0, 0, 0, 1, 4, 5, 6, 0, 0, 0, 1, 0, 0, 0]);
-    const track = exports.kf_track_create(keys, 2, 0, 2, 0, 0);
+    const track = exports.kf_track_create(keys, 2, 0, 2, 0, 0, 0, 0, 0);
     expect(track).not.toBe(0);
     const low = Array.from(new Uint8Array(exports.memory.buffer, 0, 128));
     expect(exports.kf_track_sample(track, 0.5, 0)).toBe(SAMPLE_NULL_OUTPUT);

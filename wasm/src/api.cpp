@@ -20,7 +20,7 @@ namespace {
 kf::Refusal lastRefusal = kf::kAccepted;
 
 // Bumped when a signature or a layout changes; the loader refuses a mismatching .wasm.
-constexpr int32_t kAbiVersion = 2;
+constexpr int32_t kAbiVersion = 3;
 
 }  // namespace
 
@@ -30,11 +30,13 @@ KF_EXPORT(kf_alloc) void* kf_alloc(int32_t bytes) { return bytes > 0 ? std::mall
 
 KF_EXPORT(kf_free) void kf_free(void* pointer) { std::free(pointer); }
 
-// keys: keyCount * 11 doubles [time, px, py, pz, qx, qy, qz, qw, tension, continuity, bias]; codes: indexes in types.ts's method lists.
+// keys: keyCount * 11 doubles [time, px, py, pz, qx, qy, qz, qw, tension, continuity, bias]; codes: indexes in
+// types.ts's method and timing lists.
 KF_EXPORT(kf_track_create)
 kf::Track* kf_track_create(const kf::RawKey* keys, int32_t keyCount, int32_t position, int32_t orientation,
-                           int32_t tangents, int32_t eulerOrder) {
-  return kf::compileTrack(keys, keyCount, {position, orientation, tangents, eulerOrder}, &lastRefusal);
+                           int32_t tangents, int32_t eulerOrder, int32_t timing, int32_t ease, int32_t easeScope) {
+  return kf::compileTrack(keys, keyCount, {position, orientation, tangents, eulerOrder, timing, ease, easeScope},
+                          &lastRefusal);
 }
 
 KF_EXPORT(kf_last_error) int32_t kf_last_error() { return int32_t(lastRefusal.error); }
@@ -80,9 +82,8 @@ namespace {
 constexpr int32_t kBatchSimd = 1;  // kf_batch_set_options flags
 constexpr int32_t kBatchLoop = 2;
 
-kf::BakedTrack* compileForBatch(const kf::RawKey* keys, int32_t keyCount, int32_t position, int32_t orientation,
-                                int32_t tangents, int32_t eulerOrder) {
-  return kf::compileBakedTrack(keys, keyCount, {position, orientation, tangents, eulerOrder}, &lastRefusal);
+kf::BakedTrack* compileForBatch(const kf::RawKey* keys, int32_t keyCount, kf::MethodCodes codes) {
+  return kf::compileBakedTrack(keys, keyCount, codes, &lastRefusal);
 }
 
 bool hasSlot(const kf::Batch* batch, int32_t slot) { return batch && slot >= 0 && slot < batch->size; }
@@ -117,9 +118,11 @@ KF_EXPORT(kf_batch_reserve) int32_t kf_batch_reserve(kf::Batch* batch, int32_t c
 // track also sets kf_last_error / kf_last_error_key).
 KF_EXPORT(kf_batch_add)
 int32_t kf_batch_add(kf::Batch* batch, const kf::RawKey* keys, int32_t keyCount, int32_t position,
-                     int32_t orientation, int32_t tangents, int32_t eulerOrder) {
+                     int32_t orientation, int32_t tangents, int32_t eulerOrder, int32_t timing, int32_t ease,
+                     int32_t easeScope) {
   if (batch == nullptr) return -kf::status(kf::BatchError::NoBatch);
-  kf::BakedTrack* track = compileForBatch(keys, keyCount, position, orientation, tangents, eulerOrder);
+  kf::BakedTrack* track =
+      compileForBatch(keys, keyCount, {position, orientation, tangents, eulerOrder, timing, ease, easeScope});
   if (track == nullptr) return -int32_t(lastRefusal.error);
   int32_t slot = -1;
   const int32_t result = kf::addTrack(*batch, track, &slot);
@@ -129,10 +132,12 @@ int32_t kf_batch_add(kf::Batch* batch, const kf::RawKey* keys, int32_t keyCount,
 // Recompiles slot's track from keys (an edit); a refusal leaves the old track in place.
 KF_EXPORT(kf_batch_replace)
 int32_t kf_batch_replace(kf::Batch* batch, int32_t slot, const kf::RawKey* keys, int32_t keyCount, int32_t position,
-                         int32_t orientation, int32_t tangents, int32_t eulerOrder) {
+                         int32_t orientation, int32_t tangents, int32_t eulerOrder, int32_t timing, int32_t ease,
+                         int32_t easeScope) {
   if (batch == nullptr) return kf::status(kf::BatchError::NoBatch);
   if (!hasSlot(batch, slot)) return kf::status(kf::BatchError::NoSuchSlot);
-  kf::BakedTrack* track = compileForBatch(keys, keyCount, position, orientation, tangents, eulerOrder);
+  kf::BakedTrack* track =
+      compileForBatch(keys, keyCount, {position, orientation, tangents, eulerOrder, timing, ease, easeScope});
   if (track == nullptr) return int32_t(lastRefusal.error);
   return kf::replaceTrack(*batch, slot, track);
 }

@@ -18,7 +18,10 @@ export interface BatchOptions {
 }
 
 /** A call taking a track's wire arguments: keys pointer, key count, position, orientation, tangents, Euler order codes. */
-export type WireTrackCall<T> = (keys: number, keyCount: number, position: number, orientation: number, tangents: number, eulerOrder: number) => T;
+export type WireTrackCall<T> = (
+  keys: number, keyCount: number, position: number, orientation: number, tangents: number, eulerOrder: number,
+  timing: number, ease: number, easeScope: number,
+) => T;
 
 /** How the bridge puts a track into WASM memory for one call, and explains the core's refusal of it. */
 export interface TrackWire {

@@ -16,6 +16,7 @@ export { rotationVector, slerpArc, slerpShortest } from './slerpMath';
 
 /** Squad's derivative step in h (wasm/src/runtime/derivatives.cpp's kSquadStep). */
 const SQUAD_STEP = 1e-5;
+import { TimeWarp } from './TimeWarp';
 
 /**
  * The plain statement of the interpolation math in double precision: the oracle the WASM core is
@@ -42,6 +43,8 @@ export class ReferenceTrack {
   readonly squadInner: quat[];
   /** Squad only: each segment's two arcs. */
   readonly squadSpans: SquadSpan[];
+  /** The track's time warp (README, "Timing"); null when it keeps the keys' own timing. */
+  readonly warp: TimeWarp | null;
 
   private readonly weights = new Float64Array(4);
   private readonly group: BezierGroup = { first: 0, last: 0 };
@@ -66,6 +69,12 @@ export class ReferenceTrack {
     this.squadKeys = track.orientation === 'squad' ? hemisphereChain(this.rotations) : [];
     this.squadInner = track.orientation === 'squad' ? squadInnerPoints(this.squadKeys, this.times) : [];
     this.squadSpans = this.squadKeys.slice(1).map((q1, i) => makeSquadSpan(this.squadKeys[i], q1, this.squadInner[i], this.squadInner[i + 1]));
+    this.warp = TimeWarp.of(this.times, track.timing, (i, s) => this.speedOnSegment(i, s), this.keyCount > 1 ? this.pathScale() : 1);
+  }
+
+  /** The curve's own time the motion is at at sample `time`: `time` itself without a warp. */
+  curveTime(time: number): number {
+    return this.warp ? this.warp.warp(time).curveTime : time;
   }
 
   get keyCount(): number {
@@ -115,15 +124,55 @@ export class ReferenceTrack {
   /** Writes the interpolated position at `time` into `out`. */
   positionAt(out: vec3, time: number): vec3 {
     if (this.keyCount === 1) return vec3.copy(out, this.positions[0]);
-    const { index, s } = this.segmentAt(time);
-    return this.positionOnSegment(out, index, s, time, 0);
+    const curveTime = this.curveTime(time);
+    const { index, s } = this.segmentAt(curveTime);
+    return this.positionOnSegment(out, index, s, curveTime, 0);
   }
 
   /** Writes the velocity (derivative 1) or acceleration (2) of the position at `time`, per unit time, into `out`. */
   positionDerivativeAt(out: vec3, time: number, derivative: 1 | 2, side: MotionSide = 'right'): vec3 {
+    if (this.warp === null) return this.curveDerivativeAt(out, time, derivative, side);
+    // The chain rule through t' = warp(t): v = p'(t') w1, a = p''(t') w1² + p'(t') w2.
+    const [w1, w2, velocity, acceleration] = this.warpedRates(time, side);
+    if (derivative === 1) return vec3.scale(out, velocity, w1);
+    vec3.scale(out, acceleration, w1 * w1);
+    return vec3.scaleAndAdd(out, out, velocity, w2);
+  }
+
+  /** The warp's dt'/dt, d²t'/dt² at `time` and the curve's own velocity and acceleration at t' (a warp is set). */
+  private warpedRates(time: number, side: MotionSide): [number, number, vec3, vec3] {
+    const warp = this.warp as TimeWarp;
+    const warped = warp.warp(time);
+    const velocity = this.curveDerivativeAt(v3(), warped.curveTime, 1, side);
+    const acceleration = this.curveDerivativeAt(v3(), warped.curveTime, 2, side);
+    const [w1, w2] = warp.rates(warped, velocity, acceleration);
+    return [w1, w2, velocity, acceleration];
+  }
+
+  /** The curve's own velocity or acceleration at its own time. */
+  private curveDerivativeAt(out: vec3, time: number, derivative: 1 | 2, side: MotionSide): vec3 {
     const seg = this.segmentForDerivative(time, side);
     if (seg === null) return vec3.zero(out);
     return this.positionOnSegment(out, seg.index, seg.s, time, derivative);
+  }
+
+  /** 1 + the largest |coordinate| of the curve at the key times (what the warp's negligible length is relative to). */
+  private pathScale(): number {
+    const last = this.keyCount - 1;
+    const p = v3();
+    let scale = 1;
+    for (let i = 0; i <= last; i++) {
+      const segment = Math.min(i, last - 1);
+      this.positionOnSegment(p, segment, i - segment, this.times[i], 0);
+      scale = Math.max(scale, 1 + Math.abs(p[0]), 1 + Math.abs(p[1]), 1 + Math.abs(p[2]));
+    }
+    return scale;
+  }
+
+  /** |dp/ds| on segment i at its local s (what the arc length integrates). */
+  private speedOnSegment(i: number, s: number): number {
+    const d = this.times[i + 1] - this.times[i];
+    return vec3.length(this.positionOnSegment(v3(), i, s, this.times[i] + s * d, 1)) * d;
   }
 
   /** The position (or its time derivative) on segment i at local s (`time` is the same instant, for Bézier's group parameter). */
@@ -156,9 +205,10 @@ export class ReferenceTrack {
   }
 
   /** Writes the interpolated unit rotation at `time` into `out`. */
-  rotationAt(out: quat, time: number): quat {
+  rotationAt(out: quat, sampleTime: number): quat {
     const r = this.rotations;
     if (this.keyCount === 1) return quat.copy(out, r[0]);
+    const time = this.curveTime(sampleTime);
     const { index: i, s } = this.segmentAt(time);
     switch (this.track.orientation) {
       case 'none':
@@ -181,6 +231,13 @@ export class ReferenceTrack {
 
   /** Writes the angular velocity (world frame, radians per unit time) of the orientation at `time` into `out`. */
   angularVelocityAt(out: vec3, time: number, side: MotionSide = 'right'): vec3 {
+    if (this.warp === null) return this.curveAngularVelocityAt(out, time, side);
+    const [w1] = this.warpedRates(time, side);
+    return vec3.scale(out, this.curveAngularVelocityAt(out, this.warp.warp(time).curveTime, side), w1);
+  }
+
+  /** The angular velocity at the curve's own time. */
+  private curveAngularVelocityAt(out: vec3, time: number, side: MotionSide): vec3 {
     const seg = this.segmentForDerivative(time, side);
     if (seg === null || this.track.orientation === 'none') return vec3.zero(out);
     const { index: i, s } = seg;

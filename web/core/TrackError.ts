@@ -19,6 +19,9 @@ export enum TrackErrorCode {
   PositionOutOfRange = 15,
   NonFiniteTcb = 16,
   TcbOutOfRange = 17,
+  UnknownTiming = 18,
+  UnknownEase = 19,
+  UnknownEaseScope = 20,
 }
 
 const MESSAGES: Record<TrackErrorCode, (key: number) => string> = {
@@ -38,6 +41,9 @@ const MESSAGES: Record<TrackErrorCode, (key: number) => string> = {
   [TrackErrorCode.TimeOutOfRange]: (k) => `key ${k}: time is outside -${LARGEST_KEY_TIME} … ${LARGEST_KEY_TIME} s`,
   [TrackErrorCode.NonFiniteTcb]: (k) => `key ${k}: tension, continuity, bias are not three finite numbers`,
   [TrackErrorCode.TcbOutOfRange]: (k) => `key ${k}: tension, continuity or bias outside -1 … 1`,
+  [TrackErrorCode.UnknownTiming]: () => 'unknown timing (keys or constant-speed)',
+  [TrackErrorCode.UnknownEase]: () => 'unknown ease (none, sine or constant-acceleration)',
+  [TrackErrorCode.UnknownEaseScope]: () => 'unknown ease scope (whole or segment)',
   [TrackErrorCode.PositionOutOfRange]: (k) => `key ${k}: position has a coordinate outside -${LARGEST_COORDINATE} … ${LARGEST_COORDINATE}`,
 };
 

@@ -12,8 +12,8 @@ export interface BatchExports {
   kf_batch_set_options(batch: number, flags: number): number;
   kf_batch_reserve(batch: number, capacity: number): number;
   /** The new slot, or minus the status. */
-  kf_batch_add(batch: number, keys: number, keyCount: number, position: number, orientation: number, tangents: number, eulerOrder: number): number;
-  kf_batch_replace(batch: number, slot: number, keys: number, keyCount: number, position: number, orientation: number, tangents: number, eulerOrder: number): number;
+  kf_batch_add(batch: number, keys: number, keyCount: number, position: number, orientation: number, tangents: number, eulerOrder: number, timing: number, ease: number, easeScope: number): number;
+  kf_batch_replace(batch: number, slot: number, keys: number, keyCount: number, position: number, orientation: number, tangents: number, eulerOrder: number, timing: number, ease: number, easeScope: number): number;
   kf_batch_remove(batch: number, slot: number): number;
   kf_batch_size(batch: number): number;
   kf_batch_matrices(batch: number): number;

@@ -5,7 +5,7 @@ import { BatchSampler, type BatchOptions, type TrackWire, type WireTrackCall } f
 import type { CompiledTrack, Core, MotionSide } from './Core';
 import { MOTION_DOUBLES, MOTION_SIDES, MOTION_UNKNOWN_SIDE, motionExports } from './motionExports';
 import { TrackError, TrackErrorCode } from './TrackError';
-import { EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, TANGENT_MODES, type Pose, type Track } from './types';
+import { EASES, EASE_SCOPES, EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, TANGENT_MODES, TIMING_MODES, type Pose, type Track } from './types';
 import { instantiateCore, type CoreExports, type CoreInstance } from './wasmLoader';
 import type { WasmArrayView } from './WasmArrayView';
 import { WasmScratch } from './WasmScratch';
@@ -183,6 +183,13 @@ function asDocument(track: unknown): Partial<Record<keyof Track, unknown>> {
   return (typeof track === 'object' && track !== null ? track : {}) as Partial<Record<keyof Track, unknown>>;
 }
 
+/** The timing's three wire codes: 0s when absent (the keys' own), -1 for a member that is not in its list. */
+function timingCodes(timing: unknown): [number, number, number] {
+  if (timing === undefined) return [0, 0, 0];
+  const t = (typeof timing === 'object' && timing !== null ? timing : {}) as Record<string, unknown>;
+  return [methodCode(TIMING_MODES, t.mode), methodCode(EASES, t.ease), methodCode(EASE_SCOPES, t.easeScope)];
+}
+
 /** Calls `call` with `track`'s wire arguments (kf_track_create's) while its keys are in WASM memory; returns what it returns. */
 function withWireTrack<T>(context: CoreContext, track: Track, call: WireTrackCall<T>): T {
   const { exports } = context;
@@ -196,6 +203,7 @@ function withWireTrack<T>(context: CoreContext, track: Track, call: WireTrackCal
       keysPointer, keys.length,
       methodCode(POSITION_METHODS, doc.position), methodCode(ORIENTATION_METHODS, doc.orientation),
       optionalMethodCode(TANGENT_MODES, doc.tangents), optionalMethodCode(EULER_ORDERS, doc.eulerOrder),
+      ...timingCodes(doc.timing),
     );
   } finally {
     if (keysPointer !== 0) exports.kf_free(keysPointer);
@@ -230,8 +238,18 @@ const METHOD_FIELDS: Partial<Record<TrackErrorCode, keyof Track>> = {
 /** The TrackError for the core's refusal `code` of `doc`. */
 function refusal(code: TrackErrorCode, key: number, doc: Partial<Record<keyof Track, unknown>>): TrackError {
   const field = METHOD_FIELDS[code];
-  return new TrackError(code, key, field ? String(doc[field]) : undefined);
+  if (field) return new TrackError(code, key, String(doc[field]));
+  const timingField = TIMING_FIELDS[code];
+  const timing = (typeof doc.timing === 'object' && doc.timing !== null ? doc.timing : {}) as Record<string, unknown>;
+  return new TrackError(code, key, timingField ? String(timing[timingField]) : undefined);
 }
+
+/** The member of `timing` an unknown-timing refusal is about. */
+const TIMING_FIELDS: Partial<Record<TrackErrorCode, string>> = {
+  [TrackErrorCode.UnknownTiming]: 'mode',
+  [TrackErrorCode.UnknownEase]: 'ease',
+  [TrackErrorCode.UnknownEaseScope]: 'easeScope',
+};
 
 /** Copies `count` doubles from WASM memory (double index `from`) into `out` at `offset`. */
 function copyOut(f64: Float64Array, from: number, out: Pose, offset: number, count: number): void {

@@ -20,6 +20,26 @@ export type OrientationMethod = LectureOrientationMethod | 'squad';
 export type TangentMode = LectureTangentMode | 'clamped' | 'tcb';
 export type EulerOrder = 'XYZ' | 'YXZ' | 'ZXY' | 'ZYX' | 'YZX' | 'XZY';
 
+/** How the motion is timed along its path (README, "Timing"); the index in each list is the wire code. */
+export type TimingMode = 'keys' | 'constant-speed';
+export type Ease = 'none' | 'sine' | 'constant-acceleration';
+export type EaseScope = 'whole' | 'segment';
+export interface Timing {
+  mode: TimingMode;
+  ease: Ease;
+  easeScope: EaseScope;
+}
+export const TIMING_MODES: readonly TimingMode[] = ['keys', 'constant-speed'];
+export const EASES: readonly Ease[] = ['none', 'sine', 'constant-acceleration'];
+export const EASE_SCOPES: readonly EaseScope[] = ['whole', 'segment'];
+/** The keys' own timing: what a track without `timing` has. */
+export const KEYS_TIMING: Readonly<Timing> = { mode: 'keys', ease: 'none', easeScope: 'whole' };
+
+/** True when `timing` passes every key at its own time at the curve's own pace (no warp). */
+export function isKeysTiming(timing: Timing | undefined): boolean {
+  return timing === undefined || (timing.mode === 'keys' && timing.ease === 'none');
+}
+
 export interface Track {
   keys: Key[];
   position: PositionMethod;
@@ -28,6 +48,8 @@ export interface Track {
   tangents?: TangentMode;
   /** Euler interpolation only; default 'XYZ', as three.js `Euler`. */
   eulerOrder?: EulerOrder;
+  /** Default KEYS_TIMING. */
+  timing?: Timing;
 }
 
 /** Every method, in the order of the core's enums (the index is the wire code). */

@@ -1,6 +1,6 @@
 import { TrackError, TrackErrorCode } from './TrackError';
 import { LARGEST_COORDINATE, LARGEST_KEY_TIME, SMALLEST_STORED_GAP } from './trackLimits';
-import { EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, TANGENT_MODES, type Track } from './types';
+import { EASES, EASE_SCOPES, EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, TANGENT_MODES, TIMING_MODES, type Track } from './types';
 
 const isFiniteNumber = (x: unknown): x is number => typeof x === 'number' && Number.isFinite(x);
 
@@ -11,9 +11,18 @@ function isFiniteTuple(v: unknown, n: number): v is number[] {
 
 const withinCoordinateLimit = (v: readonly number[]): boolean => v.every((x) => Math.abs(x) <= LARGEST_COORDINATE);
 
+/** Throws the core's refusal of a timing that is not one of the lists' (an absent one is the keys' own). */
+function validateTiming(timing: unknown): void {
+  if (timing === undefined) return;
+  const t = (typeof timing === 'object' && timing !== null ? timing : {}) as Record<string, unknown>;
+  if (!TIMING_MODES.includes(t.mode as never)) throw new TrackError(TrackErrorCode.UnknownTiming, -1, String(t.mode));
+  if (!EASES.includes(t.ease as never)) throw new TrackError(TrackErrorCode.UnknownEase, -1, String(t.ease));
+  if (!EASE_SCOPES.includes(t.easeScope as never)) throw new TrackError(TrackErrorCode.UnknownEaseScope, -1, String(t.easeScope));
+}
+
 /**
  * Throws the TrackError the core would give for `track`, or returns it unchanged.
- * Order: methods, then each key in turn (time and its limit, position and its limit, rotation, then time vs
+ * Order: methods, timing, then each key in turn (time and its limit, position and its limit, rotation, then time vs
  * the previous key: later, and by at least the smallest gap).
  */
 export function validateTrack(track: Track): Track {
@@ -21,6 +30,7 @@ export function validateTrack(track: Track): Track {
   if (!ORIENTATION_METHODS.includes(track.orientation)) throw new TrackError(TrackErrorCode.UnknownOrientationMethod, -1, String(track.orientation));
   if (track.tangents !== undefined && !TANGENT_MODES.includes(track.tangents)) throw new TrackError(TrackErrorCode.UnknownTangentMode, -1, String(track.tangents));
   if (track.eulerOrder !== undefined && !EULER_ORDERS.includes(track.eulerOrder)) throw new TrackError(TrackErrorCode.UnknownEulerOrder, -1, String(track.eulerOrder));
+  validateTiming(track.timing);
   const keys = track.keys;
   if (!Array.isArray(keys) || keys.length === 0) throw new TrackError(TrackErrorCode.NoKeys);
   for (let i = 0; i < keys.length; i++) {

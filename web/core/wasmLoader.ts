@@ -8,7 +8,7 @@ export interface CoreExports {
   kf_abi_version(): number;
   kf_alloc(bytes: number): number;
   kf_free(pointer: number): void;
-  kf_track_create(keys: number, keyCount: number, position: number, orientation: number, tangents: number, eulerOrder: number): number;
+  kf_track_create(keys: number, keyCount: number, position: number, orientation: number, tangents: number, eulerOrder: number, timing: number, ease: number, easeScope: number): number;
   kf_last_error(): number;
   kf_last_error_key(): number;
   kf_track_destroy(track: number): void;
@@ -19,7 +19,7 @@ export interface CoreExports {
 }
 
 /** The ABI version this loader speaks (kAbiVersion in wasm/src/api.cpp). */
-export const CORE_ABI_VERSION = 2;
+export const CORE_ABI_VERSION = 3;
 /** kf::SampleError::NullOutput: what kf_track_sample and kf_track_sample_curve return for an output pointer of 0. */
 export const SAMPLE_NULL_OUTPUT = 202;
 

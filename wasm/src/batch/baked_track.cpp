@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "common/euler.h"
+#include "offline/time_warp.h"
 
 namespace kf {
 namespace {
@@ -122,7 +123,7 @@ BakedTrack* bakeTrack(const Track& track, const RawKey* keys) {
 
   const Kernel kernel = kernelOf(track);
   const double* t = track.times;
-  *baked = {count, kernel, t[0], t[n - 1] - t[0], n > 1 ? 1 / (t[n - 1] - t[0]) : 0, records};
+  *baked = {count, kernel, t[0], t[n - 1] - t[0], n > 1 ? 1 / (t[n - 1] - t[0]) : 0, records, nullptr};
   const Quat lastKeyRotation = normalizedKeyRotation(keys[n - 1].rotation);
   for (int32_t k = 0; k < count; ++k) {
     PoseRecord& record = records[k];
@@ -141,12 +142,19 @@ BakedTrack* bakeTrack(const Track& track, const RawKey* keys) {
   return baked;
 }
 
-void destroyBakedTrack(BakedTrack* baked) { std::free(baked); }
+void destroyBakedTrack(BakedTrack* baked) {
+  if (baked != nullptr) destroyTimeWarp(baked->warp);
+  std::free(baked);
+}
 
 BakedTrack* compileBakedTrack(const RawKey* keys, int32_t keyCount, MethodCodes codes, Refusal* why) {
   Track* track = compileTrack(keys, keyCount, codes, why);
   if (track == nullptr) return nullptr;
   BakedTrack* baked = bakeTrack(*track, keys);
+  if (baked != nullptr) {  // the warp moves to the baked track
+    baked->warp = track->warp;
+    track->warp = nullptr;
+  }
   destroyTrack(track);
   if (baked == nullptr) *why = {Error::OutOfMemory, -1};
   return baked;

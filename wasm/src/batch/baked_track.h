@@ -36,12 +36,13 @@ struct alignas(32) PoseRecord {
 };
 static_assert(sizeof(PoseRecord) == 160, "squad's two arcs: 32 bytes of times and 8 rows of 4 floats");
 
-// One allocation: this header, then the records (32-byte aligned).
+// One allocation: this header, then the records (32-byte aligned); the time warp (owned) is a block of its own.
 struct BakedTrack {
   int32_t recordCount;  // keyCount + 1
   Kernel kernel;
   double startTime, duration, inverseDuration;  // for looping; duration 0 (one key) never wraps
   const PoseRecord* records;
+  const TimeWarp* warp;  // the compiled track's, nullptr when the timing is the keys' own
 };
 
 // Bakes a compiled track; `keys` are the keys it was compiled from (for the Step hold after the last key,

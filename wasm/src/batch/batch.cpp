@@ -43,7 +43,8 @@ bool reserveEntries(Bucket& bucket, int32_t needed) {
 // Appends slot's track to its kernel's bucket (current record: the first); the caller made room.
 void insertEntry(Batch& batch, int32_t slot, BakedTrack* track) {
   Bucket& bucket = batch.buckets[int32_t(track->kernel)];
-  bucket.entries[bucket.count] = {track, track->records, slot, 0, track->startTime, track->duration, track->inverseDuration};
+  bucket.entries[bucket.count] = {track,           track->records,  slot,       0, track->startTime,
+                                  track->duration, track->inverseDuration, track->warp};
   bucket.current[bucket.count] = track->records[0];
   batch.slots[slot] = {int32_t(track->kernel), bucket.count};
   ++bucket.count;

@@ -17,8 +17,9 @@ struct BatchEntry {
   int32_t slot;
   int32_t cursor;
   double startTime, duration, inverseDuration;  // as BakedTrack
+  const TimeWarp* warp;                         // as BakedTrack
 };
-static_assert(sizeof(BatchEntry) == 40, "no padding to stream");
+static_assert(sizeof(BatchEntry) == 48, "no padding to stream");
 
 // The tracks of one kernel, densely, each with a copy of its current record. The sweep reads both arrays in
 // order and goes to a track's own records only when its time leaves the current span (about once per key

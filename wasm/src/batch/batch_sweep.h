@@ -10,6 +10,7 @@
 #include "batch/lane_kernels.h"
 #include "runtime/curve_times.h"
 #include "runtime/segment_search.h"
+#include "runtime/time_warp.h"
 
 namespace kf {
 
@@ -83,6 +84,7 @@ bool sweepBucket(Bucket& bucket, const SweepClock& clock, float* matrices) {
         t = entry.startTime;
       }
       if (clock.loop) t = wrapTime(entry, t);
+      if (entry.warp != nullptr) t = warpTime(*entry.warp, t).curveTime;
       if (!(t >= record.lower && t < record.upper)) {  // left the current span: fetch the track's record
         entry.cursor = locateRecord(entry.records, *entry.track, t, entry.cursor);
         record = entry.records[entry.cursor];
@@ -118,7 +120,8 @@ void sweepCurve(const BakedTrack& track, double t0, double t1, int32_t count, fl
     LaneGroup<W> group;
     for (int32_t lane = 0; lane < W; ++lane) {
       const int32_t k = laneItem(i, lane, count);
-      const double t = curveSampleTime(t0, t1, k, count);
+      const double time = curveSampleTime(t0, t1, k, count);
+      const double t = track.warp != nullptr ? warpTime(*track.warp, time).curveTime : time;
       cursor = locateRecord(track.records, track, t, cursor);
       group.set(lane, track.records[cursor], t, out3 + 3 * k);
     }

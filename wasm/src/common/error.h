@@ -23,6 +23,9 @@ enum class Error : int32_t {
   PositionOutOfRange = 15,  // a |coordinate| above kLargestCoordinate
   NonFiniteTcb = 16,        // a tension, continuity or bias that is not a finite number
   TcbOutOfRange = 17,       // a tension, continuity or bias outside [-1, 1]
+  UnknownTiming = 18,
+  UnknownEase = 19,
+  UnknownEaseScope = 20,
 };
 
 // A refusal says what is wrong and with which key (-1 when no key is to blame).

@@ -7,6 +7,7 @@
 
 #include "common/euler.h"
 #include "offline/compile_steps.h"
+#include "offline/time_warp.h"
 
 namespace kf {
 namespace {
@@ -35,6 +36,7 @@ TrackStorage allocateTrack(int32_t n) {
   track->keyCount = n;
   track->times = times;
   track->segments = segments;
+  track->warp = nullptr;
   return {track, times, segments};
 }
 
@@ -95,9 +97,19 @@ Track* compileTrack(const RawKey* keys, int32_t keyCount, MethodCodes codes, Ref
   buildRotationSpans(workspace.rotations, n, methods, segments);
   composeEndPose(keys[0], workspace.rotations[0], methods, n, track->firstPose);
   composeEndPose(keys[n - 1], workspace.rotations[n - 1], methods, n, track->lastPose);
+  bool outOfMemory = false;
+  track->warp = buildTimeWarp(*track, &outOfMemory);
+  if (outOfMemory) {
+    destroyTrack(track);
+    *why = {Error::OutOfMemory, -1};
+    return nullptr;
+  }
   return track;
 }
 
-void destroyTrack(Track* track) { std::free(track); }
+void destroyTrack(Track* track) {
+  if (track != nullptr) destroyTimeWarp(track->warp);
+  std::free(track);
+}
 
 }  // namespace kf

@@ -28,8 +28,11 @@ Refusal decodeMethods(MethodCodes codes, Methods* methods) {
   if (!isCode(codes.orientation, int32_t(OrientationMethod::Count))) return {Error::UnknownOrientationMethod, -1};
   if (!isCode(codes.tangents, int32_t(TangentMode::Count))) return {Error::UnknownTangentMode, -1};
   if (!isCode(codes.eulerOrder, int32_t(EulerOrder::Count))) return {Error::UnknownEulerOrder, -1};
+  if (!isCode(codes.timing, int32_t(TimingMode::Count))) return {Error::UnknownTiming, -1};
+  if (!isCode(codes.ease, int32_t(Ease::Count))) return {Error::UnknownEase, -1};
+  if (!isCode(codes.easeScope, int32_t(EaseScope::Count))) return {Error::UnknownEaseScope, -1};
   *methods = {PositionMethod(codes.position), OrientationMethod(codes.orientation), TangentMode(codes.tangents),
-              EulerOrder(codes.eulerOrder)};
+              EulerOrder(codes.eulerOrder), {TimingMode(codes.timing), Ease(codes.ease), EaseScope(codes.easeScope)}};
   return kAccepted;
 }
 

@@ -8,9 +8,9 @@
 
 namespace kf {
 
-// The four method codes as they arrive over the C ABI (unknown names arrive as -1).
+// The method and timing codes as they arrive over the C ABI (unknown names arrive as -1).
 struct MethodCodes {
-  int32_t position, orientation, tangents, eulerOrder;
+  int32_t position, orientation, tangents, eulerOrder, timing, ease, easeScope;
 };
 
 // Checks the codes in that order; on acceptance fills `methods`. Methods are checked before keys.

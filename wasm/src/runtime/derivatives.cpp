@@ -101,16 +101,27 @@ void write(Vec3 v, double* out) {
 
 Error sampleMotion(const Track& track, double t, Side side, double* out) {
   if (!std::isfinite(t)) return Error::NonFiniteSampleTime;
-  const Place place = locateForDerivative(track, t, side);
+  const WarpedTime warped = track.warp ? warpTime(*track.warp, t) : WarpedTime{t, 1, 0};
+  const Place place = locateForDerivative(track, warped.curveTime, side);
   if (place.segment == nullptr) {
     for (int32_t k = 0; k < kMotionDoubles; ++k) out[k] = 0;
     return Error::None;
   }
   const Segment& segment = *place.segment;
   const double d = segment.duration;  // the cubic is in s = (t - t_i) / d: ds/dt = 1 / d
-  write((1 / d) * firstDerivative(segment.position, place.s), out);
-  write((1 / (d * d)) * secondDerivative(segment.position, place.s), out + 3);
-  write(angularVelocity(segment, track.methods, place.s), out + 6);
+  Vec3 velocity = (1 / d) * firstDerivative(segment.position, place.s);
+  Vec3 acceleration = (1 / (d * d)) * secondDerivative(segment.position, place.s);
+  Vec3 omega = angularVelocity(segment, track.methods, place.s);
+  if (track.warp != nullptr) {  // the chain rule through t' = warp(t): v = p' w1, a = p'' w1² + p' w2, ω = ω' w1
+    double w1 = 0, w2 = 0;
+    warpRates(*track.warp, warped, velocity, acceleration, &w1, &w2);
+    acceleration = (w1 * w1) * acceleration + w2 * velocity;
+    velocity = w1 * velocity;
+    omega = w1 * omega;
+  }
+  write(velocity, out);
+  write(acceleration, out + 3);
+  write(omega, out + 6);
   return Error::None;
 }
 

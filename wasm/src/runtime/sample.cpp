@@ -37,6 +37,9 @@ Quat rotationAt(const Segment& segment, Methods methods, double s) {
   return span.step;
 }
 
+// The curve time the keys' segments are searched at: t itself, or through the track's time warp.
+double curveTime(const Track& track, double t) { return track.warp ? warpTime(*track.warp, t).curveTime : t; }
+
 Vec3 positionAt(const Locus& locus) {
   if (locus.endPose != nullptr) return {locus.endPose[12], locus.endPose[13], locus.endPose[14]};
   return evaluate(locus.segment->position, locus.s);
@@ -46,7 +49,7 @@ Vec3 positionAt(const Locus& locus) {
 
 Error samplePose(const Track& track, double t, double* out) {
   if (!std::isfinite(t)) return Error::NonFiniteSampleTime;
-  const Locus locus = locate(track, t);
+  const Locus locus = locate(track, curveTime(track, t));
   if (locus.endPose != nullptr) {
     for (int k = 0; k < 16; ++k) out[k] = locus.endPose[k];
     return Error::None;
@@ -58,7 +61,7 @@ Error samplePose(const Track& track, double t, double* out) {
 Error sampleCurve(const Track& track, double t0, double t1, int32_t count, double* out) {
   if (!std::isfinite(t0) || !std::isfinite(t1)) return Error::NonFiniteSampleTime;
   for (int32_t k = 0; k < count; ++k) {
-    const Vec3 p = positionAt(locate(track, curveSampleTime(t0, t1, k, count)));
+    const Vec3 p = positionAt(locate(track, curveTime(track, curveSampleTime(t0, t1, k, count))));
     out[3 * k] = p.x;
     out[3 * k + 1] = p.y;
     out[3 * k + 2] = p.z;

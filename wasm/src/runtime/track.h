@@ -8,6 +8,7 @@
 #include "common/slerp.h"
 #include "common/squad.h"
 #include "common/vec3.h"
+#include "runtime/time_warp.h"
 
 namespace kf {
 
@@ -31,7 +32,7 @@ struct Segment {
   double duration;  // t_{i+1} - t_i, > 0
 };
 
-// One allocation: this header, then keyCount times, then keyCount - 1 segments.
+// One allocation: this header, then keyCount times, then keyCount - 1 segments; the time warp is a block of its own.
 struct Track {
   int32_t keyCount;
   Methods methods;
@@ -39,6 +40,7 @@ struct Track {
   double lastPose[16];   // the pose at and after the last key
   const double* times;
   const Segment* segments;
+  const TimeWarp* warp;  // nullptr when the timing is the keys' own
 };
 
 }  // namespace kf
