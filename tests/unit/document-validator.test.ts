@@ -75,6 +75,8 @@ const CASES: Case[] = [
   { name: 'a time beyond the limit', result: parse(withKey(2, { time: 1e6 + 1 })), reason: 'outOfRange', path: 'track.keys[2].time', params: { key: 3, min: -1e6, max: 1e6 } },
   { name: 'an unknown position method', result: parse(withTrack({ position: 'cubic' })), reason: 'unknownMethod', path: 'track.position', params: { field: 'position', value: 'cubic' } },
   { name: 'an unknown orientation method', result: parse(withTrack({ orientation: 'nlerp' })), reason: 'unknownMethod', path: 'track.orientation', params: { field: 'orientation', value: 'nlerp' } },
+  { name: 'an unknown timing', result: parse({ ...doc({ v: 3 }), track: track({ timing: { mode: 'bouncy' } }) }), reason: 'unknownTiming', path: 'track.timing.mode', params: { field: 'mode', value: 'bouncy' } },
+  { name: 'an unknown ease', result: parse({ ...doc({ v: 3 }), track: track({ timing: { mode: 'constant-speed', ease: 'elastic' } }) }), reason: 'unknownTiming', path: 'track.timing.ease', params: { field: 'ease', value: 'elastic' } },
   { name: 'an unknown tangent mode', result: parse(withTrack({ tangents: 'auto' })), reason: 'unknownMethod', path: 'track.tangents' },
   { name: 'an unknown Euler order', result: parse(withTrack({ eulerOrder: 'XXY' })), reason: 'unknownMethod', path: 'track.eulerOrder' },
   { name: 'a method as a number', result: parse(withTrack({ position: 3 })), reason: 'unknownMethod', path: 'track.position', params: { field: 'position', value: 'number' } },

@@ -1,4 +1,4 @@
-import type { EulerOrder, OrientationMethod, PositionMethod, Quat, TangentMode, Vec3 } from '../../core/types';
+import type { EulerOrder, OrientationMethod, PositionMethod, Quat, TangentMode, Timing, Vec3 } from '../../core/types';
 import type { StudioDocument, ViewOptions } from './StudioDocument';
 
 /**
@@ -21,6 +21,8 @@ export type Edit =
   /** Key `index`'s tension, continuity, bias, each clamped to [−1, 1]; all 0 removes them (the default). */
   | { readonly type: 'setKeyTcb'; readonly index: number; readonly tcb: Vec3 }
   | { readonly type: 'setEulerOrder'; readonly order: EulerOrder }
+  /** The timing's members in `timing`, the others kept; the keys' own timing with no ease removes the field. */
+  | { readonly type: 'setTiming'; readonly timing: Partial<Timing> }
   | { readonly type: 'setView'; readonly options: Partial<ViewOptions> }
   | { readonly type: 'replaceDocument'; readonly document: StudioDocument };
 

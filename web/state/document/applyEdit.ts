@@ -1,4 +1,4 @@
-import type { Key, Track, Vec3 } from '../../core/types';
+import { KEYS_TIMING, type Key, type Timing, type Track, type Vec3 } from '../../core/types';
 import type { Edit } from './Edit';
 import { MAX_MAGNITUDE } from '../persistence/documentSchema';
 import { EditRefused } from './EditRefused';
@@ -42,6 +42,8 @@ export function applyEdit(doc: StudioDocument, edit: Edit): StudioDocument {
       return withTrack(doc, { tangents: edit.mode });
     case 'setEulerOrder':
       return withTrack(doc, { eulerOrder: edit.order });
+    case 'setTiming':
+      return withTiming(doc, edit.timing);
     case 'setKeyTcb':
       checkIndex(doc, edit.index);
       checkNumbers(edit.tcb);
@@ -104,6 +106,14 @@ function withTcb(key: Key, tcb: Vec3): Key {
   const { tcb: _, ...plain } = key;
   const clamped = tcb.map((x) => Math.min(1, Math.max(-1, x)) + 0) as Vec3;
   return clamped.every((x) => x === 0) ? plain : { ...plain, tcb: clamped };
+}
+
+/** `doc` with its timing patched; the default timing as no field (so the document needs no newer format). */
+function withTiming(doc: StudioDocument, patch: Partial<Timing>): StudioDocument {
+  const timing: Timing = { ...KEYS_TIMING, ...doc.track.timing, ...patch };
+  const { timing: _, ...track } = doc.track;
+  const isDefault = timing.mode === KEYS_TIMING.mode && timing.ease === KEYS_TIMING.ease && timing.easeScope === KEYS_TIMING.easeScope;
+  return freezeDocument({ track: isDefault ? track : { ...track, timing }, view: doc.view });
 }
 
 function withTrack(doc: StudioDocument, patch: Partial<Track>): StudioDocument {

@@ -1,4 +1,4 @@
-import type { Key, Track } from '../../core/types';
+import { KEYS_TIMING, type Key, type Timing, type Track } from '../../core/types';
 import { formatVersionOf, type SavedDocument } from './savedDocument';
 import type { ViewOptions } from '../document/StudioDocument';
 import { isUnitQuat, normalizeQuat } from '../../core/quaternion';
@@ -50,7 +50,17 @@ function canonicalTrack(track: Track): Track {
     orientation: track.orientation,
     ...(track.tangents !== undefined && { tangents: track.tangents }),
     ...(track.eulerOrder !== undefined && { eulerOrder: track.eulerOrder }),
+    ...(track.timing !== undefined && !isDefaultTiming(track.timing) && { timing: canonicalTiming(track.timing) }),
   };
+}
+
+/** The keys' own timing with its default ease: written as no `timing` at all (an older format holds it). */
+function isDefaultTiming(timing: Timing): boolean {
+  return timing.mode === KEYS_TIMING.mode && timing.ease === KEYS_TIMING.ease && timing.easeScope === KEYS_TIMING.easeScope;
+}
+
+function canonicalTiming(timing: Timing): Timing {
+  return { mode: timing.mode, ease: timing.ease, easeScope: timing.easeScope };
 }
 
 function canonicalKey(key: Key): Key {

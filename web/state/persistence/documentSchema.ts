@@ -1,7 +1,8 @@
 import * as v from 'valibot';
 import { LARGEST_COORDINATE, LARGEST_KEY_TIME, SMALLEST_KEY_GAP, SMALLEST_STORED_GAP } from '../../core/trackLimits';
 import {
-  EULER_ORDERS, LECTURE_ORIENTATION_METHODS, LECTURE_TANGENT_MODES, ORIENTATION_METHODS, POSITION_METHODS, TANGENT_MODES, type Track, type Vec3,
+  EASES, EASE_SCOPES, EULER_ORDERS, KEYS_TIMING, LECTURE_ORIENTATION_METHODS, LECTURE_TANGENT_MODES, ORIENTATION_METHODS, POSITION_METHODS,
+  TANGENT_MODES, TIMING_MODES, type Track, type Vec3,
 } from '../../core/types';
 import { isUnitQuat, normalizeQuat } from '../../core/quaternion';
 import {
@@ -17,7 +18,8 @@ import { CURRENT_VERSION, V3_ORIENTATION_METHODS, type FormatVersion, type Saved
  * Versions: 1 has the lecture's methods only; 2 adds the tangent modes beyond them ('clamped', 'tcb')
  * and each key's optional `tcb: [tension, continuity, bias]`, each in [−1, 1]. A version 1 document is
  * read as version 1 always was (a `tcb` in it is an unknown field, dropped). 3 adds the orientation 'squad'
- * (V3_ORIENTATION_METHODS), unknown to versions 1 and 2. There is no version 0
+ * (V3_ORIENTATION_METHODS), unknown to versions 1 and 2, and the track's optional `timing: { mode, ease,
+ * easeScope }` (README, "Timing"; a member left out takes its default). There is no version 0
  * (nothing was saved before 1), so a bare Track without the `{ v: 1 }` wrapper is 'notADocument'. A later
  * format bumps `v` and adds its reading here; this build refuses it as 'newerVersion' instead of guessing.
  */
@@ -127,20 +129,29 @@ function keys(key: typeof keyV1 | typeof keyV2) {
   );
 }
 
-/** A track whose keys are `key`s and whose orientation and tangents are among the names a version knows. */
-function trackOf(key: typeof keyV1 | typeof keyV2, orientations: readonly string[], tangents: readonly string[]) {
+/** A track whose keys are `key`s, whose orientation and tangents are among the names a version knows, and its `later` fields. */
+function trackOf<E extends v.ObjectEntries>(key: typeof keyV1 | typeof keyV2, orientations: readonly string[], tangents: readonly string[], later: E = {} as E) {
   return record({
     keys: keys(key),
     position: method('position', POSITION_METHODS),
     orientation: method('orientation', orientations),
     tangents: v.optional(method('tangents', tangents)),
     eulerOrder: v.optional(method('eulerOrder', EULER_ORDERS)),
+    ...later,
   });
 }
 
 const trackV1 = trackOf(keyV1, LECTURE_ORIENTATION_METHODS, LECTURE_TANGENT_MODES);
 const trackV2 = trackOf(keyV2, ORIENTATION_METHODS.filter((m) => !V3_ORIENTATION_METHODS.includes(m)), TANGENT_MODES);
-const trackV3 = trackOf(keyV2, ORIENTATION_METHODS, TANGENT_MODES);
+
+/** One of a timing member's `names`; the member is named in the error. */
+function timingChoice<const T extends readonly string[]>(field: 'mode' | 'ease' | 'easeScope', names: T) {
+  const unknown = v.picklist(names, (issue) => because('unknownTiming', { field, value: shortDescription(issue.input) }));
+  return v.optional(unknown, KEYS_TIMING[field] as T[number]);
+}
+
+const timing = record({ mode: timingChoice('mode', TIMING_MODES), ease: timingChoice('ease', EASES), easeScope: timingChoice('easeScope', EASE_SCOPES) });
+const trackV3 = trackOf(keyV2, ORIENTATION_METHODS, TANGENT_MODES, { timing: v.optional(timing) });
 
 const view = record({
   showTrajectory: flag('showTrajectory'),
@@ -161,7 +172,7 @@ const model = record({
   name: v.pipe(v.string(expected('modelName')), v.regex(MODEL_NAME, expected('modelName'))),
 });
 
-function documentSchema<V extends FormatVersion>(version: V, track: typeof trackV1 | typeof trackV2 | typeof trackV3) {
+function documentSchema<V extends FormatVersion>(version: V, track: v.GenericSchema) {
   return record({
     v: v.literal(version, because('notADocument')), // checked first by readVersion
     track,

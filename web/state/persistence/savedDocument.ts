@@ -11,10 +11,10 @@ export const V3_ORIENTATION_METHODS: readonly OrientationMethod[] = ['squad'];
 /**
  * The version a track is written in, the oldest that holds it (so an older build, such as an offline copy
  * still cached, opens it): 1 when it uses only the lecture's methods and no key has TCB values; 3 when its
- * orientation is one version 3 added; else 2.
+ * orientation is one version 3 added or it has a `timing`; else 2.
  */
 export function formatVersionOf(track: Track): FormatVersion {
-  if (V3_ORIENTATION_METHODS.includes(track.orientation)) return 3;
+  if (V3_ORIENTATION_METHODS.includes(track.orientation) || track.timing !== undefined) return 3;
   const lecture = LECTURE_ORIENTATION_METHODS.includes(track.orientation as LectureOrientationMethod)
     && (track.tangents === undefined || LECTURE_TANGENT_MODES.includes(track.tangents as LectureTangentMode))
     && track.keys.every((k) => k.tcb === undefined);
