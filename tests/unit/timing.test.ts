@@ -162,6 +162,25 @@ describe('timing: what the semantics promise', () => {
   });
 });
 
+describe('timing: when each key is passed (the timeline\'s marks)', () => {
+  it('the core tells the reference\'s times for every timing, and each key\'s own time without one', () => {
+    for (const timing of [undefined, ...TIMINGS]) {
+      const track: Track = { keys: BENDS, position: 'hermite', orientation: 'slerp', timing };
+      const reference = new ReferenceTrack(track);
+      const expected = reference.warp?.keyPassingTimes() ?? BENDS.map((k) => k.time);
+      for (const core of cores) {
+        const compiled = core.compile(track);
+        expected.forEach((t, i) => {
+          expect(compiled.passTime(i)).toBeCloseTo(t, 9);
+          expect(reference.curveTime(t)).toBeCloseTo(BENDS[i].time, 6);
+        });
+        expect(compiled.passTime(BENDS.length)).toBeNaN();
+        compiled.dispose();
+      }
+    }
+  });
+});
+
 describe('timing: degenerate tracks stay finite', () => {
   const still = [key(0, 1, 1), key(1, 1, 1), key(2, 1, 1)];
   const pause = [key(0, 0, 0), key(1, 2, 0), key(2, 2, 0), key(3, 2, 2)];

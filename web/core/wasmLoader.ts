@@ -14,6 +14,7 @@ export interface CoreExports {
   kf_track_destroy(track: number): void;
   kf_track_sample(track: number, time: number, out16: number): number;
   kf_track_sample_curve(track: number, t0: number, t1: number, count: number, out: number): number;
+  kf_track_pass_time(track: number, key: number): number;
   kf_track_start_time(track: number): number;
   kf_track_end_time(track: number): number;
 }
@@ -25,7 +26,7 @@ export const SAMPLE_NULL_OUTPUT = 202;
 
 const FUNCTIONS: readonly (keyof CoreExports)[] = [
   'kf_abi_version', 'kf_alloc', 'kf_free', 'kf_track_create', 'kf_last_error', 'kf_last_error_key',
-  'kf_track_destroy', 'kf_track_sample', 'kf_track_sample_curve', 'kf_track_start_time', 'kf_track_end_time',
+  'kf_track_destroy', 'kf_track_sample', 'kf_track_sample_curve', 'kf_track_pass_time', 'kf_track_start_time', 'kf_track_end_time',
 ];
 
 /**

@@ -1,4 +1,4 @@
-import { EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, TANGENT_MODES, resolvedMethods } from '../../core/types';
+import { EASES, EULER_ORDERS, KEYS_TIMING, ORIENTATION_METHODS, POSITION_METHODS, TANGENT_MODES, TIMING_MODES, resolvedMethods } from '../../core/types';
 import type { DocumentStore } from '../../state/document/DocumentStore';
 import type { EditorState } from '../../state/EditorState';
 import type { KeyCommands } from '../../state/document/KeyCommands';
@@ -77,6 +77,10 @@ export function editorActions(d: ActionDeps): Actions<EditorActionId> {
       store.apply({ type: 'setTangentMode', mode: nextInCycle(TANGENT_MODES, resolvedMethods(track()).tangents) })),
     cycleEulerOrder: act('cycleEulerOrder', () =>
       store.apply({ type: 'setEulerOrder', order: nextInCycle(EULER_ORDERS, resolvedMethods(track()).eulerOrder) })),
+    cycleTiming: act('cycleTiming', () =>
+      store.apply({ type: 'setTiming', timing: { mode: nextInCycle(TIMING_MODES, (track().timing ?? KEYS_TIMING).mode) } })),
+    cycleEase: act('cycleEase', () =>
+      store.apply({ type: 'setTiming', timing: { ease: nextInCycle(EASES, (track().timing ?? KEYS_TIMING).ease) } })),
     playPause: act('playPause', () => {
       const { start, end } = d.span();
       if (playback.playing) playback.pause();

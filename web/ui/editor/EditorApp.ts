@@ -252,7 +252,7 @@ export class EditorApp {
       tools.show(doc.track, editor.value);
       lecture.show(doc.track, editor.selected);
       runtime.pose();
-      timeline.setKeys(doc.track.keys, editor.selected);
+      timeline.setKeys(doc.track.keys, editor.selected, doc.track.keys.map((_, i) => store.compiled.passTime(i)));
       timeline.setSnap(editor.value.snap);
       menu.setDocument(doc);
       toolbar.refresh();

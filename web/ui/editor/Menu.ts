@@ -1,5 +1,5 @@
 import GUI, { type Controller } from 'lil-gui';
-import { EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, resolvedMethods, TANGENT_MODES } from '../../core/types';
+import { EASES, EASE_SCOPES, EULER_ORDERS, KEYS_TIMING, ORIENTATION_METHODS, POSITION_METHODS, resolvedMethods, TANGENT_MODES, TIMING_MODES } from '../../core/types';
 import type { Edit } from '../../state/document/Edit';
 import { MAX_PLAYBACK_SPEED, MIN_PLAYBACK_SPEED, type StudioDocument } from '../../state/document/StudioDocument';
 import type { ActionRegistry } from './ActionRegistry';
@@ -41,6 +41,7 @@ export class Menu {
     tangents: 'catmull-rom' as NonNullable<StudioDocument['track']['tangents']>,
     orientation: 'slerp' as StudioDocument['track']['orientation'],
     eulerOrder: 'XYZ' as NonNullable<StudioDocument['track']['eulerOrder']>,
+    ...KEYS_TIMING,
     showTrajectory: true,
     showKeys: true,
     showLabels: true,
@@ -51,6 +52,7 @@ export class Menu {
   private readonly buttons = Object.fromEntries([...MENU_ACTIONS, ...HOMEWORK_MENU_ACTIONS].map((id) => [id, () => this.registry.perform(id)]));
   private tangentsControl: Controller | null = null;
   private eulerControl: Controller | null = null;
+  private easeScopeControl: Controller | null = null;
   private closedFolders = new Set<number>();
   /** Whether the whole panel is folded (kept across rebuilds); on a small screen it starts folded, leaving the scene visible. */
   private panelClosed = window.matchMedia('(max-width: 900px)').matches;
@@ -78,7 +80,7 @@ export class Menu {
   /** Shows the document's settings (without sending them back as edits). */
   setDocument(doc: StudioDocument): void {
     const p = this.params;
-    Object.assign(p, resolvedMethods(doc.track), {
+    Object.assign(p, resolvedMethods(doc.track), doc.track.timing ?? KEYS_TIMING, {
       showTrajectory: doc.view.showTrajectory, showKeys: doc.view.showKeys, showLabels: doc.view.showLabels,
       playbackSpeed: doc.view.playbackSpeed, loop: doc.view.loop,
     });
@@ -90,6 +92,7 @@ export class Menu {
     for (const c of this.gui.controllersRecursive()) c.updateDisplay();
     this.tangentsControl?.enable(this.params.position === 'hermite');
     this.eulerControl?.enable(this.params.orientation === 'euler');
+    this.easeScopeControl?.enable(this.params.ease !== 'none');
   }
 
   private build(): void {
@@ -112,6 +115,14 @@ export class Menu {
       .onChange((method: typeof p.orientation) => this.handlers.edit({ type: 'setOrientationMethod', method })));
     this.eulerControl = blurAfter(methods.add(p, 'eulerOrder', EULER_ORDERS).name(t('menu.eulerOrder'))
       .onChange((order: typeof p.eulerOrder) => this.handlers.edit({ type: 'setEulerOrder', order })));
+
+    const timing = gui.addFolder(t('menu.timing'));
+    blurAfter(timing.add(p, 'mode', choices(TIMING_MODES, (m) => t(`timing.${m}`))).name(t('menu.timingMode'))
+      .onChange((mode: typeof p.mode) => this.handlers.edit({ type: 'setTiming', timing: { mode } })));
+    blurAfter(timing.add(p, 'ease', choices(EASES, (e) => t(`ease.${e}`))).name(t('menu.ease'))
+      .onChange((ease: typeof p.ease) => this.handlers.edit({ type: 'setTiming', timing: { ease } })));
+    this.easeScopeControl = blurAfter(timing.add(p, 'easeScope', choices(EASE_SCOPES, (e) => t(`easeScope.${e}`))).name(t('menu.easeScope'))
+      .onChange((easeScope: typeof p.easeScope) => this.handlers.edit({ type: 'setTiming', timing: { easeScope } })));
 
     const view = gui.addFolder(t('menu.view'));
     for (const [prop, label] of [['showTrajectory', 'menu.showTrajectory'], ['showKeys', 'menu.showKeys'], ['showLabels', 'menu.showLabels']] as const) {

@@ -7,7 +7,7 @@ export type DocumentActionId = 'undo' | 'redo' | 'save' | 'open' | 'share' | 'em
 export type EditorActionId =
   | `position:${PositionMethod}`
   | `orientation:${OrientationMethod}`
-  | 'toggleTangents' | 'cycleEulerOrder'
+  | 'toggleTangents' | 'cycleEulerOrder' | 'cycleTiming' | 'cycleEase'
   | 'playPause' | 'toStart' | 'toEnd' | 'stepBack' | 'stepForward'
   | 'addKey' | 'duplicateKey' | 'deleteKey' | 'previousKey' | 'nextKey' | 'escape'
   | 'translate' | 'rotate' | 'toggleSpace' | 'toggleSnap'
@@ -59,6 +59,8 @@ export const BINDINGS = {
   toggleTangents: [digit(6)],
   ...perValue('orientation', ORIENTATION_METHODS, (method, i) => [method === 'squad' ? shiftDigit(9) : digit(i + 7)]),
   cycleEulerOrder: [digit(0)],
+  cycleTiming: [{ key: 'a', shift: false, shown: 'A' }],
+  cycleEase: [{ key: 'a', shift: true, shown: 'Shift+A' }],
   playPause: [{ code: ['Space'], shown: 'Space' }],
   toStart: [key('Home')],
   toEnd: [key('End')],

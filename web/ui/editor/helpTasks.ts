@@ -30,7 +30,7 @@ const TASKS: readonly HelpTask[] = [
   {
     title: 'help.task.methods',
     gestures: [[menuPath('menu.title', 'menu.interpolation'), 'gesture.methods.does']],
-    actions: ['position:', 'toggleTangents', 'orientation:', 'cycleEulerOrder'],
+    actions: ['position:', 'toggleTangents', 'orientation:', 'cycleEulerOrder', 'cycleTiming', 'cycleEase'],
   },
   {
     title: 'help.task.play',
