@@ -18,6 +18,8 @@ export const WORD_CHUNKS: Readonly<Record<string, { readonly root: string; reado
       'action', 'app', 'back', 'banner', 'copy', 'dialog', 'export.loadFailed', 'file', 'gesture', 'help', 'hint',
       'homework.loadFailed', 'keyTools', 'video.loadFailed', 'legend', 'link', 'menu', 'notice', 'preset', 'slot', 'storage', 'teach',
       'theme', 'tool', 'model', 'refusal', 'trackError', 'state', 'toast', 'crowd.invalid',
+      // The timing's words: the editor's settings and badge (the player's badge names the methods only).
+      'timing', 'ease', 'easeScope', 'badge.timing',
     ],
   },
   // What the validator says of a refused or mended document: the editor's first load, the player's first refusal.

@@ -102,6 +102,38 @@ describe('interpolation methods', () => {
     await app.finish();
   });
 
+  it('A times the motion at constant speed (the badge says so, the timeline marks where each key is passed), Shift+A eases it; one undo step each', async () => {
+    const { app, time } = await openAtFixedTime();
+    const own = await poseWith(app, 'hermite', 'slerp', time);
+    await app.press('a');
+    await app.waitFor((h) => h.document().track.timing?.mode === 'constant-speed');
+    const timed = (await app.expectShownPoseFromCore()).pose;
+    expect(maxDifference(translation(timed), translation(own)), 'constant speed moves the object along the same path').toBeGreaterThan(1e-3);
+    expect(await app.menuSelect('Path speed').inputValue()).toBe('Constant speed');
+    await expectBadge(app, 2, 'Constant speed');
+    const marks = app.page.locator('.tl-pass');
+    await marks.first().waitFor();
+    const keys = await app.keys();
+    expect(await marks.count(), 'a mark for each inner key (the first and last are passed at their times)').toBe(keys.length - 2);
+    const markBox = (await marks.first().boundingBox())!;
+    const keyBox = (await app.page.locator('.tl-key').first().boundingBox())!;
+    expect(markBox.y, 'the marks sit under the key markers').toBeGreaterThan(keyBox.y + keyBox.height / 2);
+    await app.page.screenshot({ path: '/tmp/timing-constant-speed.png' });
+
+    await app.press('Shift+A');
+    await app.waitFor((h) => h.document().track.timing?.ease === 'sine');
+    await expectBadge(app, 2, 'Constant speed · Sine');
+    expect(await app.menuSelect('Ease over').isDisabled()).toBe(false);
+    await app.press('Control+z');
+    await app.waitFor((h) => h.document().track.timing?.ease === 'none');
+    await app.press('Control+z');
+    await app.waitFor((h) => h.document().track.timing === undefined);
+    await marks.first().waitFor({ state: 'detached' });
+    expect(await app.page.locator('.method-badge .badge-part').nth(2).isHidden()).toBe(true);
+    expect(maxDifference(await poseWith(app, 'hermite', 'slerp', time), own), 'undone: the keys\' own timing again').toBeLessThan(1e-12);
+    await app.finish();
+  });
+
   it('6 cycles the Hermite tangent modes and 0 the Euler order, and the pose follows', async () => {
     const { app, time } = await openAtFixedTime();
     const hermite = await poseWith(app, 'hermite', 'slerp', time);
@@ -159,7 +191,7 @@ async function expectBadgeClearOfToolbars(app: App): Promise<void> {
 }
 
 /** The method badge at the top shows `text` for the position (part 0) or the orientation (part 1), alone or followed by its detail. */
-async function expectBadge(app: App, part: 0 | 1, text: string): Promise<void> {
+async function expectBadge(app: App, part: 0 | 1 | 2, text: string): Promise<void> {
   await app.page.waitForFunction(([i, t]) => {
     const shown = document.querySelectorAll('.method-badge .badge-value')[i]?.textContent ?? '';
     return shown === t || shown.startsWith(`${t} · `);

@@ -131,6 +131,7 @@ describe('views made from the registry', () => {
       ['1', 'Position: Linear'], ['2', 'Position: Hermite'], ['3', 'Position: Bézier'], ['4', 'Position: B-spline'],
       ['5', 'Position: Interpolating B-spline'], ['6', 'Cycle Hermite tangents: Catmull-Rom → key front (+Z) → method 1 (next key difference) → method 2 (key direction) → no overshoot → TCB'],
       ['7', 'Orientation: None'], ['8', 'Orientation: Euler angles'], ['9', 'Orientation: Quaternion slerp'], ['Shift+9', 'Orientation: Quaternion squad'], ['0', 'Next Euler order'],
+      ['A', 'Timing: keys at their times ↔ constant speed'], ['Shift+A', 'Cycle ease in / ease out: none → sine → constant acceleration'],
       ['Space', 'Play / pause'], ['Home', 'Jump to start'], ['End', 'Jump to end'], ['←', 'Step back 0.1 s'], ['→', 'Step forward 0.1 s'],
       ['I', 'Add a key (after the selected key, else at the end)'], ['D / Ctrl+D', 'Duplicate the selected key'],
       ['Delete / Backspace', 'Delete the selected key'], ['[', 'Select the previous key'], [']', 'Select the next key'],

@@ -8,6 +8,7 @@ import { canonicalize } from '../../web/state/persistence/canonicalDocument';
 import { applyEdit } from '../../web/state/document/applyEdit';
 import { DEFAULT_VIEW, defaultDocument } from '../../web/state/document/StudioDocument';
 import { toSavedDocument } from '../../web/state/persistence/documentIo';
+import { canonicalStudioDocument } from '../../web/state/persistence/canonicalStudioDocument';
 import type { Track } from '../../web/core/types';
 
 const dir = 'tests/fixtures/documents/v3';
@@ -48,7 +49,8 @@ describe('format version 3', () => {
     expect(eased.track.timing).toEqual({ mode: 'constant-speed', ease: 'constant-acceleration', easeScope: 'whole' });
     expect(toSavedDocument(eased).v).toBe(3);
     const back = applyEdit(applyEdit(eased, { type: 'setTiming', timing: { mode: 'keys' } }), { type: 'setTiming', timing: { ease: 'none' } });
-    expect(back.track.timing).toBeUndefined();
+    expect(toSavedDocument(back).track.timing).toBeUndefined();
     expect(toSavedDocument(back).v).toBe(1);
+    expect(canonicalStudioDocument(back).track.timing).toBeUndefined(); // as the store keeps it
   });
 });

@@ -233,7 +233,7 @@ describe('timing: an unknown code is refused', () => {
     for (const refusal of refusals) {
       expect(refusal).toBeInstanceOf(TrackError);
       expect(refusal!.code).toBe(code);
-      expect(refusal!.message).toContain('warp-speed');
+      expect(refusal!.message).toBe(refusals[0]!.message);
     }
   });
 });

@@ -41,9 +41,9 @@ const MESSAGES: Record<TrackErrorCode, (key: number) => string> = {
   [TrackErrorCode.TimeOutOfRange]: (k) => `key ${k}: time is outside -${LARGEST_KEY_TIME} … ${LARGEST_KEY_TIME} s`,
   [TrackErrorCode.NonFiniteTcb]: (k) => `key ${k}: tension, continuity, bias are not three finite numbers`,
   [TrackErrorCode.TcbOutOfRange]: (k) => `key ${k}: tension, continuity or bias outside -1 … 1`,
-  [TrackErrorCode.UnknownTiming]: () => 'unknown timing (keys or constant-speed)',
-  [TrackErrorCode.UnknownEase]: () => 'unknown ease (none, sine or constant-acceleration)',
-  [TrackErrorCode.UnknownEaseScope]: () => 'unknown ease scope (whole or segment)',
+  [TrackErrorCode.UnknownTiming]: () => 'unknown timing',
+  [TrackErrorCode.UnknownEase]: () => 'unknown ease',
+  [TrackErrorCode.UnknownEaseScope]: () => 'unknown ease scope',
   [TrackErrorCode.PositionOutOfRange]: (k) => `key ${k}: position has a coordinate outside -${LARGEST_COORDINATE} … ${LARGEST_COORDINATE}`,
 };
 

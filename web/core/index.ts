@@ -238,18 +238,8 @@ const METHOD_FIELDS: Partial<Record<TrackErrorCode, keyof Track>> = {
 /** The TrackError for the core's refusal `code` of `doc`. */
 function refusal(code: TrackErrorCode, key: number, doc: Partial<Record<keyof Track, unknown>>): TrackError {
   const field = METHOD_FIELDS[code];
-  if (field) return new TrackError(code, key, String(doc[field]));
-  const timingField = TIMING_FIELDS[code];
-  const timing = (typeof doc.timing === 'object' && doc.timing !== null ? doc.timing : {}) as Record<string, unknown>;
-  return new TrackError(code, key, timingField ? String(timing[timingField]) : undefined);
+  return new TrackError(code, key, field ? String(doc[field]) : undefined);
 }
-
-/** The member of `timing` an unknown-timing refusal is about. */
-const TIMING_FIELDS: Partial<Record<TrackErrorCode, string>> = {
-  [TrackErrorCode.UnknownTiming]: 'mode',
-  [TrackErrorCode.UnknownEase]: 'ease',
-  [TrackErrorCode.UnknownEaseScope]: 'easeScope',
-};
 
 /** Copies `count` doubles from WASM memory (double index `from`) into `out` at `offset`. */
 function copyOut(f64: Float64Array, from: number, out: Pose, offset: number, count: number): void {

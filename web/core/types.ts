@@ -35,6 +35,11 @@ export const EASE_SCOPES: readonly EaseScope[] = ['whole', 'segment'];
 /** The keys' own timing: what a track without `timing` has. */
 export const KEYS_TIMING: Readonly<Timing> = { mode: 'keys', ease: 'none', easeScope: 'whole' };
 
+/** True for the keys' own timing with its defaults: what a track without `timing` has (and is written as). */
+export function isDefaultTiming(timing: Timing): boolean {
+  return timing.mode === KEYS_TIMING.mode && timing.ease === KEYS_TIMING.ease && timing.easeScope === KEYS_TIMING.easeScope;
+}
+
 /** True when `timing` passes every key at its own time at the curve's own pace (no warp). */
 export function isKeysTiming(timing: Timing | undefined): boolean {
   return timing === undefined || (timing.mode === 'keys' && timing.ease === 'none');

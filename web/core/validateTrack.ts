@@ -15,9 +15,9 @@ const withinCoordinateLimit = (v: readonly number[]): boolean => v.every((x) => 
 function validateTiming(timing: unknown): void {
   if (timing === undefined) return;
   const t = (typeof timing === 'object' && timing !== null ? timing : {}) as Record<string, unknown>;
-  if (!TIMING_MODES.includes(t.mode as never)) throw new TrackError(TrackErrorCode.UnknownTiming, -1, String(t.mode));
-  if (!EASES.includes(t.ease as never)) throw new TrackError(TrackErrorCode.UnknownEase, -1, String(t.ease));
-  if (!EASE_SCOPES.includes(t.easeScope as never)) throw new TrackError(TrackErrorCode.UnknownEaseScope, -1, String(t.easeScope));
+  if (!TIMING_MODES.includes(t.mode as never)) throw new TrackError(TrackErrorCode.UnknownTiming);
+  if (!EASES.includes(t.ease as never)) throw new TrackError(TrackErrorCode.UnknownEase);
+  if (!EASE_SCOPES.includes(t.easeScope as never)) throw new TrackError(TrackErrorCode.UnknownEaseScope);
 }
 
 /**

@@ -42,8 +42,8 @@ export function applyEdit(doc: StudioDocument, edit: Edit): StudioDocument {
       return withTrack(doc, { tangents: edit.mode });
     case 'setEulerOrder':
       return withTrack(doc, { eulerOrder: edit.order });
-    case 'setTiming':
-      return withTiming(doc, edit.timing);
+    case 'setTiming': // the canonical form drops the default timing (so the document needs no newer format)
+      return withTrack(doc, { timing: { ...KEYS_TIMING, ...doc.track.timing, ...edit.timing } as Timing });
     case 'setKeyTcb':
       checkIndex(doc, edit.index);
       checkNumbers(edit.tcb);
@@ -106,14 +106,6 @@ function withTcb(key: Key, tcb: Vec3): Key {
   const { tcb: _, ...plain } = key;
   const clamped = tcb.map((x) => Math.min(1, Math.max(-1, x)) + 0) as Vec3;
   return clamped.every((x) => x === 0) ? plain : { ...plain, tcb: clamped };
-}
-
-/** `doc` with its timing patched; the default timing as no field (so the document needs no newer format). */
-function withTiming(doc: StudioDocument, patch: Partial<Timing>): StudioDocument {
-  const timing: Timing = { ...KEYS_TIMING, ...doc.track.timing, ...patch };
-  const { timing: _, ...track } = doc.track;
-  const isDefault = timing.mode === KEYS_TIMING.mode && timing.ease === KEYS_TIMING.ease && timing.easeScope === KEYS_TIMING.easeScope;
-  return freezeDocument({ track: isDefault ? track : { ...track, timing }, view: doc.view });
 }
 
 function withTrack(doc: StudioDocument, patch: Partial<Track>): StudioDocument {

@@ -1,4 +1,4 @@
-import { KEYS_TIMING, type Key, type Timing, type Track } from '../../core/types';
+import { isDefaultTiming, type Key, type Track } from '../../core/types';
 import { formatVersionOf, type SavedDocument } from './savedDocument';
 import type { ViewOptions } from '../document/StudioDocument';
 import { isUnitQuat, normalizeQuat } from '../../core/quaternion';
@@ -50,18 +50,10 @@ function canonicalTrack(track: Track): Track {
     orientation: track.orientation,
     ...(track.tangents !== undefined && { tangents: track.tangents }),
     ...(track.eulerOrder !== undefined && { eulerOrder: track.eulerOrder }),
-    ...(track.timing !== undefined && !isDefaultTiming(track.timing) && { timing: canonicalTiming(track.timing) }),
+    ...(track.timing && !isDefaultTiming(track.timing) && { timing: { mode: track.timing.mode, ease: track.timing.ease, easeScope: track.timing.easeScope } }),
   };
 }
 
-/** The keys' own timing with its default ease: written as no `timing` at all (an older format holds it). */
-function isDefaultTiming(timing: Timing): boolean {
-  return timing.mode === KEYS_TIMING.mode && timing.ease === KEYS_TIMING.ease && timing.easeScope === KEYS_TIMING.easeScope;
-}
-
-function canonicalTiming(timing: Timing): Timing {
-  return { mode: timing.mode, ease: timing.ease, easeScope: timing.easeScope };
-}
 
 function canonicalKey(key: Key): Key {
   const rotation = isUnitQuat(key.rotation) ? key.rotation : normalizeQuat(key.rotation);

@@ -20,6 +20,8 @@ import { editorActions } from './EditorActions';
 import { HelpOverlay } from './HelpOverlay';
 import { Menu } from './Menu';
 import { MethodBadge } from './MethodBadge';
+import { TimingBadge } from './TimingBadge';
+import { TimelinePassMarks } from './TimelinePassMarks';
 import { ModelFileInput } from './ModelFileInput';
 import { ModelImport } from './ModelImport';
 import { KeyboardShortcuts } from './KeyboardShortcuts';
@@ -207,6 +209,7 @@ export class EditorApp {
     history.subscribe(() => toolbar.refresh());
     const examples = new ExamplesMenu(overlay, localizer, (id) => teaching.openPreset(id));
     const badge = new MethodBadge(dock.info, localizer);
+    const timingBadge = new TimingBadge(badge.root, localizer);
     const display = new DisplayMenu(localizer, prefs, presentation);
     presentation.onChange(() => {
       toolbar.refresh();
@@ -237,6 +240,7 @@ export class EditorApp {
       toStart: () => registry.perform('toStart'),
       toEnd: () => registry.perform('toEnd'),
     });
+    const passMarks = new TimelinePassMarks(timeline);
 
     runtime.onPose(() => timeline.setTime(playback.time, playback.playing));
     runtime.onFrame((time) => {
@@ -252,11 +256,13 @@ export class EditorApp {
       tools.show(doc.track, editor.value);
       lecture.show(doc.track, editor.selected);
       runtime.pose();
-      timeline.setKeys(doc.track.keys, editor.selected, doc.track.keys.map((_, i) => store.compiled.passTime(i)));
+      passMarks.set(doc.track.keys.map((_, i) => store.compiled.passTime(i)), doc.track.keys.map((k) => k.time));
+      timeline.setKeys(doc.track.keys, editor.selected);
       timeline.setSnap(editor.value.snap);
       menu.setDocument(doc);
       toolbar.refresh();
       badge.setTrack(doc.track);
+      timingBadge.setTrack(doc.track);
       describeStage(scene.stage.renderer.domElement, localizer, doc.track);
     };
     store.subscribe(show);

@@ -1,18 +1,15 @@
 import type { Track } from '../../core/types';
 import { element } from '../dom';
-import { methodWords, timingWords } from '../methodWords';
+import { methodWords } from '../methodWords';
 import type { Localizer } from '../strings';
 
 /** The current methods in large type at the top centre (readable from the back of a lecture hall); flashes on change. */
 export class MethodBadge {
-  private readonly root = element('div', 'method-badge');
+  readonly root = element('div', 'method-badge');
   private readonly position = element('span', 'badge-value');
   private readonly orientation = element('span', 'badge-value');
   private readonly positionName = element('span', 'badge-name');
   private readonly orientationName = element('span', 'badge-name');
-  private readonly timingPart = element('span', 'badge-part');
-  private readonly timing = element('span', 'badge-value');
-  private readonly timingName = element('span', 'badge-name');
   private track: Track | null = null;
   private shown = '';
 
@@ -21,8 +18,7 @@ export class MethodBadge {
     a.append(this.positionName, this.position);
     const b = element('span', 'badge-part');
     b.append(this.orientationName, this.orientation);
-    this.timingPart.append(this.timingName, this.timing);
-    this.root.append(a, b, this.timingPart);
+    this.root.append(a, b);
     this.root.setAttribute('aria-live', 'polite');
     parent.append(this.root);
     localizer.bind(() => this.render());
@@ -42,11 +38,7 @@ export class MethodBadge {
     const { position, orientation } = methodWords(this.localizer, track);
     this.position.textContent = position;
     this.orientation.textContent = orientation;
-    const timing = timingWords(this.localizer, track);
-    this.timingPart.hidden = timing === null;
-    this.timingName.textContent = t('badge.timing');
-    this.timing.textContent = timing ?? '';
-    const key = `${track.position}|${track.tangents}|${track.orientation}|${track.eulerOrder}|${timing}`;
+    const key = `${track.position}|${track.tangents}|${track.orientation}|${track.eulerOrder}`;
     if (this.shown && key !== this.shown) this.flash();
     this.shown = key;
   }
