@@ -26,7 +26,7 @@ export const SAMPLE_NULL_OUTPUT = 202;
 
 const FUNCTIONS: readonly (keyof CoreExports)[] = [
   'kf_abi_version', 'kf_alloc', 'kf_free', 'kf_track_create', 'kf_last_error', 'kf_last_error_key',
-  'kf_track_destroy', 'kf_track_sample', 'kf_track_sample_curve', 'kf_track_pass_time', 'kf_track_start_time', 'kf_track_end_time',
+  'kf_track_destroy', 'kf_track_sample', 'kf_track_sample_curve', 'kf_track_start_time', 'kf_track_end_time',
 ];
 
 /**

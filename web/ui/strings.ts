@@ -634,7 +634,6 @@ const STRINGS = {
   'reason.timesNotIncreasing': { ja: 'キー{key}の時刻はキー{previous}より後にしてください。', en: 'key {key}’s time must be after key {previous}’s' },
   'reason.keysTooClose': { ja: 'キー{key}の時刻はキー{previous}より {gap} 秒以上後にしてください。', en: 'key {key}’s time must be at least {gap} s after key {previous}’s' },
   'reason.unknownMethod': { ja: '未知の{field}の方法「{value}」です。', en: 'unknown {field} method “{value}”' },
-  'reason.unknownTiming': { ja: '動きのタイミングの指定（{field}）「{value}」は、このバージョンでは読めません。', en: 'unknown timing {field} “{value}”' },
   'reason.badTcb': { ja: '張力・連続性・バイアスはそれぞれ −1〜1 の数値にしてください。', en: 'tension, continuity and bias must each be a number from −1 to 1' },
   'reason.zeroRotation': { ja: '向きの四元数の長さが0です。', en: 'the rotation quaternion has zero length' },
   'reason.cameraAtTarget': { ja: 'カメラが注視点と同じ位置にあります。', en: 'the camera is at the point it looks at' },

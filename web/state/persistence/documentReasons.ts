@@ -15,8 +15,7 @@ export const ERROR_REASONS = [
   'tooManyKeys', // params.count keys, more than params.max
   'timesNotIncreasing', // params.key's time is not after params.previous's
   'keysTooClose', // params.key's time is after params.previous's by less than params.gap seconds
-  'unknownMethod', // params.field ('position', 'orientation', 'tangents', 'eulerOrder') is params.value
-  'unknownTiming', // the timing's params.field ('mode', 'ease', 'easeScope') is params.value
+  'unknownMethod', // params.field ('position', 'orientation', 'tangents', 'eulerOrder', 'timing.mode' …) is params.value
   'zeroRotation', // a key's quaternion is all zeros
   'badTcb', // a key's tension, continuity or bias is not a finite number within −1 … 1
   'cameraAtTarget', // the camera sits on the point it looks at
@@ -63,7 +62,6 @@ const MESSAGES: Record<ErrorReason | NoteReason, (p: ReasonParams) => string> = 
   timesNotIncreasing: (p) => `key ${p.key}'s time must be greater than key ${p.previous}'s`,
   keysTooClose: (p) => `key ${p.key}'s time must be at least ${p.gap} s after key ${p.previous}'s`,
   unknownMethod: (p) => `unknown ${p.field} method "${p.value}"`,
-  unknownTiming: (p) => `unknown timing ${p.field} "${p.value}"`,
   zeroRotation: () => 'the rotation quaternion has zero length',
   badTcb: () => 'tension, continuity and bias must each be a number from -1 to 1',
   cameraAtTarget: () => 'the camera is at the point it looks at',

@@ -144,13 +144,12 @@ function trackOf<E extends v.ObjectEntries>(key: typeof keyV1 | typeof keyV2, or
 const trackV1 = trackOf(keyV1, LECTURE_ORIENTATION_METHODS, LECTURE_TANGENT_MODES);
 const trackV2 = trackOf(keyV2, ORIENTATION_METHODS.filter((m) => !V3_ORIENTATION_METHODS.includes(m)), TANGENT_MODES);
 
-/** One of a timing member's `names`; the member is named in the error. */
-function timingChoice<const T extends readonly string[]>(field: 'mode' | 'ease' | 'easeScope', names: T) {
-  const unknown = v.picklist(names, (issue) => because('unknownTiming', { field, value: shortDescription(issue.input) }));
-  return v.optional(unknown, KEYS_TIMING[field] as T[number]);
-}
-
-const timing = record({ mode: timingChoice('mode', TIMING_MODES), ease: timingChoice('ease', EASES), easeScope: timingChoice('easeScope', EASE_SCOPES) });
+// A member left out takes its default; an unknown one is refused naming it ('timing.ease').
+const timing = record({
+  mode: v.optional(method('timing.mode', TIMING_MODES), KEYS_TIMING.mode),
+  ease: v.optional(method('timing.ease', EASES), KEYS_TIMING.ease),
+  easeScope: v.optional(method('timing.easeScope', EASE_SCOPES), KEYS_TIMING.easeScope),
+});
 const trackV3 = trackOf(keyV2, ORIENTATION_METHODS, TANGENT_MODES, { timing: v.optional(timing) });
 
 const view = record({
