@@ -6,7 +6,7 @@ import { solveInterpolatingBSpline, bsplineWithPhantoms } from './bsplineControl
 import type { MotionSide } from './Core';
 import { normalizeKeyRotation } from './quaternion';
 import { TrackError, TrackErrorCode } from './TrackError';
-import { resolvedMethods, type EulerOrder, type TangentMode, type Track } from './types';
+import { KEYS_TIMING, resolvedMethods, type EulerOrder, type TangentMode, type Track } from './types';
 import { validateTrack } from './validateTrack';
 import { v3, v4 } from './float64';
 import { rotationVector, slerpShortest } from './slerpMath';
@@ -69,7 +69,8 @@ export class ReferenceTrack {
     this.squadKeys = track.orientation === 'squad' ? hemisphereChain(this.rotations) : [];
     this.squadInner = track.orientation === 'squad' ? squadInnerPoints(this.squadKeys, this.times) : [];
     this.squadSpans = this.squadKeys.slice(1).map((q1, i) => makeSquadSpan(this.squadKeys[i], q1, this.squadInner[i], this.squadInner[i + 1]));
-    this.warp = TimeWarp.of(this.times, track.timing, (i, s) => this.speedOnSegment(i, s), this.keyCount > 1 ? this.pathScale() : 1);
+    const timing = track.timing && { ...KEYS_TIMING, ...track.timing }; // a member left out is its default, as in the core
+    this.warp = TimeWarp.of(this.times, timing, (i, s) => this.speedOnSegment(i, s), this.keyCount > 1 ? this.pathScale() : 1);
   }
 
   /** The curve's own time the motion is at at sample `time`: `time` itself without a warp. */

@@ -183,11 +183,10 @@ function asDocument(track: unknown): Partial<Record<keyof Track, unknown>> {
   return (typeof track === 'object' && track !== null ? track : {}) as Partial<Record<keyof Track, unknown>>;
 }
 
-/** The timing's three wire codes: 0s when absent (the keys' own), -1 for a member that is not in its list. */
+/** The timing's three wire codes: a member left out is its default (0), one not in its list -1. */
 function timingCodes(timing: unknown): [number, number, number] {
-  if (timing === undefined) return [0, 0, 0];
-  const t = (typeof timing === 'object' && timing !== null ? timing : {}) as Record<string, unknown>;
-  return [methodCode(TIMING_MODES, t.mode), methodCode(EASES, t.ease), methodCode(EASE_SCOPES, t.easeScope)];
+  const t = asDocument(timing) as Record<string, unknown>;
+  return [optionalMethodCode(TIMING_MODES, t.mode), optionalMethodCode(EASES, t.ease), optionalMethodCode(EASE_SCOPES, t.easeScope)];
 }
 
 /** Calls `call` with `track`'s wire arguments (kf_track_create's) while its keys are in WASM memory; returns what it returns. */

@@ -11,13 +11,13 @@ function isFiniteTuple(v: unknown, n: number): v is number[] {
 
 const withinCoordinateLimit = (v: readonly number[]): boolean => v.every((x) => Math.abs(x) <= LARGEST_COORDINATE);
 
-/** Throws the core's refusal of a timing that is not one of the lists' (an absent one is the keys' own). */
+/** Throws the core's refusal of a timing member that is not one of its list's (a member left out is its default). */
 function validateTiming(timing: unknown): void {
-  if (timing === undefined) return;
   const t = (typeof timing === 'object' && timing !== null ? timing : {}) as Record<string, unknown>;
-  if (!TIMING_MODES.includes(t.mode as never)) throw new TrackError(TrackErrorCode.UnknownTiming);
-  if (!EASES.includes(t.ease as never)) throw new TrackError(TrackErrorCode.UnknownEase);
-  if (!EASE_SCOPES.includes(t.easeScope as never)) throw new TrackError(TrackErrorCode.UnknownEaseScope);
+  const known = (names: readonly string[], name: unknown) => name === undefined || names.includes(name as string);
+  if (!known(TIMING_MODES, t.mode)) throw new TrackError(TrackErrorCode.UnknownTiming);
+  if (!known(EASES, t.ease)) throw new TrackError(TrackErrorCode.UnknownEase);
+  if (!known(EASE_SCOPES, t.easeScope)) throw new TrackError(TrackErrorCode.UnknownEaseScope);
 }
 
 /**
