@@ -163,18 +163,17 @@ describe('timing: what the semantics promise', () => {
 });
 
 describe('timing: when each key is passed (the timeline\'s marks)', () => {
-  it('the core tells the reference\'s times for every timing, and each key\'s own time without one', () => {
-    for (const timing of [undefined, ...TIMINGS]) {
+  it('the core\'s object is at each key at the reference\'s passing time, under every timing', () => {
+    for (const timing of TIMINGS) {
       const track: Track = { keys: BENDS, position: 'hermite', orientation: 'slerp', timing };
-      const reference = new ReferenceTrack(track);
-      const expected = reference.warp?.keyPassingTimes() ?? BENDS.map((k) => k.time);
+      const passing = new ReferenceTrack(track).warp!.keyPassingTimes();
       for (const core of cores) {
         const compiled = core.compile(track);
-        expected.forEach((t, i) => {
-          expect(compiled.passTime(i)).toBeCloseTo(t, 9);
-          expect(reference.curveTime(t)).toBeCloseTo(BENDS[i].time, 6);
+        const pose = new Float64Array(16);
+        passing.forEach((t, i) => {
+          compiled.sample(t, pose);
+          expect(Math.hypot(pose[12] - BENDS[i].position[0], pose[13] - BENDS[i].position[1], pose[14] - BENDS[i].position[2])).toBeLessThan(1e-6);
         });
-        expect(compiled.passTime(BENDS.length)).toBeNaN();
         compiled.dispose();
       }
     }

@@ -67,12 +67,6 @@ int32_t kf_track_sample_motion(const kf::Track* track, double time, int32_t side
   return int32_t(kf::sampleMotion(*track, time, kf::Side(side), out9));
 }
 
-// When the motion passes key `key`: its own time unless the track's timing moves it (NaN for no such key).
-KF_EXPORT(kf_track_pass_time) double kf_track_pass_time(const kf::Track* track, int32_t key) {
-  if (track == nullptr || key < 0 || key >= track->keyCount) return NAN;
-  return track->warp ? kf::keyPassTime(*track->warp, key) : track->times[key];
-}
-
 KF_EXPORT(kf_track_start_time) double kf_track_start_time(const kf::Track* track) {
   return track ? track->times[0] : NAN;
 }

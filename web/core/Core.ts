@@ -19,8 +19,6 @@ export interface CompiledTrack {
    * ('right') or before it ('left'); 0 where the pose is held. Returns `out`. Throws TrackError for a non-finite time.
    */
   sampleMotion<T extends Pose>(time: number, side: MotionSide, out: T, offset?: number): T;
-  /** When the motion passes key `index`: its own time, unless the track's timing moves it (README, "Timing"). */
-  passTime(index: number): number;
   /** Frees the WASM memory; the handle is unusable afterwards. */
   dispose(): void;
 }

@@ -42,8 +42,8 @@ const MESSAGES: Record<TrackErrorCode, (key: number) => string> = {
   [TrackErrorCode.NonFiniteTcb]: (k) => `key ${k}: tension, continuity, bias are not three finite numbers`,
   [TrackErrorCode.TcbOutOfRange]: (k) => `key ${k}: tension, continuity or bias outside -1 … 1`,
   [TrackErrorCode.UnknownTiming]: () => 'unknown timing',
-  [TrackErrorCode.UnknownEase]: () => 'unknown ease',
-  [TrackErrorCode.UnknownEaseScope]: () => 'unknown ease scope',
+  [TrackErrorCode.UnknownEase]: () => 'unknown timing',
+  [TrackErrorCode.UnknownEaseScope]: () => 'unknown timing',
   [TrackErrorCode.PositionOutOfRange]: (k) => `key ${k}: position has a coordinate outside -${LARGEST_COORDINATE} … ${LARGEST_COORDINATE}`,
 };
 

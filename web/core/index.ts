@@ -294,10 +294,6 @@ class WasmCompiledTrack implements CompiledTrack {
     return out;
   }
 
-  passTime(index: number): number {
-    return this.context.exports.kf_track_pass_time(this.live(), index);
-  }
-
   dispose(): void {
     if (this.handle === 0) return;
     this.context.finalizer.unregister(this);

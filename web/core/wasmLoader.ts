@@ -14,7 +14,6 @@ export interface CoreExports {
   kf_track_destroy(track: number): void;
   kf_track_sample(track: number, time: number, out16: number): number;
   kf_track_sample_curve(track: number, t0: number, t1: number, count: number, out: number): number;
-  kf_track_pass_time(track: number, key: number): number;
   kf_track_start_time(track: number): number;
   kf_track_end_time(track: number): number;
 }

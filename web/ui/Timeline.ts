@@ -70,8 +70,6 @@ export class Timeline {
   private readonly field = element('input', 'tl-field');
   private readonly fieldUnit = element('span', 'tl-field-unit');
   private markers: HTMLElement[] = [];
-  /** Called after each layout with the track's time-to-x and element, to draw beside the markers (the editor's pass marks). */
-  onLayout: ((timeToX: (time: number) => number, track: HTMLElement) => void) | null = null;
   /** The shortest time between two keys (Infinity for one key). */
   private closestGap = Infinity;
   private readonly touch = window.matchMedia('(pointer: coarse)').matches;
@@ -236,7 +234,6 @@ export class Timeline {
     const last = this.timeToX(this.keys[this.keys.length - 1]?.time ?? 0, width);
     this.span.style.left = `${first}px`;
     this.span.style.width = `${last - first}px`;
-    this.onLayout?.((time) => this.timeToX(time, width), this.track);
     if (anchor !== null) this.track.scrollLeft = this.timeToX(this.keys[this.selected!].time, width) - anchor;
     this.showTime(this.time, this.touch && anchor === null);
   }

@@ -80,24 +80,7 @@ double arcInverse(const ArcSegment& arc, double target) {
   return s;
 }
 
-// The x in [0, 1] where the ease reaches y (every ease increases): bisection.
-double easeInverse(Ease ease, double y) {
-  double lo = 0, hi = 1;
-  for (int32_t k = 0; k < 60; ++k) {
-    const double middle = (lo + hi) / 2;
-    if (easeAt(ease, middle).value < y) lo = middle;
-    else hi = middle;
-  }
-  return (lo + hi) / 2;
-}
-
 }  // namespace
-
-double keyPassTime(const TimeWarp& warp, int32_t key) {
-  if (key == 0 || key == warp.keyCount - 1) return warp.times[key];
-  const double b = warp.breaks[key];  // an ease per segment maps each breakpoint to itself
-  return warp.start + warp.span * (warp.scope == EaseScope::Segment ? b : easeInverse(warp.ease, b));
-}
 
 double arcLengthBetween(const ArcSegment& arc, double s0, double s1) {
   const double half = (s1 - s0) / 2, middle = (s0 + s1) / 2;

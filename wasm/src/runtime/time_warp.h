@@ -43,9 +43,6 @@ WarpedTime warpTime(const TimeWarp& warp, double t);
 void warpRates(const TimeWarp& warp, const WarpedTime& warped, Vec3 velocity, Vec3 acceleration, double* first,
                double* second);
 
-// The time at which the motion passes key `key` (0 <= key < keyCount): where the curve time is the key's own.
-double keyPassTime(const TimeWarp& warp, int32_t key);
-
 // Arc length of segment `arc` from s0 to s1 (5-point Gauss–Legendre over [s0, s1]).
 double arcLengthBetween(const ArcSegment& arc, double s0, double s1);
 

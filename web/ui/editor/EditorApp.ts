@@ -256,8 +256,8 @@ export class EditorApp {
       tools.show(doc.track, editor.value);
       lecture.show(doc.track, editor.selected);
       runtime.pose();
-      passMarks.set(doc.track.keys.map((_, i) => store.compiled.passTime(i)), doc.track.keys.map((k) => k.time));
       timeline.setKeys(doc.track.keys, editor.selected);
+      passMarks.set(doc.track);
       timeline.setSnap(editor.value.snap);
       menu.setDocument(doc);
       toolbar.refresh();
