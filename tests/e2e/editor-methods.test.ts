@@ -119,6 +119,13 @@ describe('interpolation methods', () => {
     const keyBox = (await app.page.locator('.tl-key').first().boundingBox())!;
     expect(markBox.y, 'the marks sit under the key markers').toBeGreaterThan(keyBox.y + keyBox.height / 2);
     await app.page.screenshot({ path: '/tmp/timing-constant-speed.png' });
+    // The report's inspector says the timing is not the lecture's UpdateModelMat, and its mat[16] is still the shown pose.
+    await app.press('u');
+    await app.waitFor((h) => !h.homeworkLoading() && h.inspector()?.visible === true);
+    await app.page.locator('.inspector-panel .insp-note', { hasText: 'not part of the lecture' }).waitFor();
+    const mat = (await app.read((h) => h.inspector()))!.mat;
+    expect(maxDifference(mat, timed), 'the inspector computes at the curve time the timing gives').toBeLessThan(1e-6);
+    await app.press('u');
 
     await app.press('Shift+A');
     await app.waitFor((h) => h.document().track.timing?.ease === 'sine');

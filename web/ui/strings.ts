@@ -463,6 +463,10 @@ const STRINGS = {
     ja: '球面四角形補間（squad）は講義の補間方法ではなく、UpdateModelMat にはありません。q と mat はこのアプリの値です。',
     en: 'Squad is not one of the lecture\'s methods: UpdateModelMat has none. q and mat are this app\'s values.',
   },
+  'inspector.timing': {
+    ja: 'タイミング (等速・イーズ) は講義の UpdateModelMat にはありません。ここでは再生位置 t = {t} 秒を、タイミングが対応づける time = {time} 秒として計算しています。',
+    en: 'The timing (constant speed, ease) is not part of the lecture\'s UpdateModelMat: this computes it at time = {time} s, where the timing puts the playhead t = {t} s.',
+  },
   'inspector.negated': { ja: '< 0 なので −q1 を使う (短い方の弧)', en: '< 0: −q1 is used (the shorter arc)' },
   'inspector.copyLabel': { ja: 'C の配列として書いた mat[16]', en: 'mat[16] written as a C array' },
   'inspector.mat': { ja: 'mat[16] (列優先: glMultMatrixf に渡す並び)', en: 'mat[16] (column-major, as glMultMatrixf takes it)' },

@@ -40,6 +40,7 @@ export class InspectorPanel {
   private readonly header: PanelHeader;
   private readonly timeLine = element('p', 'insp-time');
   private readonly note = element('p', 'insp-note');
+  private readonly timingNote = element('p', 'insp-note');
   private readonly segmentHeading = element('h3', 'insp-heading');
   private readonly positionHeading = element('h3', 'insp-heading');
   private readonly orientationHeading = element('h3', 'insp-heading');
@@ -55,6 +56,8 @@ export class InspectorPanel {
   private readonly csvButton: HTMLButtonElement;
   private readonly trace = createTrace();
   private reference: ReferenceTrack | null = null;
+  /** The track with its timing, for the curve time it maps the playhead to (null: the keys' own timing). */
+  private timed: ReferenceTrack | null = null;
   private shownTrack: Track | null = null;
   private shownTime = NaN;
 
@@ -87,7 +90,7 @@ export class InspectorPanel {
     this.csvButton = button('hw-button insp-csv', () => this.saveCsv());
     const csv = element('div', 'insp-csv-row');
     csv.append(this.stepLabel, this.csvButton);
-    this.root.append(this.header.root, this.timeLine, this.note, this.segmentHeading, segment, this.positionHeading, position,
+    this.root.append(this.header.root, this.timeLine, this.timingNote, this.note, this.segmentHeading, segment, this.positionHeading, position,
       this.orientationHeading, orientation, this.matHeading, grid, this.copy.root, csv);
     // The panel is named by its title (two asides are open at once).
     this.header.heading.id = 'inspector-title';
@@ -109,10 +112,19 @@ export class InspectorPanel {
   /** Shows the computation for `track` at `time` (only what changed is rewritten). */
   update(track: Track, time: number): void {
     if (!this.visible || (track === this.shownTrack && time === this.shownTime)) return;
-    if (track !== this.shownTrack) this.reference = new ReferenceTrack(track);
+    if (track !== this.shownTrack) {
+      // The lecture's UpdateModelMat has no timing: it is shown at the curve time the timing maps the playhead to.
+      const { timing: _, ...lecture } = track;
+      this.reference = new ReferenceTrack(lecture);
+      const timed = track.timing ? new ReferenceTrack(track) : null;
+      this.timed = timed?.warp ? timed : null;
+    }
     this.shownTrack = track;
     this.shownTime = time;
-    const trace = traceUpdateModelMat(this.trace, this.reference!, time);
+    const curveTime = this.timed ? this.timed.curveTime(time) : time;
+    const trace = traceUpdateModelMat(this.trace, this.reference!, curveTime);
+    setText(this.timingNote, this.timed ? this.deps.localizer.t('inspector.timing', { t: fixed(time, 3), time: fixed(curveTime, 3) }) : '');
+    this.timingNote.hidden = this.timed === null;
     this.showSegment(trace);
     this.showPosition(trace);
     this.showOrientation(trace);
