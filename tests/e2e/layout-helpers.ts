@@ -78,6 +78,17 @@ export function layoutProblems(page: Page, phone: boolean): Promise<string[]> {
     for (const [e, r] of ui) {
       if (Math.min(r.right, free.right) - Math.max(r.left, free.left) > 0.5 && Math.min(r.bottom, free.bottom) - Math.max(r.top, free.top) > 0.5) problems.push(`${name(e)} is over the free area of the 3D view`);
     }
+    // The compare legend's entries are never under a panel (the legend stays on top while the column scrolls).
+    for (const chip of document.querySelectorAll('.compare-chip')) {
+      if (!shown(chip)) continue;
+      // Only the part in view of a legend that scrolls (sideways on a sheet, with the notes or the column).
+      const box = seen(chip.closest('.compare-panel')!);
+      const r = chip.getBoundingClientRect();
+      const [x, y] = [(r.left + r.right) / 2, (r.top + r.bottom) / 2];
+      if (!inside(box, x, y) || x > innerWidth) continue;
+      const top = document.elementFromPoint(x, y);
+      if (!chip.contains(top)) problems.push(`the legend's ${chip.textContent}: ${name(top)} is on top`);
+    }
     const keys = hook.document().track.keys;
     keys.forEach((_, i) => {
       const p = hook.keyScreenPosition(i)!;
