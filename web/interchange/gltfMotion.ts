@@ -38,7 +38,10 @@ export interface GltfMotion {
 
 /** The document's motion as glTF samplers: the position exactly, the orientation exactly or resampled (see rotationSampler). */
 export function gltfMotion(track: Track, eulerToleranceDegrees = EULER_TOLERANCE_DEGREES): GltfMotion {
-  const ref = new ReferenceTrack(track);
+  // The samplers' keys are the document's keys at their own times, so they carry the keys' own timing (a timing's
+  // warped motion would need resampling, which this exporter does not do yet).
+  const { timing: _, ...keysTimed } = track;
+  const ref = new ReferenceTrack(keysTimed);
   const timeShift = Math.max(0, -ref.times[0]);
   const position = positionSampler(ref);
   const rotation = rotationSampler(ref, (eulerToleranceDegrees * Math.PI) / 180);
