@@ -36,7 +36,7 @@ export const WORD_CHUNKS: Readonly<Record<string, { readonly root: string; reado
       // An example's point is shown only in its caption, by the teaching views (the menu shows its title).
       'preset.bspline-loop.point', 'preset.bezier-joints.point', 'preset.euler-long-way.point', 'preset.gimbal-lock.point',
       'preset.negated-quaternion.point', 'preset.tcb-tension.point', 'preset.tcb-continuity.point', 'preset.clamped-overshoot.point',
-      'preset.squad-smooth.point',
+      'preset.squad-smooth.point', 'preset.bend-speed.point',
     ],
   },
   crowd: { root: 'web/ui/crowd/CrowdPage.ts', words: ['crowd'] },

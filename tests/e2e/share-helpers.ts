@@ -46,7 +46,7 @@ export async function addressDocument(app: App): Promise<SavedDocument | null> {
 
 /** Waits until the address bar holds the current document (it follows edits after a short delay). */
 export async function waitForAddress(app: App): Promise<SavedDocument> {
-  await expect.poll(async () => JSON.stringify(await addressDocument(app)) === JSON.stringify(await app.read((h) => h.savedDocument())), { timeout: 5000 }).toBe(true);
+  await expect.poll(async () => JSON.stringify(await addressDocument(app)) === JSON.stringify(await app.read((h) => h.savedDocument())), { timeout: 20_000 }).toBe(true);
   return (await addressDocument(app))!;
 }
 

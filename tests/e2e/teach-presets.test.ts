@@ -223,6 +223,28 @@ const POINTS: Record<PresetId, (page: Page) => Promise<void>> = {
     expect(await page.locator('.explain-panel .katex-error').count()).toBe(0);
     expect(await page.locator('.explain-panel').textContent()).toMatch(/slerp/);
   },
+  /** At the keys' times the core's speed in the bend is under half that on the straights; A makes it one speed (1e-3), the plot flat, and marks the inner keys' passing times. */
+  'bend-speed': async (page) => {
+    const { track } = presetById('bend-speed').document;
+    const [start, end] = [track.keys[0].time, track.keys[track.keys.length - 1].time];
+    const speeds = async () => {
+      const dt = 1e-4;
+      const times = Array.from({ length: 41 }, (_, i) => start + 0.05 + (i / 40) * (end - start - 0.1)).flatMap((t) => [t, t + dt]);
+      const p = await read(page, (h, ts) => ts.map((t) => h.sampleCore(t).slice(12, 15)), times);
+      return Array.from({ length: times.length / 2 }, (_, i) => Math.hypot(...[0, 1, 2].map((c) => p[2 * i + 1][c] - p[2 * i][c])) / dt);
+    };
+    const atKeys = await speeds();
+    expect(Math.min(...atKeys) / Math.max(...atKeys)).toBeLessThan(0.5);
+    await page.keyboard.press('a');
+    await page.waitForFunction(() => window.__keyframeStudio!.document().track.timing?.mode === 'constant-speed');
+    const even = await speeds();
+    expect(Math.min(...even) / Math.max(...even)).toBeGreaterThan(1 - 1e-3);
+    await expect.poll(() => page.locator('.tl-pass').count()).toBe(track.keys.length - 2);
+    await expect.poll(async () => {
+      const series = (await teaching(page)).plots.speed.series[0];
+      return series.min / series.max;
+    }).toBeGreaterThan(0.99);
+  },
 };
 
 /** The unit quaternion (x, y, z, w) of a column-major pose's rotation (w ≥ 0 for these gentle turns' poses; the sign cancels in turnRate). */

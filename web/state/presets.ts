@@ -5,7 +5,7 @@ import { DEFAULT_VIEW, freezeDocument, quatFromYawPitchRoll, type StudioDocument
 import { DEFAULT_TEACH_FIELDS, type TeachFields } from './TeachState';
 
 export type PresetId = 'bspline-loop' | 'bezier-joints' | 'euler-long-way' | 'gimbal-lock' | 'negated-quaternion'
-  | 'tcb-tension' | 'tcb-continuity' | 'clamped-overshoot' | 'squad-smooth';
+  | 'tcb-tension' | 'tcb-continuity' | 'clamped-overshoot' | 'squad-smooth' | 'bend-speed';
 
 /**
  * An example: its document and the teaching views that show its point, no more — only the plots it is about
@@ -46,7 +46,7 @@ function bsplineLoop(): Preset {
   return {
     id: 'bspline-loop',
     document: documentOf({ keys, position: 'bspline', orientation: 'slerp', tangents: 'catmull-rom', eulerOrder: 'XYZ' }),
-    teach: { ...DEFAULT_TEACH_FIELDS, compare: true, construction: true, hiddenPositions: ['hermite', 'bezier'], hiddenOrientations: ['none', 'euler', 'slerp'] },
+    teach: { ...DEFAULT_TEACH_FIELDS, compare: true, construction: true, hiddenPositions: ['hermite', 'bezier'], hiddenOrientations: ['none', 'euler', 'slerp', 'squad'] },
   };
 }
 
@@ -85,7 +85,7 @@ function eulerLongWay(): Preset {
   return {
     id: 'euler-long-way',
     document: documentOf({ keys, position: 'hermite', orientation: 'euler', tangents: 'catmull-rom', eulerOrder: 'YXZ' }),
-    teach: { ...DEFAULT_TEACH_FIELDS, compare: true, plots: true, shownPlots: ['angular'], hiddenPositions: ['linear', 'hermite', 'bezier', 'bspline', 'bspline-interpolating'], hiddenOrientations: ['none'] },
+    teach: { ...DEFAULT_TEACH_FIELDS, compare: true, plots: true, shownPlots: ['angular'], hiddenPositions: ['linear', 'hermite', 'bezier', 'bspline', 'bspline-interpolating'], hiddenOrientations: ['none', 'squad'] },
   };
 }
 
@@ -102,7 +102,7 @@ function gimbalLock(): Preset {
   return {
     id: 'gimbal-lock',
     document: documentOf({ keys, position: 'hermite', orientation: 'euler', tangents: 'catmull-rom', eulerOrder: 'YXZ' }),
-    teach: { ...DEFAULT_TEACH_FIELDS, compare: true, plots: true, shownPlots: ['angular'], hiddenPositions: ['linear', 'hermite', 'bezier', 'bspline', 'bspline-interpolating'], hiddenOrientations: ['none'] },
+    teach: { ...DEFAULT_TEACH_FIELDS, compare: true, plots: true, shownPlots: ['angular'], hiddenPositions: ['linear', 'hermite', 'bezier', 'bspline', 'bspline-interpolating'], hiddenOrientations: ['none', 'squad'] },
   };
 }
 
@@ -132,7 +132,7 @@ function negatedQuaternion(): Preset {
     // Slerp beside naive slerp (no check of the dot product's sign), which takes the long way into key 3.
     teach: {
       ...DEFAULT_TEACH_FIELDS, compare: true, plots: true, shownPlots: ['angular'], naiveSlerp: true,
-      hiddenPositions: ['linear', 'hermite', 'bezier', 'bspline', 'bspline-interpolating'], hiddenOrientations: ['none', 'euler'],
+      hiddenPositions: ['linear', 'hermite', 'bezier', 'bspline', 'bspline-interpolating'], hiddenOrientations: ['none', 'euler', 'squad'],
     },
   };
 }
@@ -209,10 +209,30 @@ function squadSmooth(): Preset {
   };
 }
 
+/**
+ * Keys a second apart on a long straight, a tight hairpin and the straight back: at the keys' own times the
+ * object crawls round the bend (its keys are close together) and races on the straights; A (constant speed)
+ * makes the speed plot flat and the timeline marks when each key is passed instead.
+ */
+function bendSpeed(): Preset {
+  const y = 1.6;
+  const points: Vec3[] = [[-6, y, -2], [0, y, -2], [2.2, y, -1.2], [2.2, y, 1.2], [0, y, 2], [-6, y, 2]];
+  const keys = points.map((p, i) => {
+    const a = points[Math.max(i - 1, 0)];
+    const b = points[Math.min(i + 1, points.length - 1)];
+    return key(i + 1, p, yawAlong(b[0] - a[0], b[2] - a[2]));
+  });
+  return {
+    id: 'bend-speed',
+    document: documentOf({ keys, position: 'hermite', orientation: 'slerp', tangents: 'catmull-rom', eulerOrder: 'XYZ' }),
+    teach: { ...DEFAULT_TEACH_FIELDS, plots: true, shownPlots: ['speed'] },
+  };
+}
+
 /** Every example, in menu order. */
 export const PRESETS: readonly Preset[] = [
   bsplineLoop(), bezierJoints(), eulerLongWay(), gimbalLock(), negatedQuaternion(), tcbTension(), tcbContinuity(), clampedOvershoot(),
-  squadSmooth(),
+  squadSmooth(), bendSpeed(),
 ];
 
 /** The preset `id`. */

@@ -362,6 +362,11 @@ const STRINGS = {
     ja: 'キー2が山の頂上。Catmull-Rom (オレンジの破線) はそこで水平にならず、一番高いキーより上へ、最後の水平飛行では一番低いキーより下へはみ出します (オーバーシュート)。はみ出さない接線は座標ごとに山と谷で接線を 0 にし、キーの高さ y の範囲に収まります。',
     en: 'Key 2 is the peak. Catmull-Rom (orange dashes) is not level there: it rises above the highest key, and dips below the lowest in the level flight at the end (overshoot). Clamped tangents are flat at each peak and dip, coordinate by coordinate, and stay within the keys’ heights y.',
   },
+  'preset.bend-speed.title': { ja: 'カーブで遅くなる動きと等速の動き', en: 'Slow in the bend, or constant speed' },
+  'preset.bend-speed.point': {
+    ja: 'キーは1秒おき。直線ではキーの間が長く、急なカーブではキーが詰まっているので、キーの時刻どおりに動くと直線では速く、カーブではゆっくりになります (速さのグラフ)。A キー (タイミング: 等速) を押すと、経路を弧長で測り直して最初から最後まで同じ速さで動き、速さのグラフは平らになります。そのかわりキーを通る時刻は変わり、タイムラインの三角の印がいつ通るかを示します。',
+    en: 'The keys are a second apart: far apart on the straights, close together in the tight bend. At the keys’ own times the object races on the straights and crawls round the bend (the speed plot). Press A (Timing: constant speed): the path is measured by its arc length and travelled at one speed from the first key to the last, and the speed plot goes flat. The keys are then passed at other times: the triangles on the timeline show when.',
+  },
   'preset.squad-smooth.title': { ja: '球面線形補間はキーで曲がり、squad は曲がらない', en: 'Slerp turns at the keys, squad does not' },
   'preset.squad-smooth.point': {
     ja: '同じキーの向きを2通りに補間します。球面線形補間は区間ごとに一定の角速度で回り、キーごとに回転軸と速さが急に変わります (角速度のグラフの段差)。球面四角形補間（squad）は各キーのそばに内側の点 sᵢ を置いて曲がり方をならし、キーを通りながら角速度が連続します (C1)。',

@@ -11,7 +11,7 @@ import { createBuiltinModel } from '../../scene/builtinModels';
 import { element, keyLabelText } from '../dom';
 import type { documentErrorText } from '../documentMessages';
 import { EmbedApi, type MethodChoice, type PlayerState } from './EmbedApi';
-import { EmbedMethodMenu } from './EmbedMethodMenu';
+import type { EmbedMethodMenu } from './EmbedMethodMenu';
 import { MethodBadge } from '../editor/MethodBadge';
 import { describeStage } from '../methodWords';
 import type { EmbedOptions } from './embedOptions';
@@ -52,14 +52,23 @@ export class EmbedPlayer {
   private readonly badge: MethodBadge | null = null;
   private readonly localizer: Localizer;
 
-  /** The player of the link in the address; the words for a refused link are fetched first (no first load holds them). */
+  /**
+   * The player of the link in the address. The words for a refused link and the method menu (`?embed=menu`) are
+   * fetched first, beside the link's reading: a plain player's first load holds neither.
+   */
   static async open(p: EmbedPlayerParts): Promise<EmbedPlayer> {
+    const menu = p.options.menu ? import('./EmbedMethodMenu') : null;
     const link = await readLink(location.hash);
     const refusalText = link.ok || link.empty ? null : (await import('../documentMessages')).documentErrorText;
-    return new EmbedPlayer(p, link, refusalText);
+    return new EmbedPlayer(p, link, refusalText, (await menu)?.EmbedMethodMenu ?? null);
   }
 
-  private constructor(private readonly p: EmbedPlayerParts, link: LinkResult, refusalText: typeof documentErrorText | null) {
+  private constructor(
+    private readonly p: EmbedPlayerParts,
+    link: LinkResult,
+    refusalText: typeof documentErrorText | null,
+    Menu: typeof EmbedMethodMenu | null,
+  ) {
     p.app.classList.add('embed');
     const localizer = new Localizer(p.options.language ?? detectLanguage(navigator.language));
     this.localizer = localizer;
@@ -86,7 +95,7 @@ export class EmbedPlayer {
     });
     const top = element('div', 'embed-top');
     p.overlay.append(top);
-    if (p.options.menu) this.menu = new EmbedMethodMenu(top, localizer, (choice) => this.setMethods(choice));
+    if (Menu) this.menu = new Menu(top, localizer, (choice) => this.setMethods(choice));
     if (p.options.badge) this.badge = new MethodBadge(top, localizer);
     // The path fills the view below the menu and badge, seen from the document's direction (framed again when the
     // frame or the bar changes size, until the viewer orbits).
