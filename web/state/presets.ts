@@ -60,11 +60,7 @@ function bezierJoints(): Preset {
     [0, 2, 3], [3, 1.5, 3.5], [4, 2, 0], // key 7: the path turns sharply
     [7, 2.5, 1], [8, 3, -2.5], [5.5, 2, -4.5],
   ];
-  const keys = points.map((p, i) => {
-    const a = points[Math.max(i - 1, 0)];
-    const b = points[Math.min(i + 1, points.length - 1)];
-    return key(i + 1, p, yawAlong(b[0] - a[0], b[2] - a[2]));
-  });
+  const keys = keysAlong(points);
   return {
     id: 'bezier-joints',
     document: documentOf({ keys, position: 'bezier', orientation: 'slerp', tangents: 'catmull-rom', eulerOrder: 'XYZ' }),
@@ -217,11 +213,7 @@ function squadSmooth(): Preset {
 function bendSpeed(): Preset {
   const y = 1.6;
   const points: Vec3[] = [[-6, y, -2], [0, y, -2], [2.2, y, -1.2], [2.2, y, 1.2], [0, y, 2], [-6, y, 2]];
-  const keys = points.map((p, i) => {
-    const a = points[Math.max(i - 1, 0)];
-    const b = points[Math.min(i + 1, points.length - 1)];
-    return key(i + 1, p, yawAlong(b[0] - a[0], b[2] - a[2]));
-  });
+  const keys = keysAlong(points);
   return {
     id: 'bend-speed',
     document: documentOf({ keys, position: 'hermite', orientation: 'slerp', tangents: 'catmull-rom', eulerOrder: 'XYZ' }),
