@@ -34,9 +34,11 @@ export async function openAt(browser: Browser, screen: Screen, suffix = ''): Pro
   return { page, errors };
 }
 
-/** Waits until the teaching views' code is in and two more frames are drawn (the dock and the camera have followed). */
+/** Waits until the teaching views' code is in, no Settings folder is mid-fold, and two more frames are drawn (the dock and the camera have followed). */
 export async function settle(page: Page): Promise<void> {
   await page.waitForFunction(() => !window.__keyframeStudio!.teachingLoading(), null, { timeout: 30_000 });
+  // A Settings folder folds or unfolds over 300 ms (lil-gui's transition): measure the layout it ends in.
+  await page.waitForFunction(() => !document.querySelector('.lil-gui.lil-transition'), null, { timeout: 30_000 });
   for (let i = 0; i < 2; i++) await page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
 }
 
