@@ -1,5 +1,6 @@
 // The batch sampler's paths as the tests see them.
-import type { BatchOptions, BatchSampler, WasmCore } from '../../web/core/index';
+import type { BatchOptions, BatchSampler, Track, WasmCore } from '../../web/core/index';
+import type { ReferenceTrack } from '../../web/core/reference';
 import { loadBothCores } from './core';
 
 /** One way to run a batch: a core build and the path on it. */
@@ -33,4 +34,34 @@ export function relativeError(actual: ArrayLike<number>, offset: number, expecte
   let worst = 0;
   for (let k = 0; k < 16; k++) worst = Math.max(worst, Math.abs(actual[offset + k] - expected[k]));
   return worst / scale;
+}
+
+/** A track with its reference, the times to sample it at, and its scene scale. */
+export interface BatchCase {
+  track: Track;
+  reference: ReferenceTrack;
+  times: readonly number[];
+  scale: number;
+}
+
+/**
+ * The worst relativeError over `rounds` batch samplings of `cases` on `path` against their references; each round
+ * gives track i time `times[(round * 5 + i) % times.length]`.
+ */
+export function worstBatchError(path: BatchPath, cases: readonly BatchCase[], rounds: number): number {
+  const batch = batchOn(path, { capacity: cases.length });
+  cases.forEach(({ track }) => batch.add(track));
+  const expected = new Float64Array(16);
+  let worst = 0;
+  for (let round = 0; round < rounds; round++) {
+    const offsets = batch.offsets;
+    cases.forEach(({ times }, i) => (offsets[i] = times[(round * 5 + i) % times.length]));
+    const matrices = batch.sample(0);
+    cases.forEach(({ reference, scale }, i) => {
+      reference.sample(offsets[i], expected);
+      worst = Math.max(worst, relativeError(matrices, 16 * i, expected, scale));
+    });
+  }
+  batch.dispose();
+  return worst;
 }

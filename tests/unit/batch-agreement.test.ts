@@ -5,7 +5,7 @@ import { describe, expect, it } from 'vitest';
 import { ReferenceTrack } from '../../web/core/reference';
 import type { CompiledTrack } from '../../web/core/index';
 import { COMBINATIONS, pick, randomKeys, sampleTimes, squadStressKeys, trackOf } from '../support/adversarialTracks';
-import { batchOn, batchPaths, relativeError } from '../support/batchPaths';
+import { batchOn, batchPaths, relativeError, worstBatchError } from '../support/batchPaths';
 import { TOLERANCE } from '../support/core';
 import { mulberry32 } from './random';
 
@@ -63,20 +63,7 @@ describe.each(paths)('squad in the batch on the $name', (path) => {
       const track = { keys, position: 'linear', orientation: 'squad' } as const;
       return { track, reference: new ReferenceTrack(track), times: sampleTimes(random, keys), scale };
     });
-    const batch = batchOn(path, { capacity: tracks.length });
-    tracks.forEach(({ track }) => batch.add(track));
-    const expected = new Float64Array(16);
-    let worst = 0;
-    for (let round = 0; round < 30; round++) {
-      const offsets = batch.offsets;
-      tracks.forEach(({ times }, i) => (offsets[i] = times[(round * 5 + i) % times.length]));
-      const matrices = batch.sample(0);
-      tracks.forEach(({ reference, scale }, i) => {
-        reference.sample(offsets[i], expected);
-        worst = Math.max(worst, relativeError(matrices, 16 * i, expected, scale));
-      });
-    }
-    batch.dispose();
+    const worst = worstBatchError(path, tracks, 30);
     console.log(`${path.name}: squad stress, worst relative error vs reference ${worst.toExponential(2)}`);
     expect(worst).toBeLessThanOrEqual(TOLERANCE);
   });

@@ -5,7 +5,7 @@ import { ReferenceTrack } from '../../web/core/reference';
 import { EASES, EASE_SCOPES, TIMING_MODES, TrackError, TrackErrorCode, isKeysTiming, type Key, type Timing, type Track } from '../../web/core/index';
 import { easeAt } from '../../web/core/TimeWarp';
 import { COMBINATIONS, pick, randomKeys, sampleTimes, trackOf } from '../support/adversarialTracks';
-import { batchOn, batchPaths, relativeError } from '../support/batchPaths';
+import { batchPaths, relativeError, worstBatchError } from '../support/batchPaths';
 import { TOLERANCE, loadBothCores } from '../support/core';
 import { mulberry32 } from './random';
 import { gltfMotion } from '../../web/interchange/gltfMotion';
@@ -67,21 +67,7 @@ describe('timing: the core against the TS reference', () => {
   });
 
   it.each(paths.map((path) => [path.name, path] as const))('the batch on the %s agrees too', (_, path) => {
-    const batch = batchOn(path, { capacity: tracks.length });
-    tracks.forEach(({ track }) => batch.add(track));
-    const expected = new Float64Array(16);
-    let worst = 0;
-    for (let round = 0; round < 12; round++) {
-      const offsets = batch.offsets;
-      tracks.forEach(({ times }, i) => (offsets[i] = times[(round * 5 + i) % times.length]));
-      const matrices = batch.sample(0);
-      tracks.forEach(({ reference, scale }, i) => {
-        reference.sample(offsets[i], expected);
-        worst = Math.max(worst, relativeError(matrices, 16 * i, expected, scale));
-      });
-    }
-    batch.dispose();
-    expect(worst).toBeLessThanOrEqual(TOLERANCE);
+    expect(worstBatchError(path, tracks, 12)).toBeLessThanOrEqual(TOLERANCE);
   });
 });
 
