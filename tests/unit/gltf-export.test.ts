@@ -86,7 +86,7 @@ describe('glTF export', () => {
         expect({ set, ...verdict }).toEqual({ set, errors: 0, warnings: 0, messages: [] });
         const error = await roundTripError(track, 'glb');
         expect(error.position, set).toBeLessThan(TOLERANCE);
-        const limit = error.report.orientation.exact ? ANGLE_TOLERANCE : EULER_TOLERANCE_DEGREES * DEG;
+        const limit = error.report.orientation.kind === 'exact' ? ANGLE_TOLERANCE : EULER_TOLERANCE_DEGREES * DEG;
         expect(error.angle / DEG, set).toBeLessThan(limit / DEG);
       }
     });
@@ -106,21 +106,22 @@ describe('glTF export', () => {
   it('reports what is exact and what was resampled', async () => {
     const keys = KEY_SETS.uneven;
     const report = async (c: Partial<Combination>) => (await exportGltf(model, { keys, position: 'hermite', orientation: 'slerp', ...c } as Track, 'glb')).report;
-    expect((await report({ position: 'linear' })).position).toEqual({ interpolation: 'LINEAR', keys: 8 });
-    expect((await report({ position: 'hermite' })).position).toEqual({ interpolation: 'CUBICSPLINE', keys: 8 });
+    const exact = { kind: 'exact', insertedKeys: 0, maxError: 0, tolerance: 0 };
+    expect((await report({ position: 'linear' })).position).toEqual({ interpolation: 'LINEAR', keys: 8, ...exact });
+    expect((await report({ position: 'hermite' })).position).toEqual({ interpolation: 'CUBICSPLINE', keys: 8, ...exact });
     // Bézier: the group ends 0, 3, 6 and the last key.
-    expect((await report({ position: 'bezier' })).position).toEqual({ interpolation: 'CUBICSPLINE', keys: 4 });
-    expect((await report({ orientation: 'none' })).orientation).toMatchObject({ interpolation: 'STEP', keys: 8, exact: true, insertedKeys: 0 });
+    expect((await report({ position: 'bezier' })).position).toEqual({ interpolation: 'CUBICSPLINE', keys: 4, ...exact });
+    expect((await report({ orientation: 'none' })).orientation).toMatchObject({ interpolation: 'STEP', keys: 8, ...exact });
     // The 0° → 180° turn between the first two keys gets a key halfway.
-    expect((await report({ orientation: 'slerp' })).orientation).toMatchObject({ interpolation: 'LINEAR', keys: 9, exact: true, insertedKeys: 1 });
+    expect((await report({ orientation: 'slerp' })).orientation).toMatchObject({ interpolation: 'LINEAR', keys: 9, kind: 'exact', insertedKeys: 1 });
     const euler = (await report({ orientation: 'euler', eulerOrder: 'ZYX' })).orientation;
-    expect(euler).toMatchObject({ interpolation: 'LINEAR', exact: false });
+    expect(euler).toMatchObject({ interpolation: 'LINEAR', kind: 'resampled', tolerance: EULER_TOLERANCE_DEGREES });
     expect(euler.insertedKeys).toBeGreaterThan(0);
-    expect(euler.maxErrorDegrees).toBeLessThan(EULER_TOLERANCE_DEGREES);
+    expect(euler.maxError).toBeLessThan(EULER_TOLERANCE_DEGREES);
     const squad = (await report({ orientation: 'squad' })).orientation;
-    expect(squad).toMatchObject({ interpolation: 'LINEAR', exact: false });
+    expect(squad).toMatchObject({ interpolation: 'LINEAR', kind: 'resampled' });
     expect(squad.insertedKeys).toBeGreaterThan(0);
-    expect(squad.maxErrorDegrees).toBeLessThan(EULER_TOLERANCE_DEGREES);
+    expect(squad.maxError).toBeLessThan(EULER_TOLERANCE_DEGREES);
     expect((await report({ keys: KEY_SETS.negative } as Partial<Combination>)).timeShift).toBe(2);
   });
 

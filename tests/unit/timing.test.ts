@@ -8,7 +8,6 @@ import { COMBINATIONS, pick, randomKeys, sampleTimes, trackOf } from '../support
 import { batchPaths, relativeError, worstBatchError } from '../support/batchPaths';
 import { TOLERANCE, loadBothCores } from '../support/core';
 import { mulberry32 } from './random';
-import { gltfMotion } from '../../web/interchange/gltfMotion';
 
 const cores = await loadBothCores();
 const paths = await batchPaths();
@@ -221,13 +220,5 @@ describe('timing: an unknown code is refused', () => {
       expect(refusal!.code).toBe(code);
       expect(refusal!.message).toBe(refusals[0]!.message);
     }
-  });
-});
-
-describe('timing: the glTF export', () => {
-  it('writes the keys at their own times with the keys\' own timing (a timing is not resampled yet), never a warped mix', () => {
-    const plain: Track = { keys: BENDS, position: 'hermite', orientation: 'slerp' };
-    const timed: Track = { ...plain, timing: { mode: 'constant-speed', ease: 'sine', easeScope: 'whole' } };
-    expect(gltfMotion(timed)).toEqual(gltfMotion(plain));
   });
 });

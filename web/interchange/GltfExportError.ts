@@ -1,4 +1,4 @@
-export type GltfExportReason = 'timesCollide';
+export type GltfExportReason = 'timesCollide' | 'tooManyPositionKeys' | 'tooManyOrientationKeys';
 
 /** A document that cannot be written as glTF; `reason` and `params` name a message in web/ui/strings.ts. */
 export class GltfExportError extends Error {

@@ -2,7 +2,7 @@ import { Group, type Object3D } from 'three';
 import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
 import type { Track } from '../core/types';
 import { readGlb, writeEmbeddedGltf, writeGlb } from './glbContainer';
-import { gltfMotion, type MotionReport } from './gltfMotion';
+import { gltfMotion, type GltfMotion, type GltfMotionOptions, type MotionReport } from './gltfMotion';
 import { withMotion } from './withMotion';
 
 /** The name of the animated node (the model hangs below it, as in the app's scene). */
@@ -22,8 +22,12 @@ export interface GltfExport {
  * model; the animation is written here, because the exporter would turn every smooth curve into
  * LINEAR keys and drop Euler-angle motion.
  */
-export async function exportGltf(model: Object3D, track: Track, format: GltfFormat): Promise<GltfExport> {
-  const motion = gltfMotion(track);
+export async function exportGltf(model: Object3D, track: Track, format: GltfFormat, options: GltfMotionOptions = {}): Promise<GltfExport> {
+  return exportMotion(model, gltfMotion(track, options), format);
+}
+
+/** exportGltf with the motion already made (the dialog makes it once, to show its report). */
+export async function exportMotion(model: Object3D, motion: GltfMotion, format: GltfFormat): Promise<GltfExport> {
   const root = new Group();
   root.name = OBJECT_NODE_NAME;
   root.add(model.clone());

@@ -11,6 +11,16 @@ export interface MotionSampler {
   readonly interpolation: GltfInterpolation;
 }
 
+/** A sampler with what writing it cost: exact, or resampled with the keys it added and its largest error. */
+export interface CheckedSampler extends MotionSampler {
+  /** True when the keys give the document's motion exactly (up to float precision). */
+  readonly exact: boolean;
+  /** Keys added beyond the document's own (a timed one's: the times it passes them). */
+  readonly insertedKeys: number;
+  /** The largest error found at the checked points (0 when exact): scene units, or radians for a rotation. */
+  readonly maxError: number;
+}
+
 /**
  * The position as glTF keys that give exactly the method's curve. Linear: LINEAR on the keys. Every
  * other method is one cubic in time between its knots (each key; a Bézier track's group ends), and a

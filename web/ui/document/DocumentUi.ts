@@ -8,6 +8,7 @@ import { DocumentFilePicker } from './DocumentFileIo';
 import { DocumentSession, type SessionDeps } from './DocumentSession';
 import { DocumentDialogs } from './DocumentDialogs';
 import { GltfTools } from '../export/GltfTools';
+import type { PoseSource } from '../../interchange/timedSamplers';
 import { SlotBanner } from './SlotBanner';
 import { errorDetail } from '../../core/errorDetail';
 
@@ -19,6 +20,8 @@ export interface DocumentUiParts extends Omit<SessionDeps, 'showBuiltinModel'> {
   readonly showModel: (model: Object3D) => void;
   /** The model shown now (for the glTF export). */
   readonly currentModel: () => Object3D;
+  /** The document's poses from the core, as shown (for the glTF export). */
+  readonly pose: PoseSource;
 }
 
 /** The editor's document features, wired: undo/redo, save/open a file, share, embed, autosave, the way back. */
@@ -42,6 +45,7 @@ export class DocumentUi {
       p.toast.show(p.localizer.t('dialog.loadFailed', { detail: errorDetail(error) }), 'error'));
     const files = new DocumentFilePicker(p.app, (file) => void this.session.openFile(file));
     this.gltf = new GltfTools({ parent: p.app, localizer: p.localizer, toast: p.toast, track: () => p.store.document.track, model: p.currentModel,
+      pose: p.pose,
       replaceTrack: (track) => {
         if (!p.store.apply({ type: 'replaceDocument', document: { ...p.store.document, track } })) return false;
         p.playback.seek(p.startTime());

@@ -132,6 +132,7 @@ export class EditorApp {
     const documents = new DocumentUi({
       app, overlay: dock.info, store, history, playback, stage: scene.stage, toast, localizer, storage, tab, start,
       showModel: (model) => scene.setModel(model), currentModel: () => scene.currentModel, startTime: () => runtime.startTime,
+      pose: (time, out) => store.compiled.sample(time, out),
     });
     registry.register(documents.actions);
 

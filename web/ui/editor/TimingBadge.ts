@@ -3,7 +3,7 @@ import { element } from '../dom';
 import type { Localizer } from '../strings';
 
 /** The track's timing in words ("Constant speed · Sine · Whole"), or null for the keys' own timing. */
-export function timingWords(l: Localizer, track: Track): string | null {
+export function timingWords(l: Localizer, track: Pick<Track, 'timing'>): string | null {
   const timing = track.timing;
   if (timing === undefined || isKeysTiming(timing)) return null;
   const words = [l.t(`timing.${timing.mode}`)];

@@ -1,9 +1,10 @@
 import 'virtual:strings/exportDialog'; // in a build, the words this chunk shows (scripts/chunkStrings.ts)
 import type { Object3D } from 'three';
 import type { Track } from '../../core/types';
-import { exportGltf, type GltfFormat } from '../../interchange/gltfExport';
+import { exportMotion, type GltfFormat } from '../../interchange/gltfExport';
 import { GltfExportError } from '../../interchange/GltfExportError';
-import { gltfMotion } from '../../interchange/gltfMotion';
+import { gltfMotion, type GltfMotion } from '../../interchange/gltfMotion';
+import type { PoseSource } from '../../interchange/timedSamplers';
 import { Dialog } from '../document/Dialog';
 import { downloadBlob } from '../document/DocumentFileIo';
 import { button, element } from '../dom';
@@ -17,6 +18,8 @@ import { errorDetail } from '../../core/errorDetail';
 export interface ExportSource {
   readonly model: Object3D;
   readonly track: Track;
+  /** The track's poses from the core (a timing is resampled from them). */
+  readonly pose?: PoseSource;
 }
 
 const FORMATS: readonly GltfFormat[] = ['glb', 'gltf'];
@@ -32,6 +35,9 @@ export class ExportDialog {
   private readonly download = button('kf-copy-button export-download', () => void this.save());
   private readonly problem = element('p', 'export-problem');
   private source: ExportSource | null = null;
+  /** The source's motion, made once when the dialog opens; else why it cannot be written. */
+  private motion: GltfMotion | null = null;
+  private refusal: unknown = null;
 
   constructor(parent: HTMLElement, private readonly localizer: Localizer, private readonly saved: (name: string) => void) {
     this.dialog = new Dialog(parent, localizer, 'export.title', 'export-dialog');
@@ -46,6 +52,12 @@ export class ExportDialog {
 
   open(source: ExportSource): void {
     this.source = source;
+    this.motion = null;
+    try {
+      this.motion = gltfMotion(source.track, { pose: source.pose });
+    } catch (error) {
+      this.refusal = error;
+    }
     this.problem.hidden = true;
     this.render();
     this.dialog.open();
@@ -58,23 +70,23 @@ export class ExportDialog {
     this.formats.relabel(t('export.format'), (format) => t(`export.${format}`));
     this.download.textContent = t('export.download');
     if (!this.source) return;
-    try {
-      const report = gltfMotion(this.source.track).report;
-      this.lines.replaceChildren(...exportReportLines(this.localizer, report).map((line) => element('li', '', line)));
+    if (this.motion) {
+      this.lines.replaceChildren(...exportReportLines(this.localizer, this.motion.report).map((line) => element('li', '', line)));
       this.download.disabled = false;
-    } catch (error) {
+    } else {
       this.lines.replaceChildren();
       this.download.disabled = true;
-      this.showProblem(error);
+      this.showProblem(this.refusal);
     }
   }
 
   private async save(): Promise<void> {
-    if (!this.source) return;
+    const motion = this.motion;
+    if (!this.source || !motion) return;
     const format = this.formats.value;
     this.download.disabled = true;
     try {
-      const { data } = await exportGltf(this.source.model, this.source.track, format);
+      const { data } = await exportMotion(this.source.model, motion, format);
       const name = `${EXPORT_FILE_STEM}.${format}`;
       downloadBlob(new Blob([data as BlobPart], { type: MIME[format] }), name);
       this.saved(name);

@@ -1,5 +1,6 @@
 import type { Object3D } from 'three';
 import type { Track } from '../../core/types';
+import type { PoseSource } from '../../interchange/timedSamplers';
 import { element } from '../dom';
 import type { Localizer } from '../strings';
 import type { Toast } from '../Toast';
@@ -12,6 +13,8 @@ export interface GltfToolsDeps {
   readonly localizer: Localizer;
   readonly toast: Toast;
   readonly track: () => Track;
+  /** The document's poses from the core, as shown (a timing is resampled from them). */
+  readonly pose: PoseSource;
   /** The model as shown (fitted). */
   readonly model: () => Object3D;
   /** Puts `track` in the document (one undoable step); false when the store refused it (and said why). */
@@ -42,7 +45,7 @@ export class GltfTools {
   }
 
   async openExport(): Promise<void> {
-    (await this.dialog.load())?.open({ model: this.d.model(), track: this.d.track() });
+    (await this.dialog.load())?.open({ model: this.d.model(), track: this.d.track(), pose: this.d.pose });
   }
 
   /** Asks for a .glb / .gltf whose animation becomes the document's keys. */

@@ -1,22 +1,27 @@
-import type { MotionReport } from '../../interchange/gltfMotion';
+import type { ChannelReport, MotionReport } from '../../interchange/gltfMotion';
+import { timingWords } from '../editor/TimingBadge';
 import type { Localizer } from '../strings';
 
-/** The export's figures in words: per channel what is exact and what was resampled. */
+/** The export's figures in words: per channel what is exact and what was resampled, and why. */
 export function exportReportLines(l: Localizer, report: MotionReport): string[] {
   const { methods, position, orientation } = report;
   const positionMethod = l.t(`position.${methods.position}`) + (methods.position === 'hermite' ? ` · ${l.t(`tangents.${methods.tangents}`)}` : '');
   const orientationMethod = l.t(`orientation.${methods.orientation}`) + (methods.orientation === 'euler' ? ` · ${methods.eulerOrder}` : '');
-  const lines = [l.t('export.exact', { what: l.t('export.position'), method: positionMethod, interpolation: position.interpolation, keys: position.keys })];
-  if (orientation.exact) {
-    const inserted = orientation.insertedKeys > 0 ? l.t('export.halfTurns', { n: orientation.insertedKeys }) : '';
-    lines.push(l.t('export.exact', { what: l.t('export.orientation'), method: orientationMethod, interpolation: orientation.interpolation, keys: orientation.keys }) + inserted);
-  } else {
-    lines.push(l.t('export.resampled', {
-      what: l.t('export.orientation'), method: orientationMethod, why: l.t(methods.orientation === 'squad' ? 'export.why.squad' : 'export.why.euler'), interpolation: orientation.interpolation,
-      keys: orientation.keys, inserted: orientation.insertedKeys, error: orientation.maxErrorDegrees.toFixed(3),
-    }));
-  }
+  const timing = report.timing && timingWords(l, { timing: report.timing });
+  const why = timing ? l.t('export.why.timing', { timing }) : l.t(methods.orientation === 'squad' ? 'export.why.squad' : 'export.why.euler');
+  const lines = [
+    channelLine(l, l.t('export.position'), positionMethod, position, why, 'position'),
+    channelLine(l, l.t('export.orientation'), orientationMethod, orientation, why, 'orientation'),
+  ];
   if (report.timeShift > 0) lines.push(l.t('export.shifted', { shift: report.timeShift }));
   lines.push(l.t('export.floats'));
   return lines;
+}
+
+function channelLine(l: Localizer, what: string, method: string, c: ChannelReport, why: string, channel: 'position' | 'orientation'): string {
+  const figures = { what, method, interpolation: c.interpolation, keys: c.keys };
+  if (c.kind === 'exact') return l.t('export.exact', figures) + (c.insertedKeys > 0 ? l.t('export.halfTurns', { n: c.insertedKeys }) : '');
+  const resampled = { ...figures, why, inserted: c.insertedKeys };
+  if (channel === 'orientation') return l.t('export.resampled', { ...resampled, error: c.maxError.toFixed(3) });
+  return l.t('export.resampledPosition', { ...resampled, error: c.maxError.toPrecision(2), tolerance: c.tolerance.toPrecision(2) });
 }
