@@ -1,6 +1,13 @@
-// The video and GIF export's arithmetic: which frames, at which times, with which GIF delays, at which size, in which codec.
+// The video and GIF export's arithmetic: which frames, at which times, with which GIF delays, at which size, in which
+// codec; and the poses its frames show with a timing.
 import { describe, expect, it } from 'vitest';
 import { chooseCodec, frameCount, frameTime, gifDelaysMs, gifSize, videoSize } from '../../web/export/video/frameSchedule';
+import { ReferenceTrack } from '../../web/core/ReferenceTrack';
+import type { CompiledTrack } from '../../web/core/Core';
+import { defaultDocument, type StudioDocument } from '../../web/state/document/StudioDocument';
+import { Playback } from '../../web/state/Playback';
+import { TOLERANCE } from '../support/core';
+import { newStore } from '../support/newStore';
 
 describe('video frame schedule', () => {
   it('renders every frame from the first key time to the last, both ends included when the span is whole frames', () => {
@@ -35,5 +42,40 @@ describe('video frame schedule', () => {
     expect(await chooseCodec('mp4', only(['vp9', 'vp8']))).toEqual({ container: 'webm', codec: 'vp9', fallback: true });
     expect(await chooseCodec('webm', only(['avc', 'vp8']))).toEqual({ container: 'webm', codec: 'vp8', fallback: false });
     expect(await chooseCodec('mp4', only([]))).toBeNull();
+  });
+});
+
+describe('video frames of a timed document', () => {
+  // A frame is posed as the dialog does it (web/ui/export/VideoExportDialog.ts → EditorApp's VideoSource.showFrame →
+  // PlayerRuntime.showFrame): the playhead seeks frameTime(i) over the compiled track's span, and the scene samples
+  // the store's compiled track there (StudioScene.showTime). The poses must be the timed motion's.
+  const framePoses = (compiled: CompiledTrack, fps: number): { time: number; pose: Float64Array }[] => {
+    const playback = new Playback(compiled.startTime);
+    const frames = frameCount(compiled.startTime, compiled.endTime, fps);
+    return Array.from({ length: frames }, (_, i) => {
+      playback.pause();
+      playback.seek(frameTime(compiled.startTime, compiled.endTime, fps, i));
+      return { time: playback.time, pose: compiled.sample(playback.time, new Float64Array(16)) };
+    });
+  };
+  const worstGap = (frames: { time: number; pose: Float64Array }[], ref: ReferenceTrack): number => {
+    const want = new Float64Array(16);
+    return Math.max(...frames.map(({ time, pose }) => Math.max(...Array.from(ref.sample(time, want), (v, k) => Math.abs(v - pose[k])))));
+  };
+
+  it('shows the warped motion the app shows, from the first key to the last', () => {
+    const base = defaultDocument();
+    for (const timing of [{ mode: 'constant-speed', ease: 'none', easeScope: 'whole' }, { mode: 'keys', ease: 'sine', easeScope: 'segment' }] as const) {
+      const doc: StudioDocument = { ...base, track: { ...base.track, timing } };
+      const store = newStore(doc);
+      const frames = framePoses(store.compiled, 24);
+      const keys = doc.track.keys;
+      expect([frames[0].time, frames[frames.length - 1].time]).toEqual([keys[0].time, keys[keys.length - 1].time]);
+      expect(frames.length).toBe(97);
+      // The core agrees with the TS reference within its tolerance relative to the scene (the keys reach 5.2).
+      expect(worstGap(frames, new ReferenceTrack(doc.track)), timing.mode).toBeLessThan(TOLERANCE * 6.2);
+      // The same frames without the timing are far off: the check sees a timing dropped on the way.
+      expect(worstGap(frames, new ReferenceTrack(base.track)), timing.mode).toBeGreaterThan(0.1);
+    }
   });
 });
