@@ -20,7 +20,9 @@ import type { GltfInterpolation } from '../../web/interchange/positionSampler';
 import { rotationAngleBetween } from '../../web/interchange/quatAngle';
 import { translate } from '../../web/ui/strings';
 import { exportReportLines } from '../../web/ui/export/exportReportLines';
+import { COMBINATIONS, pick, randomKeys, trackOf } from '../support/adversarialTracks';
 import { loadBothCores } from '../support/core';
+import { mulberry32 } from './random';
 import { validate } from '../support/gltfRoundTrip';
 
 const [core] = await loadBothCores();
@@ -155,6 +157,26 @@ describe('glTF export of timed motion', () => {
       });
     }
   }
+
+  it('random adversarial timed tracks: finite keys within the stated tolerances, or a typed refusal', () => {
+    const random = mulberry32(0x71e5);
+    const modes = ['keys', 'constant-speed'] as const;
+    const eases = ['none', 'sine', 'constant-acceleration'] as const;
+    for (let n = 0; n < 60; n++) {
+      const track: Track = {
+        ...trackOf(randomKeys(random).keys, pick(random, COMBINATIONS)),
+        timing: { mode: pick(random, modes), ease: pick(random, eases), easeScope: pick(random, ['whole', 'segment'] as const) },
+      };
+      try {
+        const { translation, rotation, report } = withCore(track, (options) => gltfMotion(track, options));
+        for (const s of [translation, rotation]) expect([...s.input, ...s.output].every(Number.isFinite), `track ${n}`).toBe(true);
+        expect(report.position.maxError, `track ${n}`).toBeLessThanOrEqual(report.position.tolerance);
+        expect(report.orientation.maxError, `track ${n}`).toBeLessThanOrEqual(report.orientation.kind === 'exact' ? 0 : EULER_TOLERANCE_DEGREES);
+      } catch (error) {
+        expect(error, `track ${n}`).toBeInstanceOf(GltfExportError);
+      }
+    }
+  });
 
   it('read back through the importer, the resampled keys are the shown motion within the tolerance', async () => {
     const track: Track = { keys: KEY_SETS.bends, position: 'hermite', orientation: 'slerp', timing: TIMINGS[0] };

@@ -27,34 +27,35 @@ export interface AdaptiveLimits {
 const CHECKS = 16;
 /** Intervals are split until their error is under this share of the tolerance (the checks fall between the worst points). */
 const SAFETY = 0.9;
-const MAX_DEPTH = 24;
 
 /**
  * LINEAR keys at each of the increasing `breaks` and, within each interval between them, halving it until the
  * file's value at CHECKS points inside is within the tolerance of the document's. Where the value jumps at a break
  * (a segment passed in no time), the interval before it ends `gap` earlier, at the value the jump leaves, and the
- * key at the break takes the value after the jump. Null when
- * that takes more than `maxKeys` keys or an interval does not come within the tolerance.
+ * key at the break takes the value after the jump. Halving stops at intervals the file's times cannot tell apart.
+ * Null when that takes more than `maxKeys` keys.
  */
 export function adaptiveKeys(channel: LinearChannel, breaks: readonly number[], limits: AdaptiveLimits): AdaptiveKeys | null {
   const times = [breaks[0]];
   const values = [channel.valueAt(breaks[0])];
   let maxError = 0;
   let refused = false;
-  const subdivide = (ta: number, a: number[], tb: number, b: number[], depth: number): void => {
+  const subdivide = (ta: number, a: number[], tb: number, b: number[]): void => {
     if (refused) return;
     const error = intervalError(channel, ta, a, tb, b);
-    if (error > limits.tolerance * SAFETY && depth < MAX_DEPTH) {
-      const tm = (ta + tb) / 2;
+    const tm = (ta + tb) / 2;
+    // An interval the file's float times cannot halve is a jump to the file (a turn at a cusp under constant speed): kept as it is.
+    const splittable = tm - ta >= limits.gap(tm);
+    if (error > limits.tolerance * SAFETY && splittable) {
       const m = channel.valueAt(tm);
-      subdivide(ta, a, tm, m, depth + 1);
-      subdivide(tm, m, tb, b, depth + 1);
+      subdivide(ta, a, tm, m);
+      subdivide(tm, m, tb, b);
       return;
     }
-    maxError = Math.max(maxError, error);
+    if (splittable) maxError = Math.max(maxError, error);
     times.push(tb);
     values.push(b);
-    refused = error > limits.tolerance || times.length > limits.maxKeys;
+    refused = times.length > limits.maxKeys;
   };
   for (let k = 1; k < breaks.length && !refused; k++) {
     const tb = breaks[k];
@@ -64,14 +65,15 @@ export function adaptiveKeys(channel: LinearChannel, breaks: readonly number[], 
     // Which side of a jump tb itself falls on is rounding: the key at tb takes the value after it.
     const right = left && channel.valueAt(k + 1 < breaks.length ? tb + gap : tb);
     if (left && right && channel.distance(left, right) > limits.tolerance) {
-      subdivide(times[times.length - 1], values[values.length - 1], before, left, 0);
+      subdivide(times[times.length - 1], values[values.length - 1], before, left);
       times.push(tb); // the jump itself, over one gap: nothing to check inside
       values.push(right);
+      refused ||= times.length > limits.maxKeys;
     } else {
-      subdivide(times[times.length - 1], values[values.length - 1], tb, channel.valueAt(tb), 0);
+      subdivide(times[times.length - 1], values[values.length - 1], tb, channel.valueAt(tb));
     }
   }
-  return refused || times.length > limits.maxKeys ? null : { times, values, maxError };
+  return refused ? null : { times, values, maxError };
 }
 
 /** The largest distance between the document and the file's LINEAR from a to b, at CHECKS points inside [ta, tb]. */

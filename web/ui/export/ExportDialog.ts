@@ -53,6 +53,7 @@ export class ExportDialog {
   open(source: ExportSource): void {
     this.source = source;
     this.motion = null;
+    this.refusal = null;
     try {
       this.motion = gltfMotion(source.track, { pose: source.pose });
     } catch (error) {
