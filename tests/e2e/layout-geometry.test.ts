@@ -10,7 +10,7 @@ import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { useBrowser } from './browser';
 import { PRESETS } from '../../web/state/presets';
-import { exampleProblems, layoutProblems, openAt, panelsOpen, settle, smallestFont, type Screen } from './layout-helpers';
+import { duringFold, exampleProblems, layoutProblems, openAt, panelsOpen, settle, smallestFont, type Screen } from './layout-helpers';
 
 const browser = useBrowser();
 
@@ -32,14 +32,19 @@ const DOCS = process.env.KF_DOCS_IMAGES === '1' ? join(process.cwd(), 'docs') : 
 /** Key labels and the explanations that must be readable from the back of the hall while presenting. */
 const PRESENTED_WORDS = '.key-label, .preset-caption-text, .explainer-text, .plot-legend, .compare-hint';
 
-/** Switches the views to `want` with their keys (C, P, B) and the settings by their title bar, as a person would. */
-async function setPanels(page: Page, want: { compare: boolean; plots: boolean; construction: boolean; settings: boolean }): Promise<void> {
+/**
+ * Switches the views to `want` with their keys (C, P, B) and the settings by their title bar, as a person would;
+ * says what is wrong with the layout half-way through the settings' fold (held there, as a slow frame sees it).
+ */
+async function setPanels(page: Page, want: { compare: boolean; plots: boolean; construction: boolean; settings: boolean }, phone = false): Promise<string[]> {
   const now = await panelsOpen(page);
   for (const [view, key] of [['compare', 'c'], ['plots', 'p'], ['construction', 'b']] as const) {
     if (now[view] !== want[view]) await page.keyboard.press(key);
   }
-  if (now.settings !== want.settings) await page.locator('.lil-gui.menu > .lil-title').click({ timeout: 10_000 });
   await settle(page);
+  if (now.settings === want.settings) return [];
+  const midway = await duringFold(page, () => page.locator('.lil-gui.menu > .lil-title').click({ timeout: 10_000 }), () => layoutProblems(page, phone));
+  return midway.map((p) => `half-way through the settings' fold: ${p}`);
 }
 
 /** Steps through every example with Page Down (a presenter's clicker), each checked as it opens. */
@@ -68,18 +73,20 @@ describe('layout geometry', () => {
         for (const p of await layoutProblems(page, screen.phone ?? false)) problems.push(`${label}: ${p}`);
       };
       for (const state of states) {
-        await setPanels(page, state).catch((e: Error) => problems.push(`switching to ${JSON.stringify(state)}: ${e.message.split('\n')[0]}`));
+        const midway = await setPanels(page, state, screen.phone).catch((e: Error) => [`switching to ${JSON.stringify(state)}: ${e.message.split('\n')[0]}`]);
         await check(JSON.stringify(await panelsOpen(page)));
+        problems.push(...midway);
       }
       expect.soft(problems).toEqual([]);
       if (screen.width === 1280 && !screen.scale) await page.screenshot({ path: join(DOCS, 'layout-panels-1280x800.png') });
       if (screen.width === 390) await page.screenshot({ path: join(DOCS, 'layout-phone-390x844.png') });
       mkdirSync(SHOTS, { recursive: true });
       await page.screenshot({ path: join(SHOTS, `layout-${screen.width}x${screen.height}-all.png`) });
-      if (!screen.scale) problems.push(...await examplesProblems(page, screen.phone ?? false, 'examples'));
+      // Every example at each size without browser zoom, and at 200 % (the projector's zoom) too.
+      if (!screen.scale || screen.scale === 2) problems.push(...await examplesProblems(page, screen.phone ?? false, 'examples'));
 
       await page.keyboard.press('g');
-      await setPanels(page, { ...ALL, settings: false });
+      problems.push(...await setPanels(page, { ...ALL, settings: false }, screen.phone));
       expect(await page.evaluate(() => document.documentElement.classList.contains('presenting'))).toBe(true);
       await check('presenting, compare + plots + construction');
       expect(await smallestFont(page, PRESENTED_WORDS)).toBeGreaterThanOrEqual(20);

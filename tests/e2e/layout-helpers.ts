@@ -42,6 +42,39 @@ export async function settle(page: Page): Promise<void> {
   for (let i = 0; i < 2; i++) await page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
 }
 
+/** The Settings' fold (or unfold) under way: lil-gui's transitions of the folder's contents. */
+const FOLDING = '.lil-gui.menu > .lil-children';
+
+/**
+ * What `measure` finds half-way through the Settings' fold (or unfold) that `toggle` starts, held `ms` into its
+ * 300 ms as a slow frame under load sees it: the page's animations stand still meanwhile (DevTools' Animation
+ * domain), so the fold cannot end before it is measured. Then the fold ends and the page settles.
+ */
+export async function duringFold<T>(page: Page, toggle: () => Promise<void>, measure: () => Promise<T>, ms = 40): Promise<T> {
+  const devtools = await page.context().newCDPSession(page);
+  await devtools.send('Animation.enable');
+  await devtools.send('Animation.setPlaybackRate', { playbackRate: 0 });
+  try {
+    await toggle();
+    await page.waitForFunction(({ folding, ms }) => {
+      const fold = document.getAnimations().filter((a) => a.effect instanceof KeyframeEffect && a.effect.target?.matches(folding));
+      // The height's transition starts a frame after the others (lil-gui sets the height to go to then).
+      if (!fold.some((a) => a instanceof CSSTransition && a.transitionProperty === 'height')) return false;
+      for (const a of fold) a.currentTime = ms;
+      return true;
+    }, { folding: FOLDING, ms }, { polling: 'raf', timeout: 10_000 });
+    await page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
+    return await measure();
+  } finally {
+    await page.evaluate((folding) => {
+      for (const a of document.getAnimations()) if (a.effect instanceof KeyframeEffect && a.effect.target?.matches(folding)) a.finish();
+    }, FOLDING);
+    await devtools.send('Animation.setPlaybackRate', { playbackRate: 1 });
+    await devtools.detach();
+    await settle(page);
+  }
+}
+
 /** The panels open now and whether the settings are unfolded. */
 export async function panelsOpen(page: Page): Promise<{ compare: boolean; plots: boolean; construction: boolean; settings: boolean }> {
   return page.evaluate(() => {
