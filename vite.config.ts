@@ -2,6 +2,8 @@ import { fileURLToPath } from 'node:url';
 import { VitePWA } from 'vite-plugin-pwa';
 import { defineConfig } from 'vitest/config';
 import { chunkStrings } from './scripts/chunkStrings';
+import { startPreloads } from './scripts/startPreloads';
+import { WASM_FILES } from './web/core/wasmFiles';
 
 export default defineConfig({
   // Relative base: the built site works from any sub-folder of a web server.
@@ -14,6 +16,9 @@ export default defineConfig({
   plugins: [
     // Words only the editor shows come with the chunk that shows them, not in every page's first load.
     chunkStrings(fileURLToPath(new URL('./web/ui/strings.ts', import.meta.url))),
+    // index.html preloads three.js (every page's chunk, with the stage) and the SIMD core (what every engine with
+    // WebGL 2 runs) beside the entry script.
+    startPreloads(fileURLToPath(new URL('./web/scene/Stage.ts', import.meta.url)), WASM_FILES.simd),
     // The offline worker (web/sw/sw.ts → sw.js): precaches the built site; web/ui/offline/ registers it after the
     // first frame. KaTeX's fonts as woff2 only: every browser with service workers reads woff2 (and asks for it first).
     VitePWA({

@@ -2,6 +2,7 @@
 // (three.js's AnimationAction repeats by default), so every frame does interpolation work for every track.
 import type { Frame } from './measure';
 import type { WasmCore } from '../web/core/index';
+import { createBatch } from '../web/core/batches';
 import type { Track } from '../web/core/types';
 
 /** A prepared contender: a frame function, a way to read back track i's last pose, and cleanup. */
@@ -26,7 +27,7 @@ export function wasmContender(core: WasmCore, simd: boolean): Contender {
     name: `WASM batch, ${simd ? 'SIMD' : 'scalar'}`,
     supports: () => true,
     prepare(tracks, offsets) {
-      const batch = core.createBatch({ simd, loop: true, capacity: tracks.length });
+      const batch = createBatch(core, { simd, loop: true, capacity: tracks.length });
       for (const track of tracks) batch.add(track);
       batch.offsets.set(offsets);
       return {

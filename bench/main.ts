@@ -3,6 +3,7 @@
 import { cpus } from 'node:os';
 import { readFileSync } from 'node:fs';
 import { loadCore, POSITION_METHODS, ORIENTATION_METHODS, type WasmCore } from '../web/core/index';
+import { createBatch } from '../web/core/batches';
 import type { Track } from '../web/core/types';
 import { benchOffsets, benchTracks, KEYS_PER_TRACK, type MethodPair } from './benchTracks';
 import { wasmContender, type Contender, type Prepared } from './contenders';
@@ -157,7 +158,7 @@ async function main(): Promise<void> {
   console.log('\n(three.js has no keyframe track that interpolates Euler angles, nor Bézier or B-spline curves: "—".)');
 
   const handTracks = benchTracks(PAIR_SIZE, MAIN_PAIR);
-  const batch = simdCore.createBatch({ loop: true, capacity: PAIR_SIZE });
+  const batch = createBatch(simdCore, { loop: true, capacity: PAIR_SIZE });
   for (const track of handTracks) batch.add(track);
   batch.offsets.set(benchOffsets(PAIR_SIZE));
   const hand = measureHandover(batch, ROUNDS);

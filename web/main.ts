@@ -22,6 +22,13 @@ function fail(id: StringId, error: unknown): void {
 }
 
 async function start(): Promise<void> {
+  // Each page's code is its own chunk, fetched beside the core: the player and the crowd do not carry the editor.
+  // Both are on their way before the check, which waits for the GPU process to make a WebGL context.
+  const mode = pageMode(location.search);
+  const page = mode.kind === 'embed' ? import('./ui/embed/EmbedPlayer') : mode.kind === 'crowd' ? import('./ui/crowd/CrowdPage') : import('./ui/editor/EditorApp');
+  page.catch(() => {}); // a failed core says so first; the page's failure is reported below
+  const coreLoad = loadCore();
+  coreLoad.catch(() => {}); // reported below, unless the browser lacks what the app needs
   const caps = checkCapabilities();
   if (!caps.webgl2 || !caps.wasm) {
     const problems: { id: StringId }[] = [];
@@ -31,13 +38,9 @@ async function start(): Promise<void> {
     hook.reject(new Error('WebGL 2 or WebAssembly is missing'));
     return;
   }
-  // Each page's code is its own chunk, fetched beside the core: the player and the crowd do not carry the editor.
-  const mode = pageMode(location.search);
-  const page = mode.kind === 'embed' ? import('./ui/embed/EmbedPlayer') : mode.kind === 'crowd' ? import('./ui/crowd/CrowdPage') : import('./ui/editor/EditorApp');
-  page.catch(() => {}); // a failed core says so first; the page's failure is reported below
   let core: Core;
   try {
-    core = await loadCore();
+    core = await coreLoad;
   } catch (error) {
     fail('unsupported.coreFailed', error);
     return;

@@ -48,6 +48,21 @@ const CEILING_KB = { editor: 225, embed: 180, crowd: 170 };
 
 const TEACHING = 'web/ui/teaching/TeachingViews.ts';
 
+/** Counts the WebGL 2 contexts the page makes (each a round trip to the GPU process), in `webglContexts`. */
+const COUNT_WEBGL_CONTEXTS = `(() => {
+  const getContext = HTMLCanvasElement.prototype.getContext;
+  const made = new WeakSet();
+  window.webglContexts = 0;
+  HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
+    const context = getContext.call(this, type, ...rest);
+    if (type === 'webgl2' && context && !made.has(context)) {
+      made.add(context);
+      window.webglContexts++;
+    }
+    return context;
+  };
+})();`;
+
 describe('bundle budget', () => {
   it('each page\'s first load stays under its ceiling, and none carries the teaching views, the OBJ loader, the offline worker\'s registration or another page', () => {
     for (const [name, page] of Object.entries(PAGES) as [keyof typeof PAGES, string][]) {
@@ -86,6 +101,23 @@ describe('bundle budget', () => {
     expect(hasGizmo([manifest['web/scene/KeyGizmo.ts'].file])).toBe(true);
   });
 
+  it('the batch sampler (many tracks at once) is in the crowd page\'s first load only: the editor and the player sample one track', () => {
+    const hasBatch = (files: readonly string[]) => files.some((f) => readFileSync(join(dist, f), 'utf8').includes('kf_batch_create'));
+    expect(hasBatch(firstLoad(PAGES.editor)), 'the editor').toBe(false);
+    expect(hasBatch(firstLoad(PAGES.embed)), 'the player').toBe(false);
+    expect(hasBatch(firstLoad(PAGES.crowd)), 'the crowd page').toBe(true);
+  });
+
+  it('index.html fetches the code every page starts with and the SIMD core beside its script, not after it has run', () => {
+    const html = readFileSync(join(dist, 'index.html'), 'utf8');
+    const entry = manifest['index.html'].file;
+    const [editor, ...others] = Object.values(PAGES).map((page) => new Set(firstLoad(page)));
+    const everyPage = [...editor].filter((f) => f !== entry && others.every((files) => files.has(f)));
+    expect(everyPage.length, 'the three.js chunk every page shares').toBeGreaterThan(0);
+    for (const file of everyPage) expect(html, file).toMatch(new RegExp(`<link rel="modulepreload"[^>]* href="\\./${file}"`));
+    expect(html).toMatch(/<link rel="preload" as="fetch"[^>]* crossorigin href="\.\/wasm\/keyframe-core-simd\.wasm"/);
+  });
+
   it('the player reads its link without fflate (the browser inflates it) and has no link encoder at start: fflate is in no first load but the editor\'s', () => {
     const hasFflate = (files: readonly string[]) => files.some((f) => readFileSync(join(dist, f), 'utf8').includes('invalid block type'));
     expect(hasFflate(firstLoad(PAGES.embed)), 'the player').toBe(false);
@@ -98,7 +130,10 @@ describe('bundle budget', () => {
 
   it('the teaching views, KaTeX and its fonts are fetched only when asked for: the views\' code with the first C, KaTeX and a font with the first formula (B), not with the plots (P)', async () => {
     const requests: string[] = [];
-    const record = async (page: Page) => void page.on('request', (r) => requests.push(new URL(r.url()).pathname));
+    const record = async (page: Page) => {
+      page.on('request', (r) => requests.push(new URL(r.url()).pathname));
+      await page.addInitScript(COUNT_WEBGL_CONTEXTS);
+    };
     const { page, errors } = await openApp(browser(), '', { reducedMotion: 'reduce', beforeLoad: record });
     const teachingJs = manifest[TEACHING].file;
     const katexJs = manifest['web/ui/teaching/katexTypeset.ts'].file;
@@ -111,6 +146,10 @@ describe('bundle budget', () => {
     const afterFirstFrame = [manifest['web/ui/offline/offlineWorker.ts'].file, manifest['web/scene/KeyGizmo.ts'].file];
     const startJs = requests.filter((r) => r.endsWith('.js') && !afterFirstFrame.some((f) => r.endsWith(f))).map((r) => r.slice(r.indexOf('assets/')));
     expect(new Set(startJs)).toEqual(new Set(firstLoad(PAGES.editor)));
+    // Once each: the preloads of index.html are what the page then uses (the core's fetch too), not a second download.
+    expect(startJs.length, 'each start chunk fetched once').toBe(new Set(startJs).size);
+    expect(requests.filter((r) => r.endsWith('.wasm')), 'the core fetched once').toEqual([expect.stringMatching(/\/wasm\/keyframe-core-simd\.wasm$/)]);
+    expect(await page.evaluate(() => (window as unknown as { webglContexts: number }).webglContexts), 'the start check\'s WebGL context is the one the 3D view draws with').toBe(1);
     expect(fetched(teachingJs)).toBe(false);
     expect(requests.filter(katexFont)).toEqual([]);
     expect(await readHook(page, (h) => h.teaching())).toBeNull();

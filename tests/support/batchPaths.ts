@@ -1,6 +1,7 @@
 // The batch sampler's paths as the tests see them.
 import type { BatchOptions, BatchSampler, Track, WasmCore } from '../../web/core/index';
 import type { ReferenceTrack } from '../../web/core/reference';
+import { createBatch } from '../../web/core/batches';
 import { loadBothCores } from './core';
 
 /** One way to run a batch: a core build and the path on it. */
@@ -21,7 +22,7 @@ export async function batchPaths(): Promise<BatchPath[]> {
 }
 
 /** A batch on `path`. */
-export const batchOn = (path: BatchPath, options: BatchOptions = {}): BatchSampler => path.core.createBatch({ ...options, simd: path.simd });
+export const batchOn = (path: BatchPath, options: BatchOptions = {}): BatchSampler => createBatch(path.core, { ...options, simd: path.simd });
 
 /**
  * Worst |actual - expected| of a float matrix at `offset` against a double one, relative to the scene's scale:

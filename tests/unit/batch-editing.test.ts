@@ -4,6 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { ReferenceTrack } from '../../web/core/reference';
 import { BatchError, BatchErrorCode, TrackError, TrackErrorCode, type BatchSampler, type Key, type Track } from '../../web/core/index';
 import { COMBINATIONS, randomKeys, trackOf } from '../support/adversarialTracks';
+import { createBatch } from '../../web/core/batches';
 import { batchOn, batchPaths, relativeError } from '../support/batchPaths';
 import { TOLERANCE } from '../support/core';
 import { mulberry32 } from './random';
@@ -172,7 +173,7 @@ describe.each(paths)('the batch on the $name', (path) => {
 
 it('the scalar build has no SIMD path: asking for it is a BatchError, and its default is scalar', async () => {
   const scalar = paths[0].core;
-  expect(scalar.createBatch().simd).toBe(false);
-  expect(() => scalar.createBatch({ simd: true })).toThrow(expect.objectContaining({ code: BatchErrorCode.SimdUnavailable }));
-  expect(paths[1].core.createBatch().simd).toBe(true);
+  expect(createBatch(scalar).simd).toBe(false);
+  expect(() => createBatch(scalar, { simd: true })).toThrow(expect.objectContaining({ code: BatchErrorCode.SimdUnavailable }));
+  expect(createBatch(paths[1].core).simd).toBe(true);
 });

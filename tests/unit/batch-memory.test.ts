@@ -3,6 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import { ReferenceTrack } from '../../web/core/reference';
 import { loadCore, type Key } from '../../web/core/index';
+import { createBatch } from '../../web/core/batches';
 import { COMBINATIONS, randomKeys, trackOf } from '../support/adversarialTracks';
 import { batchOn, batchPaths, relativeError } from '../support/batchPaths';
 import { TOLERANCE } from '../support/core';
@@ -18,7 +19,7 @@ const pool = COMBINATIONS.map((c) => {
 describe.each(paths)('the batch on the $name', (path) => {
   it('re-acquires its views when the memory grows mid-run, and still samples right', async () => {
     const core = await loadCore({ variant: path.core.variant }); // a fresh, small memory
-    const batch = core.createBatch({ simd: path.simd });
+    const batch = createBatch(core, { simd: path.simd });
     const entries = pool.slice(0, 7);
     entries.forEach(({ track }, i) => batch.add(track, i / 7));
     const expected = new Float64Array(16);

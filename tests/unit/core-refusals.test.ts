@@ -5,6 +5,7 @@ import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { TrackError, TrackErrorCode, WASM_FILES, type Track } from '../../web/core/index';
 import { instantiateCore, SAMPLE_NULL_OUTPUT } from '../../web/core/wasmLoader';
+import { createBatch } from '../../web/core/batches';
 import { CORE_VARIANTS, loadBothCores } from '../support/core';
 
 const cores = await loadBothCores();
@@ -131,7 +132,7 @@ describe.each(cores)('the $variant core refuses', (core) => {
   });
 
   it('refuses the same tracks in a batch (add and replace), naming the same key', () => {
-    const batch = core.createBatch();
+    const batch = createBatch(core);
     const slot = batch.add(doc(twoKeys));
     for (const [, bad, code, keyIndex] of REFUSED.filter(([, bad]) => typeof bad === 'object' && bad !== null && Array.isArray((bad as Track).keys))) {
       expect(() => batch.add(bad as Track)).toThrow(expect.objectContaining({ name: 'TrackError', code, key: keyIndex }));

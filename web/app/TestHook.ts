@@ -86,9 +86,15 @@ declare global {
  * Installs the hook at once (so a test can wait for `ready` from the first moment); its readers
  * work after `connect`. Returns the functions that connect the readers and settle `ready`.
  */
-export function installTestHook(): { connect(readers: HookReaders): void; resolve(): void; reject(error: unknown): void } {
+export function installTestHook(): { connect(readers: HookReaders): void; firstFrame(): void; resolve(): void; reject(error: unknown): void } {
   let readers: HookReaders | null = null;
   let ready = false;
+  let drawn = false;
+  // In the page's performance timeline, so a benchmark (or DevTools) sees when the first frame came.
+  const firstFrame = () => {
+    if (!drawn) performance.mark(FIRST_FRAME_MARK);
+    drawn = true;
+  };
   let settle!: { resolve: () => void; reject: (e: unknown) => void };
   const promise = new Promise<void>((resolve, reject) => (settle = { resolve, reject }));
   promise.catch(() => {}); // a page that cannot start still shows its message; no unhandled rejection
@@ -131,9 +137,9 @@ export function installTestHook(): { connect(readers: HookReaders): void; resolv
   Object.defineProperty(window, '__keyframeStudio', { value: hook, writable: false, enumerable: false, configurable: false });
   return {
     connect: (r) => (readers = r),
+    firstFrame,
     resolve: () => {
-      // In the page's performance timeline too, so a benchmark (or DevTools) sees when the first frame came.
-      if (!ready) performance.mark(FIRST_FRAME_MARK);
+      firstFrame(); // a page ready at its first frame; the editor marks it before its gizmo's code comes
       ready = true;
       settle.resolve();
     },

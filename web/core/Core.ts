@@ -1,4 +1,3 @@
-import type { BatchOptions, BatchSampler } from './BatchSampler';
 import type { Pose, Track } from './types';
 
 /** Which segment a derivative at a key's own time is taken on: the one after the key or the one before. */
@@ -29,8 +28,6 @@ export interface Core {
   compile(track: Track): CompiledTrack;
   /** One-off pose at `time` as 16 numbers (column-major 4x4, as three.js `Matrix4.elements`). */
   sample(track: Track, time: number): Float64Array;
-  /** Many tracks sampled together into float 4x4 matrices (for a three.js InstancedMesh); SIMD where the build has it. */
-  createBatch(options?: BatchOptions): BatchSampler;
   /** Which build was loaded: 'simd' or 'scalar'. */
   readonly variant: 'simd' | 'scalar';
 }

@@ -1,7 +1,6 @@
 // The bridge to the WASM interpolation core: loads the right .wasm, marshals tracks into its memory,
 // and turns its refusals into TrackErrors. See wasm/README.md for the C ABI underneath.
-import { batchExports } from './batchExports';
-import { BatchSampler, type BatchOptions, type TrackWire, type WireTrackCall } from './BatchSampler';
+import type { TrackWire, WireTrackCall } from './BatchSampler';
 import type { CompiledTrack, Core, MotionSide } from './Core';
 import { MOTION_DOUBLES, MOTION_SIDES, MOTION_UNKNOWN_SIDE, motionExports } from './motionExports';
 import { TrackError, TrackErrorCode } from './TrackError';
@@ -9,13 +8,15 @@ import { EASES, EASE_SCOPES, EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS
 import { instantiateCore, type CoreExports, type CoreInstance } from './wasmLoader';
 import type { WasmArrayView } from './WasmArrayView';
 import { WasmScratch } from './WasmScratch';
+import { WASM_FILES } from './wasmFiles';
 
 export * from './types';
 export * from './trackLimits';
 export { TrackError, TrackErrorCode } from './TrackError';
 export type { CompiledTrack, Core, MotionSide } from './Core';
-export { BatchSampler, type BatchOptions } from './BatchSampler';
+export type { BatchSampler, BatchOptions } from './BatchSampler';
 export { BatchError, BatchErrorCode } from './BatchError';
+export { WASM_FILES } from './wasmFiles';
 
 /** Which build of the core: 'simd' (-msimd128) or 'scalar'. */
 export type CoreVariant = Core['variant'];
@@ -31,17 +32,12 @@ export interface LoadCoreOptions {
   wasmBase?: string | URL;
 }
 
-/** The core as loadCore returns it: a Core that also tells its WASM memory size (for leak tests). */
+/** The core as loadCore returns it: a Core that also tells its WASM memory size (for leak tests); batches.ts samples many tracks on it. */
 export interface WasmCore extends Core {
   /** Bytes of WASM memory; it only grows, so a steady value means nothing leaks. */
   readonly memoryBytes: number;
 }
 
-/** The .wasm file of each variant, as scripts/build-wasm.mjs names them. */
-export const WASM_FILES: Readonly<Record<CoreVariant, string>> = {
-  scalar: 'keyframe-core.wasm',
-  simd: 'keyframe-core-simd.wasm',
-};
 
 const NO_TCB = [0, 0, 0];
 const KEY_DOUBLES = 11; // [time, px, py, pz, qx, qy, qz, qw, tension, continuity, bias]
@@ -110,6 +106,22 @@ interface CoreContext {
   readonly finalizer: FinalizationRegistry<number>;
 }
 
+/** What a batch sampler needs of a core: its exports and how a track goes into its memory. */
+export interface CoreBatchParts {
+  readonly exports: CoreExports;
+  readonly wire: TrackWire;
+}
+
+/** Each loaded core's batch parts, for batches.ts: the batch sampler's code is fetched only by the page that uses it. */
+const batchParts = new WeakMap<Core, CoreBatchParts>();
+
+/** The batch parts of `core` (one loadCore made). */
+export function coreBatchParts(core: Core): CoreBatchParts {
+  const parts = batchParts.get(core);
+  if (!parts) throw new Error('keyframe-core: a batch needs a core made by loadCore');
+  return parts;
+}
+
 /** The Core over one instantiated module: a persistent pose scratch, tracks compiled into its memory. */
 function createCore(instance: CoreInstance, variant: CoreVariant): WasmCore {
   const { exports, doubles } = instance;
@@ -118,13 +130,12 @@ function createCore(instance: CoreInstance, variant: CoreVariant): WasmCore {
     exports, doubles, posePointer, curve: new WasmScratch(exports, BYTES_PER_DOUBLE),
     finalizer: new FinalizationRegistry((handle) => exports.kf_track_destroy(handle)),
   };
-  return {
+  const core: WasmCore = {
     variant,
     get memoryBytes() {
       return exports.memory.buffer.byteLength;
     },
     compile: (track) => compileTrack(context, track),
-    createBatch: (options = {}) => createBatch(context, options),
     sample(track, time) {
       const compiled = compileTrack(context, track);
       try {
@@ -134,6 +145,8 @@ function createCore(instance: CoreInstance, variant: CoreVariant): WasmCore {
       }
     },
   };
+  batchParts.set(core, { exports, wire: trackWire(context) });
+  return core;
 }
 
 /** A byte pointer to `count` doubles of WASM memory; TrackError when the core is out of memory. */
@@ -217,13 +230,12 @@ function compileTrack(context: CoreContext, track: Track): CompiledTrack {
   return new WasmCompiledTrack(context, handle);
 }
 
-/** A batch sampler in this core's memory, on its SIMD path unless told otherwise or the build lacks it. */
-function createBatch(context: CoreContext, options: BatchOptions): BatchSampler {
-  const wire: TrackWire = {
+/** How a batch puts a track into this core's memory and words the core's refusal of it. */
+function trackWire(context: CoreContext): TrackWire {
+  return {
     with: (track, call) => withWireTrack(context, track, call),
     refusal: (code, track) => refusal(code, context.exports.kf_last_error_key(), asDocument(track)),
   };
-  return new BatchSampler(batchExports(context.exports), wire, options);
 }
 
 /** The field an unknown-method refusal is about, so its message can quote the offending value (as the reference does). */

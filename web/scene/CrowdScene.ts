@@ -1,5 +1,6 @@
 import { Color, DynamicDrawUsage, InstancedMesh, type BufferGeometry, type Material, type Scene } from 'three';
 import type { BatchSampler } from '../core/BatchSampler';
+import { createBatch } from '../core/batches';
 import type { Core } from '../core/Core';
 import { mulberry32 } from '../core/mulberry32';
 import { EULER_ORDERS, ORIENTATION_METHODS, POSITION_METHODS, TANGENT_MODES, type Key, type Quat, type Track } from '../core/types';
@@ -58,7 +59,7 @@ export class CrowdScene {
     const spacing = options.spacing ?? 2.5;
     const random = mulberry32(options.seed ?? 1);
     const side = Math.ceil(Math.sqrt(count));
-    this.batch = core.createBatch({ loop: true, capacity: count });
+    this.batch = createBatch(core, { loop: true, capacity: count });
     this.mesh = new InstancedMesh(geometry, material, count);
     this.mesh.instanceMatrix.setUsage(DynamicDrawUsage);
     this.mesh.frustumCulled = false; // the instances move: a bounding sphere computed once would go stale

@@ -292,6 +292,7 @@ export class EditorApp {
     }));
     // A newcomer sees motion at once; info messages shown while loading start their time with the first frame.
     runtime.run(() => {
+      hook.firstFrame();
       toast.firstFrameDrawn();
       // The gizmo's code comes after the first frame; the app is ready for a test once it can drag.
       void tools.load().then(() => hook.resolve());
