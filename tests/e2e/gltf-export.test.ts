@@ -8,7 +8,7 @@ import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
 import { App } from './appDriver';
 import { useBrowser } from './browser';
 import { around, changedFraction } from './pixels';
-import { loadGltf, validate } from '../support/gltfRoundTrip';
+import { loadGltf, player, validate } from '../support/gltfRoundTrip';
 
 const browser = useBrowser();
 
@@ -89,6 +89,28 @@ describe('glTF export and models', () => {
     expect(Number(keys) - Number(added)).toBe(5);
     const resampled = await download(app, '.glb');
     expect(await validate(new Uint8Array(resampled.bytes))).toMatchObject({ errors: 0, warnings: 0 });
+
+    // A timing (A: constant speed) is resampled in both channels; the file plays the core's timed poses.
+    await app.page.keyboard.press('Escape');
+    await dialog.waitFor({ state: 'hidden', timeout: 60_000 });
+    await app.press('a');
+    await app.waitFor((h) => h.document().track.timing?.mode === 'constant-speed');
+    await app.press('v');
+    await dialog.waitFor({ state: 'visible', timeout: 60_000 });
+    const [position, orientation] = await lines();
+    expect(position).toMatch(/^Position \(Hermite · Catmull-Rom\): resampled \(timing: Constant speed\) — LINEAR, \d+ keys \(\d+ added\), largest distance [0-9.e-]+ \(tolerance [0-9.e-]+, 1\/10,000 of the path’s size\)$/);
+    expect(orientation).toMatch(/^Orientation \(Euler angles · XYZ\): resampled \(timing: Constant speed\) — LINEAR, \d+ keys \(\d+ added\), largest angle error 0\.0\d\d°$/);
+    await app.page.screenshot({ path: '/tmp/gltf-export-timed.png' });
+    const timed = await download(app, '.glb');
+    expect(await validate(new Uint8Array(timed.bytes))).toEqual({ errors: 0, warnings: 0, messages: [] });
+    const play = player(await loadGltf(new Uint8Array(timed.bytes)), 'keyframe-studio-object');
+    const times = [1, 1.37, 2.5, 3.81, 4.66, 5];
+    const core = await app.read((h, at) => at.map((t) => h.sampleCore(t)), times);
+    const tolerance = Number(/tolerance ([0-9.e-]+)/.exec(position)![1]);
+    times.forEach((t, k) => {
+      const p = play(t).position;
+      expect(Math.hypot(p.x - core[k][12], p.y - core[k][13], p.z - core[k][14]), `t = ${t}`).toBeLessThan(tolerance * 1.05 + 1e-5);
+    });
     await app.page.keyboard.press('Escape');
     await app.finish();
   }, 180_000);

@@ -14,7 +14,7 @@ export function exportReportLines(l: Localizer, report: MotionReport): string[] 
     channelLine(l, l.t('export.orientation'), orientationMethod, orientation, why, 'orientation'),
   ];
   if (report.timeShift > 0) lines.push(l.t('export.shifted', { shift: report.timeShift }));
-  lines.push(l.t('export.floats'));
+  if (position.kind === 'exact' || orientation.kind === 'exact') lines.push(l.t('export.floats'));
   return lines;
 }
 
