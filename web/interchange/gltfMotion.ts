@@ -79,7 +79,7 @@ export function gltfMotion(track: Track, options: GltfMotionOptions = {}): GltfM
     rotation = rotationSampler(ref, angle);
   } else {
     const breaks = passingBreaks(ref, gap);
-    const scale = 1 + Math.max(...ref.positions.flatMap((p) => [...p].map(Math.abs)));
+    const scale = ref.positions.reduce((m, p) => Math.max(m, 1 + Math.abs(p[0]), 1 + Math.abs(p[1]), 1 + Math.abs(p[2])), 1);
     const shown = shownMotion(ref, options.pose);
     positionTolerance = POSITION_TOLERANCE * pathDiagonal(shown, breaks) + STILL_PATH * scale;
     position = timedPosition(shown, breaks, { tolerance: positionTolerance, maxKeys, gap });
