@@ -578,7 +578,7 @@ const STRINGS = {
   'export.why.squad': { ja: 'glTFに球面四角形補間はありません', en: 'glTF has no squad' },
   'export.why.timing': { ja: 'タイミング「{timing}」のため', en: 'timing: {timing}' },
   'export.resampledPosition': {
-    ja: '{what} ({method}): 再サンプリング ({why}) — {interpolation}、キー {keys} 個 (追加 {inserted} 個)、最大距離 {error} (許容 {tolerance}: 経路の大きさの1万分の1)',
+    ja: '{what} ({method}): 再サンプリング ({why}) — {interpolation}、キー {keys} 個 (追加 {inserted} 個)、最大位置誤差 {error} (許容誤差 {tolerance} = 経路の大きさの1万分の1)',
     en: '{what} ({method}): resampled ({why}) — {interpolation}, {keys} keys ({inserted} added), largest distance {error} (tolerance {tolerance}, 1/10,000 of the path’s size)',
   },
   'export.tooManyPositionKeys': {
