@@ -60,6 +60,25 @@ async function examplesProblems(page: Page, phone: boolean, label: string): Prom
   return problems;
 }
 
+/** On a phone the caption's More shows its words in view in the notes (scrolled there), and folds them again. */
+async function captionMoreProblems(page: Page): Promise<string[]> {
+  const more = page.locator('.preset-caption-more');
+  const words = page.locator('.preset-caption-text');
+  await more.tap();
+  await words.waitFor({ state: 'visible' });
+  await settle(page);
+  const problems = await page.evaluate(() => {
+    const r = document.querySelector('.preset-caption-text')!.getBoundingClientRect();
+    const notes = document.querySelector('.dock-info')!.getBoundingClientRect();
+    return r.top >= notes.top - 0.5 && r.top + 18 <= notes.bottom + 0.5 ? [] : [`its words (from ${Math.round(r.top)}) are not in view in the notes (${Math.round(notes.top)} to ${Math.round(notes.bottom)})`];
+  });
+  problems.push(...await layoutProblems(page, true));
+  await page.screenshot({ path: join(SHOTS, `layout-${page.viewportSize()!.width}-caption-more.png`) });
+  await more.tap();
+  await words.waitFor({ state: 'hidden' });
+  return problems.map((p) => `the caption unfolded: ${p}`);
+}
+
 const NONE = { compare: false, plots: false, construction: false, settings: false };
 const ALL = { compare: true, plots: true, construction: true, settings: true };
 
@@ -84,6 +103,7 @@ describe('layout geometry', () => {
       await page.screenshot({ path: join(SHOTS, `layout-${screen.width}x${screen.height}-all.png`) });
       // Every example at each size without browser zoom, and at 200 % (the projector's zoom) too.
       if (!screen.scale || screen.scale === 2) problems.push(...await examplesProblems(page, screen.phone ?? false, 'examples'));
+      if (screen.phone) problems.push(...await captionMoreProblems(page));
 
       await page.keyboard.press('g');
       problems.push(...await setPanels(page, { ...ALL, settings: false }, screen.phone));

@@ -170,7 +170,8 @@ export function smallestFont(page: Page, selector: string): Promise<number> {
 /**
  * What is wrong with the layout of the example open now, each as a sentence: more than one panel in view (the
  * settings apart, which only a column keeps open beside a panel), a free area for the 3D view under a third of the
- * width or a fifth of the height, a compare legend that is not in view or whose words are under 13 px.
+ * width or a fifth of the height, a compare legend that is not in view or whose words are under 13 px; on a sheet, a
+ * caption not in view in the notes or showing its words unasked.
  */
 export function exampleProblems(page: Page, compare: boolean): Promise<string[]> {
   return page.evaluate((compare) => {
@@ -182,6 +183,14 @@ export function exampleProblems(page: Page, compare: boolean): Promise<string[]>
     const settings = document.querySelector('.lil-gui.menu');
     const sheet = document.querySelector('#overlay')!.classList.contains('dock-sheet');
     if (sheet && panels.length > 0 && settings && !settings.classList.contains('lil-closed')) problems.push('the settings are open on the sheet beside a panel');
+    // On a sheet the example's caption is its title, in view in the notes without scrolling them; its words wait behind More.
+    const caption = document.querySelector('.preset-caption');
+    if (sheet && caption && shown(caption)) {
+      const notes = document.querySelector('.dock-info')!.getBoundingClientRect();
+      const r = caption.getBoundingClientRect();
+      if (r.top < notes.top - 0.5 || r.bottom > notes.bottom + 0.5) problems.push(`the caption (${Math.round(r.top)} to ${Math.round(r.bottom)}) is not in view in the notes (${Math.round(notes.top)} to ${Math.round(notes.bottom)})`);
+      if (shown(caption.querySelector('.preset-caption-text')!)) problems.push("the caption's words take the sheet's notes before More");
+    }
     const free = document.querySelector('.scene-free')!.getBoundingClientRect();
     if (free.width < 0.3 * innerWidth || free.height < 0.2 * innerHeight) problems.push(`the free area is ${Math.round(free.width)}×${Math.round(free.height)}`);
     const legend = document.querySelector('.compare-panel');

@@ -321,6 +321,7 @@ const STRINGS = {
   'basis.phantom': { ja: '仮想点', en: 'phantom' },
 
   'preset.opened': { ja: '例題「{title}」: {point}', en: 'Example “{title}”: {point}' },
+  'preset.more': { ja: '詳しく', en: 'More' },
   'preset.bspline-loop.title': { ja: 'B-Spline は角を丸める', en: 'The B-spline rounds the corners' },
   'preset.bspline-loop.point': {
     ja: '正方形を一周します。B-Spline は角のキーを通らず内側を回り、補間 B-Spline はすべてのキーを通ります。',

@@ -60,6 +60,8 @@ export class TeachingViews {
   private readonly caption = element('aside', 'preset-caption');
   private readonly captionTitle = element('strong', 'preset-caption-title');
   private readonly captionText = element('span', 'preset-caption-text');
+  /** On a phone's sheet the caption is its title: its words unfold on request (the scene keeps the room). */
+  private readonly captionMore = button('preset-caption-more', () => this.unfoldCaption(this.captionMore.getAttribute('aria-expanded') !== 'true'));
   private captioned: PresetId | null = null;
   private readonly explainer: MethodExplainer;
   private readonly basis: BasisPlot;
@@ -115,7 +117,7 @@ export class TeachingViews {
     for (const panel of [this.plots.root, this.explainPanel]) dock.add({ element: panel });
     const closeCaption = button('teach-panel-close', () => this.showCaption(null));
     closeCaption.textContent = '×';
-    this.caption.append(this.captionTitle, this.captionText, closeCaption);
+    this.caption.append(this.captionTitle, this.captionMore, this.captionText, closeCaption);
     this.caption.hidden = true;
     // The example's point stands under the method badge.
     dock.info.append(this.caption);
@@ -125,6 +127,7 @@ export class TeachingViews {
       this.explainLegend.textContent = localizer.t('construction.legend');
       this.ghosts.relabel();
       closeCaption.title = localizer.t('toast.close');
+      this.captionMore.textContent = localizer.t('preset.more');
       this.showCaption(this.captioned);
       this.shownFields = null; // redraw the labels that are painted (plot badges, basis chips)
     });
@@ -142,12 +145,19 @@ export class TeachingViews {
 
   /** Shows example `id`'s title and point under the 3D view (null hides it). */
   private showCaption(id: PresetId | null): void {
+    if (id !== this.captioned) this.unfoldCaption(false);
     this.captioned = id;
     this.caption.hidden = id === null;
     if (id === null) return;
     const t = this.deps.localizer.t.bind(this.deps.localizer);
     this.captionTitle.textContent = t(`preset.${id}.title`);
     this.captionText.textContent = t(`preset.${id}.point`);
+  }
+
+  /** Shows the caption's words (where they fold: a sheet) and scrolls the notes to them, or folds them. */
+  private unfoldCaption(on: boolean): void {
+    this.captionMore.setAttribute('aria-expanded', String(on));
+    if (on) this.caption.scrollIntoView({ block: 'nearest' });
   }
 
   /** Brings every view up to the document and the playhead at `time`; call once per frame, before drawing. */
