@@ -128,7 +128,7 @@ describe('bundle budget', () => {
     expect(manifest[PAGES.embed].dynamicImports, 'a refused link\'s words come on first use').toContain('web/ui/documentMessages.ts');
   });
 
-  it('the teaching views, KaTeX and its fonts are fetched only when asked for: the views\' code with the first C, KaTeX and a font with the first formula (B), not with the plots (P)', async () => {
+  it('the teaching views, uPlot, KaTeX and its fonts are fetched only when asked for: the views\' code with the first C, uPlot with the first plot (P), KaTeX and a font with the first formula (B)', async () => {
     const requests: string[] = [];
     const record = async (page: Page) => {
       page.on('request', (r) => requests.push(new URL(r.url()).pathname));
@@ -137,6 +137,7 @@ describe('bundle budget', () => {
     const { page, errors } = await openApp(browser(), '', { reducedMotion: 'reduce', beforeLoad: record });
     const teachingJs = manifest[TEACHING].file;
     const katexJs = manifest['web/ui/teaching/katexTypeset.ts'].file;
+    const uplotJs = manifest['web/ui/teaching/uplotModule.ts'].file;
     const katexFont = (path: string) => /KaTeX_[^/]*\.(woff2?|ttf)$/.test(path);
     const fetched = (file: string) => requests.some((r) => r.endsWith(`/${file}`));
     const settled = () => page.waitForFunction(() => !window.__keyframeStudio!.teachingLoading());
@@ -160,8 +161,12 @@ describe('bundle budget', () => {
     expect((await readHook(page, (h) => h.teaching()))?.fields.compare).toBe(true);
     await page.locator('.compare-panel').waitFor({ state: 'visible' });
     expect(requests.filter(katexFont), 'compare mode shows no formula: no font yet').toEqual([]);
+    expect(fetched(uplotJs), 'compare mode shows no plot: no uPlot').toBe(false);
     await page.keyboard.press('p');
     await page.locator('.motion-plots').waitFor({ state: 'visible' });
+    await settled();
+    expect(fetched(uplotJs), 'the plots fetch uPlot').toBe(true);
+    expect((await readHook(page, (h) => h.teaching()))?.plots.speed.series[0]?.count, 'the speed plot is drawn').toBeGreaterThan(0);
     expect(fetched(katexJs), 'neither compare mode nor the plots fetch KaTeX').toBe(false);
 
     await page.keyboard.press('b');

@@ -7,6 +7,7 @@ import type { HomeworkPanel } from './HomeworkPanel';
 import type { InspectorPanel } from './InspectorPanel';
 import { errorDetail } from '../../core/errorDetail';
 import { LazyChunk } from '../../core/LazyChunk';
+import { plotLibrary } from '../teaching/plotLibrary';
 
 export interface HomeworkDeps {
   readonly store: DocumentStore;
@@ -55,9 +56,9 @@ export class HomeworkLoader {
     return this.check.open;
   }
 
-  /** True while a panel's code is on its way. */
+  /** True while a panel's code is on its way (or uPlot's, for the check's plots). */
   get loading(): boolean {
-    return (this.inspector.open && this.inspector.chunk.loading) || (this.check.open && this.check.chunk.loading);
+    return (this.inspector.open && this.inspector.chunk.loading) || (this.check.open && (this.check.chunk.loading || plotLibrary.loading));
   }
 
   toggleInspector(): void {

@@ -1,10 +1,10 @@
-import uPlot from 'uplot';
+import type uPlot from 'uplot';
 import type { BasisSnapshot } from '../../app/hookSnapshots';
-import 'uplot/dist/uPlot.min.css';
 import { bernsteinBasis, bsplineBasis, hermiteBasis } from '../../core/basis';
 import type { PositionMethod } from '../../core/types';
 import type { ConstructionState } from '../../scene/ConstructionOverlay';
 import { element } from '../dom';
+import { plotLibrary } from './plotLibrary';
 import { PLOT_AXIS } from './MotionPlot';
 import { BASIS_STYLES as WEIGHT_STYLES } from '../../scene/methodStyles';
 import { weightText } from '../../scene/weightText';
@@ -55,7 +55,13 @@ export class BasisPlot {
 
   /** Shows `method`'s basis and marks the construction's parameter and weights. */
   update(method: PositionMethod, state: ConstructionState, keyCount: number): void {
-    if (method !== this.method || state.degree !== this.degree || !this.plot) this.rebuild(method, state.degree);
+    const library = plotLibrary.loaded;
+    if (!library) {
+      // uPlot's code comes with the first plot drawn; this view is brought up to date when it is here.
+      void plotLibrary.load().then((loaded) => loaded && this.update(method, state, keyCount));
+      return;
+    }
+    if (method !== this.method || state.degree !== this.degree || !this.plot) this.rebuild(library, method, state.degree);
     const basis = this.basis!;
     this.u = state.u;
     basis.at(this.values, state.u);
@@ -81,7 +87,7 @@ export class BasisPlot {
     return { functions: this.plot ? this.plot.series.length - 1 : 0, weights: [...this.chips.children].map((c) => c.textContent ?? '') };
   }
 
-  private rebuild(method: PositionMethod, degree: number): void {
+  private rebuild(library: typeof uPlot, method: PositionMethod, degree: number): void {
     const basis = basisOf(method, degree);
     this.method = method;
     this.degree = degree;
@@ -96,7 +102,7 @@ export class BasisPlot {
     }
     this.plot?.destroy();
     const hermite = method === 'hermite';
-    this.plot = new uPlot({
+    this.plot = new library({
       width: WIDTH,
       height: HEIGHT,
       legend: { show: false },

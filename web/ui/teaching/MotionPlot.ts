@@ -1,8 +1,8 @@
-import uPlot from 'uplot';
+import type uPlot from 'uplot';
 import type { PlotMark, PlotSnapshot } from '../../app/hookSnapshots';
-import 'uplot/dist/uPlot.min.css';
 import { element, followPointer } from '../dom';
 import { lineSwatch } from './lineSwatch';
+import { plotLibrary } from './plotLibrary';
 
 export type { PlotMark };
 
@@ -38,6 +38,8 @@ export class MotionPlot {
   private readonly canvas = element('div', 'plot-canvas');
   private readonly playhead = element('div', 'plot-playhead');
   private plot: uPlot | null = null;
+  /** What setData asked for last (drawn once uPlot is there). */
+  private data: uPlot.AlignedData | null = null;
   private signature = '';
   private series: readonly PlotSeries[] = [];
   private keyTimes: readonly number[] = [];
@@ -97,14 +99,26 @@ export class MotionPlot {
     this.series = series;
     this.keyTimes = keyTimes;
     this.marks = marks;
-    const data: uPlot.AlignedData = [x.subarray(0, count), ...series.map((s) => s.values.subarray(0, count))];
-    const signature = `${this.numbered};` + series.map((s) => `${s.label}|${s.css}|${s.dash.join(',')}|${s.width}`).join(';');
+    this.data = [x.subarray(0, count), ...series.map((s) => s.values.subarray(0, count))];
+    this.draw();
+  }
+
+  /** Draws the latest data, once uPlot's code has come (fetched on the first drawing). */
+  private draw(): void {
+    const library = plotLibrary.loaded;
+    const data = this.data;
+    if (!data) return;
+    if (!library) {
+      void plotLibrary.load().then((loaded) => loaded && this.draw());
+      return;
+    }
+    const signature = `${this.numbered};` + this.series.map((s) => `${s.label}|${s.css}|${s.dash.join(',')}|${s.width}`).join(';');
     if (this.plot && signature === this.signature) {
       this.plot.setData(data);
     } else {
       this.plot?.destroy();
       this.signature = signature;
-      this.plot = this.create(data);
+      this.plot = this.create(library, data);
     }
     // uPlot rescales in a microtask: place the playhead on the new scale once it is there.
     queueMicrotask(() => this.placePlayhead());
@@ -144,9 +158,9 @@ export class MotionPlot {
     };
   }
 
-  private create(data: uPlot.AlignedData): uPlot {
+  private create(library: typeof uPlot, data: uPlot.AlignedData): uPlot {
     const zero = this.options.zeroBased;
-    const plot = new uPlot({
+    const plot = new library({
       width: this.width,
       height: HEIGHT,
       legend: { show: false },

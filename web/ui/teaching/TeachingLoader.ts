@@ -4,6 +4,7 @@ import { TeachState, type TeachFields } from '../../state/TeachState';
 import { element } from '../dom';
 import type { TeachingSnapshot } from '../../app/hookSnapshots';
 import type { TeachingDeps, TeachingViews } from './TeachingViews';
+import { plotLibrary, plotLibraryFailed } from './plotLibrary';
 
 export interface TeachingLoaderDeps extends Omit<TeachingDeps, 'state'> {
   /** The views' code could not be fetched (offline, a new version on the server): tell the user. */
@@ -34,6 +35,7 @@ export class TeachingLoader {
       this.state.set(VIEWS_OFF);
       deps.loadFailed(error);
     });
+    plotLibraryFailed.on((error) => deps.loadFailed(error));
     this.status.setAttribute('role', 'status');
     this.status.hidden = true;
     deps.dock.info.append(this.status);
@@ -43,9 +45,9 @@ export class TeachingLoader {
     });
   }
 
-  /** True while the views' code is being fetched. */
+  /** True while the views' code is being fetched (or uPlot's, for a plot shown). */
   get loading(): boolean {
-    return this.views.loading;
+    return this.views.loading || plotLibrary.loading;
   }
 
   toggleCompare(): void {
