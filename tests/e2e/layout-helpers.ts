@@ -88,7 +88,8 @@ export async function panelsOpen(page: Page): Promise<{ compare: boolean; plots:
  * What is wrong with the layout, each as a sentence: a toolbar, panel, note or the timeline over the free area of
  * the 3D view; a key of the document whose point on screen is not in the 3D
  * view (another element on top, or inside the box of a toolbar, panel, note or the timeline, or off the window); a
- * toolbar button outside the window or under another element at its centre; with `phone`, timeline markers
+ * toolbar button outside the window or under another element at its centre; a panel's heading in view under
+ * another element at its centre; with `phone`, timeline markers
  * closer than 24 px or a track narrower than 90 % of the window.
  */
 export function layoutProblems(page: Page, phone: boolean): Promise<string[]> {
@@ -107,7 +108,7 @@ export function layoutProblems(page: Page, phone: boolean): Promise<string[]> {
       const top = Math.max(r.top, box.top);
       return new DOMRect(r.left, top, r.width, Math.max(0, Math.min(r.bottom, box.bottom) - top));
     };
-    const ui = [...document.querySelectorAll('.toolbar, .dock > *, .dock-info > *, .timeline, .toast, .popup-menu')]
+    const ui = [...document.querySelectorAll('.toolbar, .dock > *, .dock-column > .dock-pinned, .dock-info > *, .timeline, .toast, .popup-menu')]
       .filter(shown).map((e) => [e, seen(e)] as const).filter(([, r]) => r.width > 0 && r.height > 0);
     const free = document.querySelector('.scene-free')!.getBoundingClientRect();
     for (const [e, r] of ui) {
@@ -123,6 +124,16 @@ export function layoutProblems(page: Page, phone: boolean): Promise<string[]> {
       if (!inside(box, x, y) || x > innerWidth) continue;
       const top = document.elementFromPoint(x, y);
       if (!chip.contains(top)) problems.push(`the legend's ${chip.textContent}: ${name(top)} is on top`);
+    }
+    // Nothing covers a panel's heading (nor the settings' title bar) where the dock shows it.
+    const dock = document.querySelector('.dock')!.getBoundingClientRect();
+    for (const heading of document.querySelectorAll('.dock h2, .dock .lil-gui.menu > .lil-title')) {
+      if (!shown(heading)) continue;
+      const r = heading.getBoundingClientRect();
+      const [x, y] = [(r.left + r.right) / 2, (r.top + r.bottom) / 2];
+      if (!inside(dock, x, y) || x > innerWidth || y > innerHeight) continue;
+      const top = document.elementFromPoint(x, y);
+      if (!heading.contains(top)) problems.push(`the heading "${heading.textContent}": ${name(top)} is on top`);
     }
     const keys = hook.document().track.keys;
     keys.forEach((_, i) => {

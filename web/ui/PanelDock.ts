@@ -25,7 +25,10 @@ const SHEET_WIDTH = 760;
  * (`onFreeArea`), so the camera frames the scene in what is left.
  */
 export class PanelDock {
+  /** The panels, in a column (or sheet) that scrolls. */
   readonly root = element('div', 'dock');
+  /** The dock's place in the layout: the notes pinned to the panels at the top of a column, then the panels (nothing scrolls under the notes). */
+  private readonly column = element('div', 'dock-column');
   /** Notes under the toolbar: the method badge, the example's caption, hints, banners. */
   readonly info = element('div', 'dock-info');
   private readonly tabs = element('div', 'dock-tabs');
@@ -51,7 +54,8 @@ export class PanelDock {
     overlay.classList.add('docked-layout');
     this.tabs.hidden = true;
     this.root.append(this.tabs);
-    overlay.append(this.info, this.free, this.root);
+    this.column.append(this.root);
+    overlay.append(this.info, this.free, this.column);
     new ResizeObserver(() => this.measure()).observe(this.free);
     // The overlay's own width decides (a zoomed overlay is narrower in its own pixels than the window).
     new ResizeObserver(() => this.checkSheet()).observe(overlay);
@@ -83,7 +87,10 @@ export class PanelDock {
   }
 
   private placePinned(): void {
-    for (const note of this.pinned) (this.sheet ? this.info : this.root).append(note);
+    for (const note of this.pinned) {
+      if (this.sheet) this.info.append(note);
+      else this.column.insertBefore(note, this.root);
+    }
   }
 
   /** Whether the dock is a bottom sheet now. */
@@ -126,7 +133,7 @@ export class PanelDock {
     for (const e of this.entries) e.element.classList.toggle('dock-waiting', waiting.includes(e));
     this.showTabs(waiting);
     // Nothing open but folded panels: the dock shrinks to its title bars beside the toolbar.
-    this.root.classList.toggle('dock-idle', open.length === 0 && (sheet || this.pinned.every((n) => n.hidden)));
+    this.column.classList.toggle('dock-idle', open.length === 0 && (sheet || this.pinned.every((n) => n.hidden)));
     this.measure();
     // A panel just opened further down the column scrolls into view.
     if (this.front && opened.includes(this.front)) this.reveal(this.front.element);
