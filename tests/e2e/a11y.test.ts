@@ -32,6 +32,20 @@ async function axeViolations(target: Page | Frame): Promise<Finding[]> {
   return violations.filter((v) => v.impact === 'critical' || v.impact === 'serious');
 }
 
+/**
+ * axe's findings with every teaching view open, the panels shown one at a time: the one in front, then each
+ * waiting one brought to the front by its tab (a panel behind a tab is not shown, so axe does not see it).
+ */
+async function teachingViolations(page: Page): Promise<Record<string, Finding[]>> {
+  const found: Record<string, Finding[]> = { 'in front': await axeViolations(page) };
+  for (const name of await page.locator('.dock-tab').allTextContents()) {
+    await page.locator('.dock-tab', { hasText: name }).click();
+    await page.locator('.dock > :not(.dock-waiting)').getByRole('heading', { name, exact: true }).waitFor({ state: 'visible' });
+    found[name] = await axeViolations(page);
+  }
+  return found;
+}
+
 describe('axe finds no critical or serious violation', () => {
   it('in the editor, with every teaching view open, in the help and in the dialogs', async () => {
     const app = await App.open(browser());
@@ -41,7 +55,8 @@ describe('axe finds no critical or serious violation', () => {
     await page.waitForFunction(() => !window.__keyframeStudio!.teachingLoading());
     await page.locator('.explain-panel .katex').first().waitFor({ state: 'visible' }); // KaTeX comes with the first formula
     await app.frame();
-    expect(await axeViolations(page), 'every teaching view open').toEqual([]);
+    // The construction panel in front (opened last), the plots behind their tab.
+    expect(await teachingViolations(page), 'every teaching view open').toEqual({ 'in front': [], 'Motion plots': [] });
     await app.press('?');
     expect(await axeViolations(page), 'the help').toEqual([]);
     await app.press('Escape');
@@ -59,7 +74,7 @@ describe('axe finds no critical or serious violation', () => {
     for (const key of ['c', 'p', 'b']) await app.press(key);
     await app.page.waitForFunction(() => !window.__keyframeStudio!.teachingLoading());
     await app.frame();
-    expect(await axeViolations(app.page)).toEqual([]);
+    expect(await teachingViolations(app.page)).toEqual({ 'in front': [], '動きのグラフ': [] });
     await app.finish();
   });
 
