@@ -85,8 +85,8 @@ export function gltfMotion(track: Track, options: GltfMotionOptions = {}): GltfM
     position = timedPosition(shown, breaks, { tolerance: positionTolerance, maxKeys, gap });
     rotation = timedRotation(ref, shown, breaks, angle);
   }
-  if (!position) throw new GltfExportError('tooManyPositionKeys', { keys: String(maxKeys) });
-  if (!rotation) throw new GltfExportError('tooManyOrientationKeys', { keys: String(maxKeys) });
+  if (!position) throw new GltfExportError('tooManyPositionKeys', { keys: maxKeys.toLocaleString('en') });
+  if (!rotation) throw new GltfExportError('tooManyOrientationKeys', { keys: maxKeys.toLocaleString('en') });
   return {
     translation: toArrays(position, timeShift),
     rotation: toArrays(rotation, timeShift),

@@ -583,12 +583,12 @@ const STRINGS = {
     en: '{what} ({method}): resampled ({why}) — {interpolation}, {keys} keys ({inserted} added), largest distance {error} (tolerance {tolerance}, 1/10,000 of the path’s size)',
   },
   'export.tooManyPositionKeys': {
-    ja: '位置を許容誤差内で再サンプリングするとキーが上限の {keys} 個を超えるため、書き出していません。キーを減らすか、タイミングを「キーの時刻どおり」にしてください。',
-    en: 'Resampling the position within its tolerance would take more than {keys} keys (the limit), so nothing was written. Use fewer keys, or the keys’ own timing.',
+    ja: '位置を許容誤差内で再サンプリングするとキーが上限の {keys} 個を超えるため、書き出していません。キーを減らすか、タイミングを「キーの時刻どおり」・イーズなしにしてください。',
+    en: 'Resampling the position within its tolerance would take more than {keys} keys (the limit), so nothing was written. Use fewer keys, or the keys’ own timing with no ease.',
   },
   'export.tooManyOrientationKeys': {
-    ja: '向きを許容誤差内で再サンプリングするとキーが上限の {keys} 個を超えるため、書き出していません。キーを減らすか、タイミングを「キーの時刻どおり」にしてください。',
-    en: 'Resampling the orientation within its tolerance would take more than {keys} keys (the limit), so nothing was written. Use fewer keys, or the keys’ own timing.',
+    ja: '向きを許容誤差内で再サンプリングするとキーが上限の {keys} 個を超えるため、書き出していません。キーを減らすか、タイミングを「キーの時刻どおり」・イーズなしにしてください。',
+    en: 'Resampling the orientation within its tolerance would take more than {keys} keys (the limit), so nothing was written. Use fewer keys, or the keys’ own timing with no ease.',
   },
   'export.shifted': { ja: 'glTF の時刻は 0 から始まるため、すべての時刻を {shift} 秒ずらしました。', en: 'glTF times start at 0: every time is shifted by {shift} s.' },
   'export.floats': { ja: '「補間そのまま」はファイルの32ビット浮動小数点の精度での一致です。', en: '“Exact” holds to the file’s 32-bit floating-point precision.' },
