@@ -3,6 +3,7 @@
 // frame in headless Chromium, for the default editor and a 1,000-key link. Builds the app into
 // .cache/bench/app/ (so the figures are the current code's), bundles bench/loadMain.ts and runs it.
 // Env: BENCH_DIST=folder times that build as it is instead (e.g. an older one, for a before/after);
+// BENCH_COMPARE=folder times that build too, load by load beside this one (a fair before/after on a busy machine);
 // BENCH_LOADS=n timed loads per case (default 5).
 import { spawnSync } from 'node:child_process';
 import { dirname, join, resolve } from 'node:path';
@@ -17,5 +18,6 @@ if (!dist) {
   await build({ root, logLevel: 'warn', build: { outDir: dist, emptyOutDir: true } });
 }
 const bundle = await bundleBench(root, 'loadMain.ts', 'load');
-const result = spawnSync(process.execPath, [bundle], { cwd: root, stdio: 'inherit', env: { ...process.env, BENCH_DIST: dist } });
+const compare = process.env.BENCH_COMPARE ? { BENCH_COMPARE: resolve(process.env.BENCH_COMPARE) } : {};
+const result = spawnSync(process.execPath, [bundle], { cwd: root, stdio: 'inherit', env: { ...process.env, BENCH_DIST: dist, ...compare } });
 process.exit(result.status ?? 1);
