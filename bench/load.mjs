@@ -4,7 +4,8 @@
 // .cache/bench/app/ (so the figures are the current code's), bundles bench/loadMain.ts and runs it.
 // Env: BENCH_DIST=folder times that build as it is instead (e.g. an older one, for a before/after);
 // BENCH_COMPARE=folder times that build too, load by load beside this one (a fair before/after on a busy machine);
-// BENCH_LOADS=n timed loads per case (default 5).
+// BENCH_LOADS=n timed loads per case (default 5); BENCH_TRACE=1 traces three cold loads of the editor instead
+// (bench/loadTrace.ts: where the time goes, piece by piece).
 import { spawnSync } from 'node:child_process';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -17,7 +18,7 @@ if (!dist) {
   dist = join(root, '.cache', 'bench', 'app');
   await build({ root, logLevel: 'warn', build: { outDir: dist, emptyOutDir: true } });
 }
-const bundle = await bundleBench(root, 'loadMain.ts', 'load');
+const bundle = process.env.BENCH_TRACE ? await bundleBench(root, 'loadTrace.ts', 'load-trace') : await bundleBench(root, 'loadMain.ts', 'load');
 const compare = process.env.BENCH_COMPARE ? { BENCH_COMPARE: resolve(process.env.BENCH_COMPARE) } : {};
 const result = spawnSync(process.execPath, [bundle], { cwd: root, stdio: 'inherit', env: { ...process.env, BENCH_DIST: dist, ...compare } });
 process.exit(result.status ?? 1);
