@@ -7,6 +7,7 @@ import { gzipSync } from 'node:zlib';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { tableParts, WORD_CHUNKS, wordChunk } from '../../scripts/chunkStrings';
+import { FIRST_FRAME_MARK } from '../../web/app/TestHook';
 import { openApp, readHook, useBrowser } from './browser';
 
 const browser = useBrowser();
@@ -62,6 +63,21 @@ const COUNT_WEBGL_CONTEXTS = `(() => {
     return context;
   };
 })();`;
+
+/**
+ * Counts the shader programs linked before the first frame's mark, in `firstFrameShaderPrograms`: under SwiftShader
+ * each costs the GPU process a pipeline compile at its first draw, the better part of the first frame's time.
+ */
+const COUNT_FIRST_FRAME_PROGRAMS = `(() => {
+  const link = WebGL2RenderingContext.prototype.linkProgram;
+  window.firstFrameShaderPrograms = 0;
+  WebGL2RenderingContext.prototype.linkProgram = function (program) {
+    if (performance.getEntriesByName('${FIRST_FRAME_MARK}').length === 0) window.firstFrameShaderPrograms++;
+    return link.call(this, program);
+  };
+})();`;
+/** The default editor's first frame: the ground and the model's parts (lit, flat), the keys' see-through copies, the grid and the triads (unlit), the path (fat line), the shadow's depth. */
+const FIRST_FRAME_PROGRAMS = 5;
 
 describe('bundle budget', () => {
   it('each page\'s first load stays under its ceiling, and none carries the teaching views, the OBJ loader, the offline worker\'s registration or another page', () => {
@@ -133,6 +149,7 @@ describe('bundle budget', () => {
     const record = async (page: Page) => {
       page.on('request', (r) => requests.push(new URL(r.url()).pathname));
       await page.addInitScript(COUNT_WEBGL_CONTEXTS);
+      await page.addInitScript(COUNT_FIRST_FRAME_PROGRAMS);
     };
     const { page, errors } = await openApp(browser(), '', { reducedMotion: 'reduce', beforeLoad: record });
     const teachingJs = manifest[TEACHING].file;
@@ -151,6 +168,9 @@ describe('bundle budget', () => {
     expect(startJs.length, 'each start chunk fetched once').toBe(new Set(startJs).size);
     expect(requests.filter((r) => r.endsWith('.wasm')), 'the core fetched once').toEqual([expect.stringMatching(/\/wasm\/keyframe-core-simd\.wasm$/)]);
     expect(await page.evaluate(() => (window as unknown as { webglContexts: number }).webglContexts), 'the start check\'s WebGL context is the one the 3D view draws with').toBe(1);
+    const programs = await page.evaluate(() => (window as unknown as { firstFrameShaderPrograms: number }).firstFrameShaderPrograms);
+    expect(programs, 'shader programs in the first frame (materials alike share one)').toBeLessThanOrEqual(FIRST_FRAME_PROGRAMS);
+    expect(programs, 'the first frame drew').toBeGreaterThan(0);
     expect(fetched(teachingJs)).toBe(false);
     expect(requests.filter(katexFont)).toEqual([]);
     expect(await readHook(page, (h) => h.teaching())).toBeNull();

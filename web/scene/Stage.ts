@@ -231,7 +231,8 @@ export class Stage {
     const size = GROUND_HALF_SIZE * 2;
     const ground = new Mesh(
       new PlaneGeometry(size, size),
-      new MeshStandardMaterial({ color: 0x262c36, roughness: 0.95, metalness: 0 }),
+      // Flat shading on a plane is the same light as smooth, and the model's parts are flat: one shader program for both.
+      new MeshStandardMaterial({ color: 0x262c36, roughness: 0.95, metalness: 0, flatShading: true }),
     );
     ground.rotation.x = -Math.PI / 2;
     ground.receiveShadow = true;

@@ -1,4 +1,4 @@
-import { BoxGeometry, BufferGeometry, Float32BufferAttribute, Group, InstancedMesh, MeshBasicMaterial } from 'three';
+import { BoxGeometry, BufferGeometry, DynamicDrawUsage, Float32BufferAttribute, Group, LineBasicMaterial, Mesh } from 'three';
 import { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import type { CompiledTrack } from '../core/Core';
 import type { Track } from '../core/types';
@@ -19,16 +19,25 @@ export class Trajectory {
   readonly root = new Group();
   private readonly curve = new FatPolyline({ color: 0x4cc9f0, width: 3.5 });
   private readonly polygon = new FatPolyline({ color: 0xb8c2d3, width: 1.5, opacity: 0.8, dash: { size: 0.18, gap: 0.12 } });
-  private readonly triads: InstancedMesh;
+  /**
+   * Every triad's bars in one geometry, placed on the CPU, unlit in the grid's material (three's basic shader like a
+   * mesh's basic material, which differs from it by a setting it does not use): they share its shader program, one
+   * less to compile for the first frame than an instanced mesh.
+   */
+  private readonly triads: Mesh;
+  /** One triad's bars at the origin (x, y, z per vertex). */
+  private readonly triad = triadPositions();
+  /** The triads' poses from the core, 16 numbers each. */
+  private readonly poses = new Float32Array(MAX_TRIADS * 16);
   private readonly points: CSS2DObject[] = [];
   private readonly samples = new CurveSamples();
   private keyXyz = new Float32Array(0);
 
   constructor() {
     this.root.name = 'trajectory';
-    this.triads = new InstancedMesh(triadGeometry(), new MeshBasicMaterial({ vertexColors: true, toneMapped: false }), MAX_TRIADS);
+    this.triads = new Mesh(triadsGeometry(this.triad.length / 3), new LineBasicMaterial({ vertexColors: true, toneMapped: false }));
     this.triads.frustumCulled = false;
-    this.triads.count = 0;
+    this.triads.geometry.setDrawRange(0, 0);
     this.root.add(this.curve.line, this.polygon.line, this.triads);
   }
 
@@ -61,10 +70,14 @@ export class Trajectory {
     const span = compiled.endTime - compiled.startTime;
     const step = Math.max(TRIAD_STEP, span / (MAX_TRIADS - 1));
     const count = Math.min(MAX_TRIADS, Math.floor(span / step + 1e-6) + 1);
-    const matrices = this.triads.instanceMatrix.array as Float32Array;
-    for (let i = 0; i < count; i++) compiled.sample(compiled.startTime + i * step, matrices, i * 16);
-    this.triads.count = count;
-    this.triads.instanceMatrix.needsUpdate = true;
+    const position = this.triads.geometry.attributes.position as Float32BufferAttribute;
+    const out = position.array as Float32Array;
+    for (let i = 0; i < count; i++) {
+      compiled.sample(compiled.startTime + i * step, this.poses, i * 16);
+      transformPoints(out, i * this.triad.length, this.triad, this.poses, i * 16);
+    }
+    this.triads.geometry.setDrawRange(0, count * (this.triad.length / 3));
+    position.needsUpdate = true;
   }
 
   private drawKeyPoints(track: Track): void {
@@ -95,22 +108,42 @@ export class Trajectory {
 }
 
 /**
- * Three short bars along the model's axes (red X, green Y, longer blue Z = the front), coloured per vertex: their
- * triangles one after another in one geometry (no index; an unlit material needs no normals).
+ * Three short bars along the model's axes (red X, green Y, longer blue Z = the front): their triangles one after
+ * another (no index; an unlit material needs no normals), x, y, z per vertex.
  */
-function triadGeometry(): BufferGeometry {
-  const t = 0.03;
-  const bars: readonly (readonly [number, number, number, readonly number[]])[] = [
-    [0.3, t, t, [0.95, 0.3, 0.3]],
-    [t, 0.3, t, [0.35, 0.85, 0.4]],
-    [t, t, 0.45, [0.3, 0.55, 1.0]],
-  ];
+const BARS: readonly (readonly [number, number, number, readonly number[]])[] = [
+  [0.3, 0.03, 0.03, [0.95, 0.3, 0.3]],
+  [0.03, 0.3, 0.03, [0.35, 0.85, 0.4]],
+  [0.03, 0.03, 0.45, [0.3, 0.55, 1.0]],
+];
+
+function triadPositions(): Float32Array {
   const positions: number[] = [];
-  const colors: number[] = [];
-  for (const [sx, sy, sz, color] of bars) {
+  for (const [sx, sy, sz] of BARS) {
     const box = new BoxGeometry(sx, sy, sz).translate(sx > 0.05 ? sx / 2 : 0, sy > 0.05 ? sy / 2 : 0, sz > 0.05 ? sz / 2 : 0).toNonIndexed();
     positions.push(...box.attributes.position.array);
-    while (colors.length < positions.length) colors.push(...color);
   }
-  return new BufferGeometry().setAttribute('position', new Float32BufferAttribute(positions, 3)).setAttribute('color', new Float32BufferAttribute(colors, 3));
+  return new Float32Array(positions);
+}
+
+/** Room for MAX_TRIADS triads of `perTriad` vertices each, coloured per vertex (the positions come with the track). */
+function triadsGeometry(perTriad: number): BufferGeometry {
+  const colors = new Float32Array(MAX_TRIADS * perTriad * 3);
+  const perBar = perTriad / BARS.length;
+  for (let v = 0; v < MAX_TRIADS * perTriad; v++) colors.set(BARS[Math.floor((v % perTriad) / perBar)][3], v * 3);
+  const position = new Float32BufferAttribute(new Float32Array(MAX_TRIADS * perTriad * 3), 3).setUsage(DynamicDrawUsage);
+  return new BufferGeometry().setAttribute('position', position).setAttribute('color', new Float32BufferAttribute(colors, 3));
+}
+
+/** `points` (x, y, z each) moved by the column-major 4×4 matrix at `m[mOffset]`, into `out` from `outOffset`. */
+export function transformPoints(out: Float32Array, outOffset: number, points: Float32Array, m: Float32Array, mOffset: number): Float32Array {
+  for (let i = 0; i < points.length; i += 3) {
+    const x = points[i];
+    const y = points[i + 1];
+    const z = points[i + 2];
+    out[outOffset + i] = m[mOffset] * x + m[mOffset + 4] * y + m[mOffset + 8] * z + m[mOffset + 12];
+    out[outOffset + i + 1] = m[mOffset + 1] * x + m[mOffset + 5] * y + m[mOffset + 9] * z + m[mOffset + 13];
+    out[outOffset + i + 2] = m[mOffset + 2] * x + m[mOffset + 6] * y + m[mOffset + 10] * z + m[mOffset + 14];
+  }
+  return out;
 }
