@@ -42,6 +42,10 @@ export class PanelDock {
   private frontPanel: DockEntry | null = null;
   private readonly openNow = new Set<DockEntry>();
   private sheet = false;
+  /** While the editor docks its panels at start, the free area is measured once at the end (`layout`), not per panel: each measure is a forced layout. */
+  private starting = true;
+  /** The panel to scroll into view at that measure. */
+  private revealPending: HTMLElement | null = null;
   private readonly observer = new MutationObserver(() => this.update());
 
   constructor(
@@ -134,9 +138,18 @@ export class PanelDock {
     this.showTabs(waiting);
     // Nothing open but folded panels: the dock shrinks to its title bars beside the toolbar.
     this.column.classList.toggle('dock-idle', open.length === 0 && (sheet || this.pinned.every((n) => n.hidden)));
-    this.measure();
     // A panel just opened further down the column scrolls into view.
-    if (this.front && opened.includes(this.front)) this.reveal(this.front.element);
+    if (this.front && opened.includes(this.front)) this.revealPending = this.front.element;
+    if (!this.starting) this.layout();
+  }
+
+  /** Measures the free area and scrolls to a panel just opened; the first call ends the start (from then on every change does). */
+  layout(): void {
+    this.starting = false;
+    this.measure();
+    const panel = this.revealPending;
+    this.revealPending = null;
+    if (panel) this.reveal(panel);
   }
 
   private bringToFront(e: DockEntry): void {

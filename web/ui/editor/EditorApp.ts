@@ -228,6 +228,7 @@ export class EditorApp {
       },
     });
     dock.add({ element: settings, isOpen: () => menu.isOpen, fold: () => menu.fold() });
+    dock.layout(); // the docked panels' one layout at start (the free area the first frame is framed in)
     const timeline = new Timeline(app, localizer, {
       seek: (time) => {
         playback.pause();
