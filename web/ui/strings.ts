@@ -255,7 +255,7 @@ const STRINGS = {
   'mark.speed': { ja: '速さが跳ぶ (G1)', en: 'speed jumps (G1)' },
   'mark.acceleration': { ja: '加速度が跳ぶ (C1)', en: 'acceleration jumps (C1)' },
   'mark.angular': { ja: '角速度が跳ぶ (C0)', en: 'angular velocity jumps (C0)' },
-  'mark.orientation': { ja: '姿勢が跳ぶ', en: 'orientation jumps' },
+  'mark.orientation': { ja: '向きが跳ぶ', en: 'orientation jumps' },
   'orientation.slerp-naive': { ja: '符号チェックなし', en: 'No sign check' },
   'naive.dot': { ja: 'キー{a}→{b}: q{a}·q{b} = {dot}', en: 'Keys {a} → {b}: q{a}·q{b} = {dot}' },
   'naive.long': {
@@ -385,7 +385,7 @@ const STRINGS = {
     ja: '{count} 体 · サンプリング {sampling} ms/フレーム ({path}) · フレーム {frame} ms',
     en: '{count} instances · sampling {sampling} ms/frame ({path}) · frame {frame} ms',
   },
-  'crowd.caption': { ja: '{count} 本の矢印がそれぞれ自分のトラックを動き、WASM の一括サンプリング1回で毎フレームの姿勢が決まります', en: '{count} arrows, each on its own track, posed by one WASM batch call a frame' },
+  'crowd.caption': { ja: '{count} 本の矢印がそれぞれ自分のトラックを動き、WASM の一括サンプリング1回で毎フレームの位置と向きが決まります', en: '{count} arrows, each on its own track, posed by one WASM batch call a frame' },
   'crowd.back': { ja: '← エディタに戻る', en: '← Back to the editor' },
   'crowd.invalid': { ja: '?crowd= には 1〜100000 の整数を指定してください。', en: '?crowd= takes a whole number from 1 to 100000.' },
   'unsupported.startTitle': { ja: 'キーフレームスタジオを起動できませんでした', en: 'Keyframe Studio could not start' },
