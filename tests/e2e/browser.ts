@@ -1,13 +1,13 @@
 import { chromium, type Browser, type Frame, type Page } from 'playwright-core';
 import { afterAll, beforeAll, inject } from 'vitest';
 import type { KeyframeStudioHook } from '../../web/app/TestHook';
-import { CHROMIUM_ARGS, CHROMIUM_PATH } from './chromium';
+import { CHROMIUM_ARGS, CHROMIUM_PATH, TEST_CHROMIUM_ARGS } from './chromium';
 import { docsImageTimes, expectDocsImagesKept } from './docsImages';
 
 export { CHROMIUM_ARGS };
 
 export function launchBrowser(): Promise<Browser> {
-  return chromium.launch({ executablePath: CHROMIUM_PATH, args: CHROMIUM_ARGS });
+  return chromium.launch({ executablePath: CHROMIUM_PATH, args: TEST_CHROMIUM_ARGS });
 }
 
 /** One Chromium for the calling test file: launched before its tests, closed after them; call the result for it. */
