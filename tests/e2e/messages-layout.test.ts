@@ -3,6 +3,7 @@
 // Info messages stay readable for at least 4 s after the first frame is drawn; errors stay until closed.
 import type { Page } from 'playwright-core';
 import { describe, expect, inject, it } from 'vitest';
+import { FIRST_FRAME_MARK } from '../../web/app/TestHook';
 import { App } from './appDriver';
 import { useBrowser } from './browser';
 import { linkTo, reopen, sharedDocument, storedDocument, toastText } from './share-helpers';
@@ -199,18 +200,19 @@ describe('where messages go', () => {
   }
 });
 
-/** Holds back the first frame for `ms` (as a large document does) and records when the app's first frame was drawn. */
+/** Holds back the first frame for `ms` (as a large document does). */
 const slowFirstFrame = (ms: number): string => `(() => {
   const raf = window.requestAnimationFrame.bind(window);
   const until = performance.now() + ${ms};
   window.requestAnimationFrame = (cb) => performance.now() < until ? setTimeout(() => window.requestAnimationFrame(cb), 20) : raf(cb);
-  const check = () => { if (window.__keyframeStudio?.ready) window.__firstFrameAt = performance.now(); else setTimeout(check, 5); };
-  check();
 })();`;
 
-/** Waits until `ms` after the app's first frame. */
+/**
+ * Waits until `ms` after the app's first drawn frame, as its performance mark says: the messages' time counts from
+ * there, and the editor's `ready` comes later (it waits for the gizmo's code), later still under load.
+ */
 async function untilAfterFirstFrame(page: Page, ms: number): Promise<void> {
-  const wait = await page.evaluate((t) => (window as unknown as { __firstFrameAt: number }).__firstFrameAt + t - performance.now(), ms);
+  const wait = await page.evaluate(({ mark, t }) => performance.getEntriesByName(mark)[0].startTime + t - performance.now(), { mark: FIRST_FRAME_MARK, t: ms });
   await page.waitForTimeout(Math.max(0, wait));
 }
 
