@@ -1,8 +1,8 @@
 // What opens next is what was shown last: after a refused link the app shows the user's own work (and
 // says so), and the next visit without a link, a reload or another tab resumes that work, not the
 // shared document shown before the bad link. Orders of good links, bad links, plain visits and "Back to my
-// work" are checked, with a reload after the last step (after every step in the first order;
-// tests/unit/autosave-slots.test.ts takes every order and reloads after every step, without a browser).
+// work" are checked, with a reload after the last step (after every step in the first and last orders);
+// tests/unit/autosave-slots.test.ts takes every order and reloads after every step, without a browser.
 import { describe, expect, inject, it } from 'vitest';
 import { encodeToHash } from '../../web/state/persistence/DocumentCodec';
 import { App } from './appDriver';
@@ -92,16 +92,9 @@ describe('the next visit opens what was shown last', () => {
     await run([['good', 'shared', true], ['own', 'mine', false], ['plain', 'mine', false]]);
   }, SLOW);
 
-  // Two more orders in the browser; tests/unit/autosave-slots.test.ts takes every order, reloading after each step.
-  const others: readonly (readonly Step[])[] = [
-    [['good', 'shared', true], ['bad', 'mine', false], ['good', 'shared', true], ['plain', 'shared', true]],
-    [['good', 'shared', true], ['back', 'mine', false], ['plain', 'mine', false], ['bad', 'mine', false], ['plain', 'mine', false]],
-  ];
-  for (const steps of others) {
-    it(steps.map(([action]) => action).join(' → '), async () => {
-      await run(steps);
-    }, SLOW);
-  }
+  it('good → back → plain → bad → plain: "Back to my work" is what the next visits open', async () => {
+    await run([['good', 'shared', true], ['back', 'mine', false], ['plain', 'mine', false], ['bad', 'mine', false], ['plain', 'mine', false]]);
+  }, SLOW);
 
   it('without work of one\'s own, a first link becomes it: good link → bad link → plain visit shows that document, no banner', async () => {
     await run([['good', 'shared', false], ['bad', 'shared', false], ['plain', 'shared', false]], false);
