@@ -2,7 +2,8 @@
 // (DevTools tracing: the timeline, GPU and V8 categories, and a sampling CPU profile) in the benchmark's Chromium;
 // of the median one it prints when each file came, the page's long main-thread tasks, the GPU process's long
 // frames, the first-frame mark and the first contentful paint, and the functions that took the most time before
-// the mark. Its trace is written to .cache/bench/trace.json (DevTools' Performance panel opens it).
+// the mark. Its trace is written to .cache/bench/trace.json (DevTools' Performance panel opens it), its JavaScript
+// profile beside it (trace.cpuprofile).
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { chromium, type Browser } from 'playwright-core';
@@ -134,6 +135,7 @@ try {
   const median = [...loads].sort((a, b) => a.paint - b.paint)[Math.floor(LOADS / 2)];
   const tracePath = join(process.cwd(), '.cache', 'bench', 'trace.json');
   writeFileSync(tracePath, JSON.stringify({ traceEvents: median.events }));
+  writeFileSync(tracePath.replace(/json$/, 'cpuprofile'), JSON.stringify(median.profile));
   console.log(`\n## A cold load of the editor, traced (the median of ${LOADS} by first contentful paint)\n`);
   report(median, tracePath);
 } finally {

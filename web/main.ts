@@ -29,7 +29,8 @@ async function start(): Promise<void> {
   page.catch(() => {}); // a failed core says so first; the page's failure is reported below
   const coreLoad = loadCore();
   coreLoad.catch(() => {}); // reported below, unless the browser lacks what the app needs
-  const caps = checkCapabilities();
+  const viewport = document.getElementById('viewport')!;
+  const caps = checkCapabilities(viewport);
   if (!caps.webgl2 || !caps.wasm) {
     const problems: { id: StringId }[] = [];
     if (!caps.webgl2) problems.push({ id: 'unsupported.webgl2' });
@@ -45,7 +46,7 @@ async function start(): Promise<void> {
     fail('unsupported.coreFailed', error);
     return;
   }
-  const parts = { core, app, viewport: document.getElementById('viewport')!, overlay: document.getElementById('overlay')!, hook };
+  const parts = { core, app, viewport, overlay: document.getElementById('overlay')!, hook };
   if (mode.kind === 'embed') {
     const { EmbedPlayer } = await import('./ui/embed/EmbedPlayer');
     await EmbedPlayer.open({ ...parts, options: mode.options }); // sets its own language (the host may fix it)

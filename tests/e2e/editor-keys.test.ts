@@ -5,7 +5,7 @@ import { useBrowser } from './browser';
 import { around, changedFraction, type Image } from './pixels';
 
 /** Floor points in open view of the default camera, well apart from the default keys and from each other's gizmo. */
-const GROUND_POINTS: readonly (readonly [number, number])[] = [[-2, 4], [1, 3.5], [4, 3], [-6, 3]];
+const GROUND_POINTS: readonly (readonly [number, number])[] = [[-2, 4], [1, 3.5], [4, 2.4], [-4.5, 3]];
 /** Empty sky at the top of the view: a drawing there must not change when keys are added on the floor. */
 const SKY = { x: 20, y: 170, width: 200, height: 40 }; // left of the notes under the toolbar (the first-use hint goes)
 

@@ -7,10 +7,10 @@ export interface Capabilities {
 }
 
 /** Checks WebGL 2 (on the canvas the first stage then draws on) and WebAssembly, before any renderer is made. */
-export function checkCapabilities(): Capabilities {
+export function checkCapabilities(stageContainer: HTMLElement): Capabilities {
   let webgl2 = false;
   try {
-    webgl2 = probeStageCanvas();
+    webgl2 = probeStageCanvas(stageContainer);
   } catch {
     webgl2 = false;
   }

@@ -4,7 +4,7 @@ import {
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { CSS2DRenderer } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
-import { takeStageCanvas } from './stageCanvas';
+import { stagePixelRatio, takeStageCanvas } from './stageCanvas';
 
 /** Half the side of the ground square (world units). */
 export const GROUND_HALF_SIZE = 20;
@@ -52,7 +52,7 @@ export class Stage {
 
   constructor(private readonly container: HTMLElement) {
     this.renderer = new WebGLRenderer({ canvas: takeStageCanvas(), antialias: true });
-    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    this.renderer.setPixelRatio(stagePixelRatio());
     this.renderer.outputColorSpace = SRGBColorSpace;
     this.renderer.toneMapping = ACESFilmicToneMapping;
     this.renderer.shadowMap.enabled = true;
@@ -134,6 +134,18 @@ export class Stage {
   /** Asks for a new frame. */
   invalidate(): void {
     this.dirty = true;
+  }
+
+  /**
+   * Hands the GPU process the programs the shown scene needs now, without waiting for them: it compiles them
+   * while the page builds the rest of its UI, not in the first frame.
+   */
+  prepareShaders(): void {
+    // Object by object, only what is shown: compile() of the whole scene would also link the hidden ones' programs.
+    this.scene.traverseVisible((o) => {
+      if (o.children.length === 0 && (o as Mesh).material) this.renderer.compile(o, this.camera, this.scene);
+    });
+    this.renderer.getContext().flush(); // sends the commands now, not at the end of the page's task
   }
 
   /** Draws the scene and the labels if anything changed; returns whether it drew. */

@@ -28,6 +28,10 @@ export class StudioScene {
   /** The keys last shown (a new free area frames them again while `stage.framing` holds). */
   private keys: readonly Key[] = [];
   private readonly onScreen = { x: 0, y: 0 };
+  /** Where the view that no panel or note covers begins (canvas CSS pixels from the top). */
+  private freeTop = 0;
+  /** Whether the first shown document's programs were handed to the GPU ahead of the first frame. */
+  private shadersPrepared = false;
   private readonly position: number[] = [0, 0, 0];
   private readonly target: number[] = [0, 0, 0];
 
@@ -78,6 +82,8 @@ export class StudioScene {
       this.shownTrack = track;
     }
     this.trajectory.setVisible(view.showTrajectory);
+    if (!this.shadersPrepared) this.stage.prepareShaders();
+    this.shadersPrepared = true;
     this.stage.invalidate();
   }
 

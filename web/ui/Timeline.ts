@@ -88,6 +88,8 @@ export class Timeline {
   private shownTime = NaN;
   /** The track's width the markers were last placed for. */
   private drawnWidth = 0;
+  /** Whether the track has been laid out (its observer called once): until then nothing is placed. */
+  private laidOut = false;
   /** The scale the ruler was last drawn for ("end|width"), so a drag does not rebuild it every step. */
   private rulerScale = '';
 
@@ -116,7 +118,12 @@ export class Timeline {
     this.listenScrub();
     this.listenSliderKeys();
     this.listenField();
-    new ResizeObserver(() => this.layout()).observe(this.track);
+    // Placing the markers reads the track's width: the first placing waits for its first layout (the observer's
+    // first call, before that frame is painted), not a forced layout of a page still being built.
+    new ResizeObserver(() => {
+      this.laidOut = true;
+      this.layout();
+    }).observe(this.track);
     localizer.bind(() => this.relabel());
   }
 
@@ -148,7 +155,7 @@ export class Timeline {
       this.relabelPlay();
     }
     this.time = time;
-    if (time === this.shownTime) return;
+    if (time === this.shownTime || !this.laidOut) return;
     this.showTime(time, this.touch && !this.swipe.moving);
   }
 
@@ -211,6 +218,7 @@ export class Timeline {
 
   /** Places the ruler, the markers and the span; the track's width is read once, before any write. */
   private layout(): void {
+    if (!this.laidOut) return;
     const width = this.trackWidth;
     // A track that scrolls keeps the selected key's marker where it was when the scale changes (a retime changes
     // the closest gap).

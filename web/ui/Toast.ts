@@ -103,6 +103,11 @@ export class Toast {
    * page (a focused × keeps the focus).
    */
   private layout(): void {
+    if (this.messages.length === 0 && this.list.childElementCount === 0) {
+      this.more.hidden = true; // nothing to measure: no forced layout while the page is built
+      this.schedule();
+      return;
+    }
     const limit = Math.min(window.innerHeight * MAX_HEIGHT, window.innerHeight - KEEP_PX);
     const gap = parseFloat(getComputedStyle(this.list).rowGap) || 0;
     let next: HTMLElement | null = null;

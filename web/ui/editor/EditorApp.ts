@@ -96,6 +96,8 @@ export class EditorApp {
     }, (error) => toast.show(localizer.t('keyTools.gizmoLoadFailed', { detail: errorDetail(error) }), 'error'));
     const defaultModel = () => createBuiltinModel(DEFAULT_MODEL)!;
     scene.setModel(defaultModel());
+    // The scene first: the GPU compiles its programs while the panels below are built.
+    scene.show(store.document, store.compiled, editor.value);
 
     // The panels dock beside the 3D view (or in a bottom sheet), and the camera frames the scene in what is left.
     const canvas = scene.stage.renderer.domElement;
@@ -228,7 +230,6 @@ export class EditorApp {
       },
     });
     dock.add({ element: settings, isOpen: () => menu.isOpen, fold: () => menu.fold() });
-    dock.layout(); // the docked panels' one layout at start (the free area the first frame is framed in)
     const timeline = new Timeline(app, localizer, {
       seek: (time) => {
         playback.pause();
@@ -274,6 +275,8 @@ export class EditorApp {
       describeStage(scene.stage.renderer.domElement, localizer, store.document.track);
     });
     show();
+    // The page's one forced layout at start, once all of it is built: the free area the first frame is framed in.
+    dock.layout();
     // A document without a camera of its own opens framed in the free area (a phone's portrait view too).
     if (!start.document?.camera) scene.frameAll(store.document.track.keys);
     if (new URLSearchParams(location.search).has('present')) presentation.set(true);

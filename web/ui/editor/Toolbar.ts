@@ -58,8 +58,11 @@ export class Toolbar {
   private readonly moreGroup = element('div', 'tool-group tool-more-group');
   private readonly moreButton: ReturnType<typeof iconButton>;
   private readonly more: PopupMenu;
-  /** The labels the row was last fitted with (a new word may not fit). */
+  /** The labels shown, and those the row was last fitted with (a new word may not fit). */
+  private words = '';
   private fittedWords = '';
+  /** Whether the row has been laid out (its observer called once). */
+  private laidOut = false;
 
   constructor(parent: HTMLElement, private readonly localizer: Localizer, private readonly registry: ActionRegistry) {
     const brand = element('div', 'brand');
@@ -81,7 +84,12 @@ export class Toolbar {
     this.moreGroup.append(this.moreButton.button);
     this.root.append(this.moreGroup);
     parent.append(this.root);
-    new ResizeObserver(() => this.fit()).observe(this.root);
+    // The first fit waits for the row's first layout (the observer's first call, before that frame is painted):
+    // measuring a page still being built would force a layout of it.
+    new ResizeObserver(() => {
+      this.laidOut = true;
+      this.fit();
+    }).observe(this.root);
     localizer.bind(() => this.refresh());
   }
 
@@ -117,9 +125,8 @@ export class Toolbar {
       view.setLabel(label, tooltip);
       words += `|${label}`;
     }
-    if (words === this.fittedWords) return;
-    this.fittedWords = words;
-    this.fit();
+    this.words = words;
+    if (this.laidOut && words !== this.fittedWords) this.fit();
   }
 
   /**
@@ -127,6 +134,7 @@ export class Toolbar {
    * (the label stays the tooltip and the name); then buttons from the right end under ⋯ until it fits.
    */
   private fit(): void {
+    this.fittedWords = this.words;
     const open = this.more.isOpen;
     this.more.close();
     for (const { view, group } of this.buttons) group.append(view.button);
