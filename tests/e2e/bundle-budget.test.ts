@@ -211,4 +211,21 @@ describe('bundle budget', () => {
     await page.waitForFunction(() => window.__keyframeStudio!.teaching()?.fields.compare === true);
     await page.context().close();
   });
+
+  it('a failed fetch of uPlot says the plots could not be drawn (not the views), and opening them again draws them', async () => {
+    let block = true;
+    const route = async (page: Page) => void await page.route(/uplotModule-[^/]*\.js$/, (r) => (block ? r.abort('internetdisconnected') : r.continue()));
+    const { page } = await openApp(browser(), '', { reducedMotion: 'reduce', beforeLoad: route });
+    await page.keyboard.press('p');
+    const error = page.locator('.toast.error');
+    await error.getByText(/The plots' drawing code could not be loaded/).waitFor({ state: 'visible' });
+    expect(await error.getByText(/teaching views/).count(), 'the views themselves loaded').toBe(0);
+    expect(await page.locator('.uplot').count()).toBe(0);
+    block = false;
+    await page.keyboard.press('p');
+    await page.waitForFunction(() => window.__keyframeStudio!.teaching()?.fields.plots === false);
+    await page.keyboard.press('p');
+    await page.locator('.uplot').first().waitFor({ state: 'visible' });
+    await page.context().close();
+  });
 });

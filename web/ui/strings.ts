@@ -264,6 +264,7 @@ const STRINGS = {
   },
   'naive.short': { ja: '内積が正。どちらも同じ {short}° の弧を回ります。', en: 'Positive: both turn the same {short}° arc.' },
   'teach.loading': { ja: '授業用の表示を読み込んでいます…', en: 'Loading the teaching views…' },
+  'teach.plotsLoadFailed': { ja: 'グラフを描くコードを読み込めませんでした ({detail})。接続を確かめてください。グラフを開き直すか動きを変えると、もう一度読み込みます。', en: 'The plots\' drawing code could not be loaded ({detail}). Check the connection: opening the plots again or changing the motion tries again.' },
   'teach.loadFailed': { ja: '授業用の表示を読み込めませんでした ({detail})。接続を確かめて、もう一度開いてください。', en: 'The teaching views could not be loaded ({detail}). Check the connection and open them again.' },
   'model.loaderFailed': { ja: 'OBJ読込の機能を読み込めませんでした ({detail})。接続を確かめて、もう一度試してください。', en: 'The OBJ loader could not be loaded ({detail}). Check the connection and try again.' },
 

@@ -116,7 +116,7 @@ export class EditorApp {
     // Their code comes on first use (TeachingLoader).
     const teaching = new TeachingLoader({
       core, store, scene, dock, localizer,
-      loadFailed: (error) => toast.show(localizer.t('teach.loadFailed', { detail: errorDetail(error) }), 'error'),
+      loadFailed: (error, what) => toast.show(localizer.t(what === 'plots' ? 'teach.plotsLoadFailed' : 'teach.loadFailed', { detail: errorDetail(error) }), 'error'),
       seek: (time) => {
         playback.pause();
         playback.seek(time);

@@ -7,8 +7,8 @@ import type { TeachingDeps, TeachingViews } from './TeachingViews';
 import { plotLibrary, plotLibraryFailed } from './plotLibrary';
 
 export interface TeachingLoaderDeps extends Omit<TeachingDeps, 'state'> {
-  /** The views' code could not be fetched (offline, a new version on the server): tell the user. */
-  loadFailed(error: unknown): void;
+  /** The views' code, or the plots' (uPlot), could not be fetched (offline, a new version on the server): tell the user which. */
+  loadFailed(error: unknown, what: 'views' | 'plots'): void;
 }
 
 const VIEWS_OFF: Partial<TeachFields> = { compare: false, plots: false, construction: false };
@@ -33,9 +33,9 @@ export class TeachingLoader {
       return views;
     }), (error) => {
       this.state.set(VIEWS_OFF);
-      deps.loadFailed(error);
+      deps.loadFailed(error, 'views');
     });
-    plotLibraryFailed.on((error) => deps.loadFailed(error));
+    plotLibraryFailed.on((error) => deps.loadFailed(error, 'plots'));
     this.status.setAttribute('role', 'status');
     this.status.hidden = true;
     deps.dock.info.append(this.status);
