@@ -1,14 +1,39 @@
 // Compare mode in a real browser: the C key shows a path and a ghost per method (poses from the core), the
-// legend hides a method, the orientation ghosts line up without overlapping, C again puts the editor back.
+// legend hides a method, the orientation ghosts line up without overlapping, no method's tag covers a key label
+// (a laptop with every view open, a phone), C again puts the editor back.
+import { mkdirSync } from 'node:fs';
+import { join } from 'node:path';
+import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { ORIENTATION_METHODS, POSITION_METHODS } from '../../web/core/types';
 import { useBrowser } from './browser';
+import { openAt, panelsOpen, settle, type Screen } from './layout-helpers';
 import { changedFraction, clickTime, frames, openStill, read, SCENE, teaching } from './teach-helpers';
 
 const browser = useBrowser();
 
 const translation = (m: readonly number[]) => [m[12], m[13], m[14]];
 const distance = (a: readonly number[], b: readonly number[]) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+
+/** Each shown method tag that meets a shown key label, as "tag / label" (boxes as drawn, hidden or transparent ones apart). */
+function tagsOverLabels(page: Page): Promise<string[]> {
+  return page.evaluate(() => {
+    const boxes = (selector: string) => [...document.querySelectorAll<HTMLElement>(selector)].filter((e) => {
+      if (!e.isConnected || e.getClientRects().length === 0) return false;
+      const style = getComputedStyle(e);
+      return style.visibility !== 'hidden' && parseFloat(style.opacity) > 0;
+    }).map((e) => ({ r: e.getBoundingClientRect(), text: e.textContent ?? '' }));
+    const labels = boxes('.key-label');
+    const found: string[] = [];
+    for (const tag of boxes('.compare-tag')) {
+      for (const label of labels) {
+        const [a, b] = [tag.r, label.r];
+        if (a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom) found.push(`${tag.text} / ${label.text}`);
+      }
+    }
+    return found;
+  });
+}
 
 describe('compare mode', () => {
   it('the C key shows one path and one ghost per method, each posed by the core, and changes the picture', async () => {
@@ -89,6 +114,40 @@ describe('compare mode', () => {
     expect(errors).toEqual([]);
     await page.context().close();
   });
+
+  // Where the tags ran into a key label before they were laid out together: the key named is selected in a second pass.
+  const screens: readonly (Screen & { key: number })[] = [
+    { name: 'laptop 1024×768, every view open', width: 1024, height: 768, key: 2 },
+    { name: 'phone 390×844', width: 390, height: 844, touch: true, phone: true, key: 3 },
+  ];
+  for (const screen of screens) {
+    it(`${screen.name}: no method's tag covers a key label, at the keys' times and between, with key ${screen.key} selected or none`, async () => {
+      const { page, errors } = await openAt(browser(), screen);
+      for (const key of ['c', 'p', 'b']) await page.keyboard.press(key);
+      // The settings too, where they stay open beside the panels (a sheet folds them).
+      if (!screen.phone && !(await panelsOpen(page)).settings) await page.locator('.lil-gui.menu > .lil-title').click();
+      await settle(page);
+      const shots = join(process.cwd(), 'test-results', 'e2e');
+      mkdirSync(shots, { recursive: true });
+      const found: string[] = [];
+      for (const selected of [null, screen.key]) {
+        while (selected !== null && await read(page, (h) => h.selectedKey()) !== selected - 1) await page.keyboard.press(']');
+        for (const time of [1, 1.5, 2, 3, 4.5]) {
+          await clickTime(page, time);
+          const when = `at ${time} s${selected ? `, key ${selected} selected` : ''}`;
+          for (const overlap of await tagsOverLabels(page)) found.push(`${when}: ${overlap}`);
+          if (selected !== null) {
+            const label = await page.locator('.key-label.selected').evaluate((e) => ({ text: e.textContent, shown: getComputedStyle(e).display !== 'none' }));
+            if (!label.shown || !label.text?.includes('·')) found.push(`${when}: the selected key's label is ${label.shown ? `"${label.text}"` : 'hidden'}`);
+          }
+          if (time === screen.key - 1) await page.screenshot({ path: join(shots, `compare-tags-${screen.width}x${screen.height}${selected ? '-selected' : ''}.png`) });
+        }
+      }
+      expect(found).toEqual([]);
+      expect(errors).toEqual([]);
+      await page.context().close();
+    }, 60_000);
+  }
 
   it('scrubbing moves every ghost along its own path; C again leaves compare mode and restores the editor', async () => {
     const { page, errors } = await openStill(browser());

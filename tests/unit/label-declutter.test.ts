@@ -1,7 +1,8 @@
 // Key labels never overlap (web/scene/LabelDeclutter.ts): each keeps its full text where it fits, else its short
-// text, else it is hidden; the lower of two gives way, the selected key's label never does.
+// text, else it is hidden; the lower of two gives way, the selected key's label never does. Nor do they meet the
+// tags among them (compare mode's method names): a label gives way to a tag, a tag rises over the selected label.
 import { describe, expect, it } from 'vitest';
-import { LABEL_FULL, LABEL_HIDDEN, LABEL_SHORT, LabelDeclutter } from '../../web/scene/LabelDeclutter';
+import { LABEL_FULL, LABEL_HIDDEN, LABEL_SHORT, LabelDeclutter, type TagBoxes } from '../../web/scene/LabelDeclutter';
 import { mulberry32 } from './random';
 
 const H = 20;
@@ -22,6 +23,22 @@ function expectApart(boxes: { x: number; y: number; full: number; short: number 
       expect(overlap, `${JSON.stringify(a)} ${JSON.stringify(b)}`).toBe(false);
     }
   }
+}
+
+type Tag = { x: number; y: number; width: number; height: number };
+
+/** The declutter of `boxes` (labels, H high) among `tags` in a view free from `top` down: each label's state, each tag's lift. */
+function runWithTags(boxes: { x: number; y: number; full?: number; short?: number }[], tags: Tag[], first = -1, d = new LabelDeclutter(), top = 0) {
+  const tagBoxes: TagBoxes = { x: tags.map((t) => t.x), y: tags.map((t) => t.y), width: tags.map((t) => t.width), height: tags.map((t) => t.height), count: tags.length, top };
+  const state = d.run(boxes.map((b) => b.x), boxes.map((b) => b.y), boxes.map((b) => b.full ?? 60), boxes.map((b) => b.short ?? 16), boxes.length, H, first, tagBoxes);
+  // (Read softly: a declutter without tags has no lift, and fails on the labels' states instead.)
+  const lift = (d as { lift?: Float64Array }).lift;
+  return { state: Array.from(state.subarray(0, boxes.length)), lift: lift ? Array.from(lift.subarray(0, tags.length)) : tags.map(() => 0) };
+}
+
+/** Whether two boxes given by bottom centre, width and height overlap (or come closer than `gap` side by side). */
+function meet(a: Tag, b: Tag, gap = 0): boolean {
+  return Math.abs(a.x - b.x) < (a.width + b.width) / 2 + gap && a.y - a.height < b.y && b.y - b.height < a.y;
 }
 
 describe('LabelDeclutter', () => {
@@ -68,5 +85,77 @@ describe('LabelDeclutter', () => {
     expect(spot.filter((s) => s !== LABEL_HIDDEN)).toHaveLength(1);
     const row = run(Array.from({ length: 1000 }, (_, i) => ({ x: i * 70, y: 300 })));
     expect(row.every((s) => s === LABEL_FULL)).toBe(true);
+  });
+
+  it('shortens or hides a label that would meet a tag, and leaves the tag where it hangs', () => {
+    const tag = { x: 100, y: 100, width: 120, height: 18 };
+    // Label 1 runs into the tag's right end when full (60 wide), not when short; label 2 sits under the tag's middle.
+    const { state, lift } = runWithTags([{ x: 180, y: 105 }, { x: 100, y: 95 }, { x: 400, y: 100 }], [tag]);
+    expect(state).toEqual([LABEL_SHORT, LABEL_HIDDEN, LABEL_FULL]);
+    expect(lift).toEqual([0]);
+  });
+
+  it('raises a tag over the selected label (kept whole), clear of the tags beside it', () => {
+    // The selected label at (100, 100); tag 0 hangs on it, tag 1 hangs just above where tag 0 would rise to.
+    const tags = [{ x: 100, y: 104, width: 120, height: 18 }, { x: 150, y: 76, width: 100, height: 18 }];
+    const { state, lift } = runWithTags([{ x: 100, y: 100 }], tags, 0);
+    expect(state).toEqual([LABEL_FULL]);
+    expect(lift[1]).toBe(0);
+    // Over the label (top 80) it would meet tag 1 (58 to 76): it rises over that too, to 2 px above it.
+    expect(lift[0]).toBeCloseTo(104 - (76 - 18 - 2), 9);
+  });
+
+  it('lowers a tag under the selected label where rising would take it above the free view', () => {
+    // The label's top is at 80: a tag 18 high rising over it would reach 60, above the free view's top (70).
+    const tags = [{ x: 100, y: 104, width: 120, height: 18 }];
+    expect(runWithTags([{ x: 100, y: 100 }], tags, 0, new LabelDeclutter(), 50).lift[0]).toBeCloseTo(104 - 78, 9);
+    const { state, lift } = runWithTags([{ x: 100, y: 100 }], tags, 0, new LabelDeclutter(), 70);
+    expect(state).toEqual([LABEL_FULL]);
+    expect(lift[0]).toBeCloseTo(104 - (100 + 2 + 18), 9);
+  });
+
+  it('leaves out a tag off screen (x NaN), and places the same labels again when only the tags moved', () => {
+    const d = new LabelDeclutter();
+    const labels = [{ x: 100, y: 100 }];
+    expect(runWithTags(labels, [{ x: NaN, y: 100, width: 120, height: 18 }], -1, d).state).toEqual([LABEL_FULL]);
+    const x = [100];
+    const tags: TagBoxes = { x, y: [100], width: [120], height: [18], count: 1, top: 0 };
+    expect(Array.from(d.place([100], [100], [60], [16], H, tags).subarray(0, 1))).toEqual([LABEL_HIDDEN]);
+    x[0] = 400;
+    expect(Array.from(d.place([100], [100], [60], [16], H, tags).subarray(0, 1))).toEqual([LABEL_FULL]);
+  });
+
+  it('never shows a label over a tag, for random keys and line-ups of tags', () => {
+    const rand = mulberry32(11);
+    for (let trial = 0; trial < 200; trial++) {
+      const count = 1 + Math.floor(rand() * 30);
+      const spread = 100 + rand() * 600;
+      const boxes = Array.from({ length: count }, () => ({ x: rand() * spread, y: rand() * spread * 0.6, full: 40 + rand() * 50, short: 12 + rand() * 12 }));
+      const first = rand() < 0.6 ? Math.floor(rand() * count) : -1;
+      // A line-up: side by side, every other one higher, as CompareGhosts hangs them; often over the selected label.
+      const near = first >= 0 && rand() < 0.6 ? boxes[first] : null;
+      const base = near ? { x: near.x - rand() * 150, y: near.y + (rand() - 0.5) * 30 } : { x: rand() * spread, y: rand() * spread * 0.6 };
+      const spacing = 30 + rand() * 100;
+      const tags = Array.from({ length: 1 + Math.floor(rand() * 5) }, (_, i) => ({ x: base.x + i * spacing, y: base.y - (i % 2) * 15, width: 70 + rand() * 60, height: 16 + rand() * 6 }));
+      const top = rand() < 0.5 ? 0 : rand() * spread * 0.5;
+      const { state, lift } = runWithTags(boxes, tags, first, new LabelDeclutter(), top);
+      const raised = tags.map((t, i) => ({ ...t, y: t.y - lift[i] }));
+      if (first >= 0) expect(state[first]).toBe(LABEL_FULL);
+      expectApart(boxes, state);
+      boxes.forEach((b, i) => {
+        if (state[i] === LABEL_HIDDEN) return;
+        const box = { x: b.x, y: b.y, width: state[i] === LABEL_FULL ? b.full : b.short, height: H };
+        for (const t of raised) expect(meet(box, t), `label ${i} ${JSON.stringify(box)} meets tag ${JSON.stringify(t)}`).toBe(false);
+      });
+      // A tag moves only off the selected label, and a moved one meets no other tag; it rises only within the free view.
+      raised.forEach((t, i) => {
+        if (lift[i] > 0) expect(t.y - t.height).toBeGreaterThanOrEqual(top);
+        if (lift[i] === 0) return;
+        expect(first, 'a tag rose with no label selected').toBeGreaterThanOrEqual(0);
+        const b = boxes[first];
+        expect(meet({ x: b.x, y: b.y, width: b.full, height: H }, tags[i], 2), 'the tag came near the selected label where it hangs').toBe(true);
+        raised.forEach((o, j) => j !== i && expect(meet(t, o), `raised tag ${i} meets tag ${j}`).toBe(false));
+      });
+    }
   });
 });

@@ -58,6 +58,7 @@ const CURRENT_MARKER_SCALE = 1.45;
 export class CompareGhosts {
   readonly root = new Group();
   private readonly ghosts: Ghost[] = [];
+  private readonly tagList: CSS2DObject[] = [];
   private readonly positionGhosts = new Map<PositionMethod, Ghost>();
   private readonly orientationGhosts = new Map<OrientationMethod, Ghost>();
   private readonly pose = new Float64Array(16);
@@ -84,6 +85,11 @@ export class CompareGhosts {
       g.materials.dispose();
       this.dress(g, g.solid);
     }
+  }
+
+  /** The orientation ghosts' name tags (the key labels are laid out around them: KeyMarkers.setTags). */
+  get tags(): readonly CSS2DObject[] {
+    return this.tagList;
   }
 
   /** Rewrites the tags (after a language change). */
@@ -206,6 +212,7 @@ export class CompareGhosts {
     element.append(shape, name);
     const tag = new CSS2DObject(element);
     tag.center.set(0.5, 1);
+    this.tagList.push(tag);
     this.root.add(root, tag);
     const ghost: Ghost = { kind, method, root, tag, materials, marker: null, model: null, solid: false };
     this.ghosts.push(ghost);

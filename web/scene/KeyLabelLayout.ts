@@ -1,31 +1,41 @@
 import { Vector3, type Camera } from 'three';
 import type { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import { LABEL_FULL, LABEL_HIDDEN, LabelDeclutter } from './LabelDeclutter';
+import { ScreenTags } from './ScreenTags';
 
 /** Measured text runs a little narrower than the page draws it (tabular digits, hinting): keep a margin. */
 const WIDTH_MARGIN = 1.04;
 
 /**
- * Keeps the key labels from overlapping: projects each label's anchor, measures its text (with a canvas, so no page
- * layout is forced), and lets LabelDeclutter pick full text, the key number alone, or nothing. It works only when
- * the camera, the view's size, the keys or the texts changed, never on a still frame.
+ * Keeps the key labels from overlapping, and from running into the tags drawn among them (ScreenTags): projects each
+ * label's anchor, measures its text (with a canvas, so no page layout is forced), and lets LabelDeclutter pick full
+ * text, the key number alone, or nothing, and where each tag moves. The labels are laid out again only when the
+ * camera, the view's size, the keys or the texts changed; when only a tag moved (the playhead), the same labels are
+ * placed again around it. A still frame only projects the tags (a few points).
  */
 export class KeyLabelLayout {
   private readonly declutter = new LabelDeclutter();
+  private readonly tags = new ScreenTags();
   private readonly point = new Vector3();
   private readonly view = new Float64Array(32);
   private width = 0;
   private height = 0;
   private dirty = true;
+  /** How many labels the last layout took (0 while they were not styled). */
+  private laidOut = 0;
   private x = new Float64Array(0);
   private y = new Float64Array(0);
   private full = new Float64Array(0);
   private short = new Float64Array(0);
+  /** The state each label was last given. */
+  private shown = new Uint8Array(0);
   /** The text each width was measured for, and the font it was measured in. */
   private measured: string[] = [];
   private font = '';
   private boxHeight = 0;
   private sidePadding = 0;
+  /** How far below its anchor a label's box ends (its margin lifts it: negative). */
+  private bottomOffset = 0;
   private context: CanvasRenderingContext2D | null = null;
 
   /** The keys, the texts or the shown labels changed. */
@@ -33,32 +43,78 @@ export class KeyLabelLayout {
     this.dirty = true;
   }
 
-  /** Shows each label whole, as its number alone, or not at all; `texts` are the full texts, `selected` wins. */
-  apply(labels: readonly CSS2DObject[], texts: readonly string[], camera: Camera, width: number, height: number, selected: number | null): void {
-    const count = labels.length;
+  /** Lays the labels out around these tags from now on (again after their words changed). */
+  useTags(tags: readonly CSS2DObject[]): void {
+    this.tags.use(tags);
+    this.dirty = true;
+  }
+
+  /**
+   * Shows each label whole, as its number alone, or not at all, and moves a tag where it would meet the selected
+   * key's label (up, unless that takes it above `top`: the top of the view that nothing covers); `texts` are the
+   * full texts, `selected` wins. Returns false while a label or tag is not drawn yet and so cannot be measured: the
+   * caller draws another frame.
+   */
+  apply(labels: readonly CSS2DObject[], texts: readonly string[], camera: Camera, width: number, height: number, top: number, selected: number | null): boolean {
     camera.updateMatrixWorld();
-    if (!this.dirty && !this.viewChanged(camera, width, height)) return;
-    if (count === 0 || !this.readFont(labels[0].element)) return; // not in the page yet: try on the next frame
-    this.dirty = false;
+    const viewChanged = this.viewChanged(camera, width, height);
+    const tagsMoved = this.tags.project(camera, width, height) || top !== this.tags.top;
+    this.tags.top = top;
+    const relayout = this.dirty || viewChanged || labels.length !== this.laidOut;
+    if (!relayout && !tagsMoved) return true;
+    let again = false;
+    if (relayout) {
+      again = this.measureLabels(labels, texts, camera, width, height, selected);
+      this.tags.readFont();
+    }
+    const tagsMeasured = this.tags.measure();
+    const state = this.declutter.place(this.x, this.y, this.full, this.short, this.boxHeight, this.tags);
+    this.tags.raise(this.declutter.lift);
+    // After a tag's move, only the labels whose state it changed are touched (no DOM reads while playing).
+    for (let i = 0; i < this.laidOut; i++) {
+      if (!relayout && state[i] === this.shown[i]) continue;
+      this.shown[i] = state[i];
+      const label = labels[i];
+      label.visible = state[i] !== LABEL_HIDDEN;
+      const text = state[i] === LABEL_FULL ? texts[i] : shortText(i);
+      if (label.visible && label.element.textContent !== text) label.element.textContent = text;
+    }
+    return tagsMeasured && !again;
+  }
+
+  /**
+   * Projects and measures the labels and sorts them for the declutter. While none is in the page yet (styled), none
+   * is taken and the layout stays dirty (the tags are placed alone): returns true when one will be drawn this frame,
+   * so that the next frame lays them out.
+   */
+  private measureLabels(labels: readonly CSS2DObject[], texts: readonly string[], camera: Camera, width: number, height: number, selected: number | null): boolean {
+    const count = labels.length;
     this.reserve(count);
+    let inView = false;
     for (let i = 0; i < count; i++) {
       const p = this.point.copy(labels[i].position).project(camera);
       const inside = p.z >= -1 && p.z <= 1;
       this.x[i] = inside ? ((p.x + 1) / 2) * width : NaN;
       this.y[i] = ((1 - p.y) / 2) * height;
+      inView ||= inside;
+    }
+    const styled = labels.find((l) => l.element.isConnected);
+    this.dirty = count > 0 && !(styled && this.readFont(styled.element));
+    this.laidOut = this.dirty ? 0 : count;
+    if (this.dirty) {
+      this.declutter.sort(this.x, this.y, 0, -1);
+      return inView;
+    }
+    for (let i = 0; i < count; i++) {
+      this.y[i] += this.bottomOffset;
       if (this.measured[i] !== texts[i]) {
         this.full[i] = this.textWidth(texts[i]);
         this.short[i] = this.textWidth(shortText(i));
         this.measured[i] = texts[i];
       }
     }
-    const state = this.declutter.run(this.x, this.y, this.full, this.short, count, this.boxHeight, selected ?? -1);
-    for (let i = 0; i < count; i++) {
-      const label = labels[i];
-      label.visible = state[i] !== LABEL_HIDDEN;
-      const text = state[i] === LABEL_FULL ? texts[i] : shortText(i);
-      if (label.visible && label.element.textContent !== text) label.element.textContent = text;
-    }
+    this.declutter.sort(this.x, this.y, count, selected ?? -1);
+    return false;
   }
 
   /** Whether the camera or the view's size moved since the last layout (and remembers them). */
@@ -86,6 +142,7 @@ export class KeyLabelLayout {
     const vertical = px(style.paddingTop) + px(style.paddingBottom) + px(style.borderTopWidth) + px(style.borderBottomWidth);
     const lineHeight = style.lineHeight === 'normal' ? size * 1.25 : px(style.lineHeight);
     this.boxHeight = lineHeight + vertical;
+    this.bottomOffset = px(style.marginTop);
     this.sidePadding = px(style.paddingLeft) + px(style.paddingRight) + px(style.borderLeftWidth) + px(style.borderRightWidth);
     if (font !== this.font) {
       this.font = font;
@@ -113,6 +170,7 @@ export class KeyLabelLayout {
     this.y = grow(this.y);
     this.full = grow(this.full);
     this.short = grow(this.short);
+    this.shown = new Uint8Array(size);
   }
 }
 

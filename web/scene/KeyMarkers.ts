@@ -11,6 +11,8 @@ export type KeyLabeler = (index: number, time: number) => string;
 
 const NORMAL = { opacity: 0.38, emissive: null };
 const SELECTED = { opacity: 0.62, emissive: 0x1d4f7a };
+/** What the layout takes while the labels are hidden (the tags then hang where their ghosts put them). */
+const NO_LABELS: readonly CSS2DObject[] = [];
 /** A label hangs this high above its key, upright. */
 export const LABEL_HEIGHT = MODEL_SIZE * 0.45;
 
@@ -78,16 +80,26 @@ export class KeyMarkers {
     });
   }
 
-  /** Keeps the labels from overlapping as seen by `camera` in a view of width × height (call before drawing). */
-  declutter(camera: Camera, width: number, height: number): void {
-    if (!this.root.visible || !this.labelRoot.visible) {
-      this.layout.invalidate();
-      return;
-    }
-    this.layout.apply(this.labels, this.texts, camera, width, height, this.selectedIndex);
+  /**
+   * Keeps the labels from overlapping each other and the tags as seen by `camera` in a view of width × height whose
+   * part from `top` down nothing covers (call before drawing); false while one of them is not drawn yet: draw another frame.
+   */
+  declutter(camera: Camera, width: number, height: number, top: number): boolean {
+    const shown = this.root.visible && this.labelRoot.visible;
+    return this.layout.apply(shown ? this.labels : NO_LABELS, this.texts, camera, width, height, top, this.selectedIndex);
+  }
+
+  /**
+   * Other labels drawn among the keys' (compare mode's method tags): they stay whole, one that would meet the
+   * selected key's label moves over it (or under it, near the top of the view), and the other key labels give way
+   * to them. Call again after their words change.
+   */
+  setTags(tags: readonly CSS2DObject[]): void {
+    this.layout.useTags(tags);
   }
 
   setVisible(keys: boolean, labels: boolean): void {
+    if (labels !== this.labelRoot.visible) this.layout.invalidate();
     this.root.visible = keys || labels;
     this.ghostRoot.visible = keys;
     this.labelRoot.visible = labels;

@@ -42,9 +42,11 @@ export class StudioScene {
     this.stage.onResize((w, h) => this.trajectory.setResolution(w, h));
     this.stage.onBeforeDraw(() => {
       this.markers.sortFrom(this.stage.camera.position);
-      this.markers.declutter(this.stage.camera, this.stage.width, this.stage.height);
+      // A label or tag the label renderer first shows in this frame is measured in the next.
+      if (!this.markers.declutter(this.stage.camera, this.stage.width, this.stage.height, this.freeTop)) this.stage.invalidate();
     });
     this.stage.onFreeAreaChange(() => this.stage.framing && !this.keysFit(this.keys) && this.frameAll(this.keys));
+    this.stage.onFreeAreaChange(() => (this.freeTop = this.stage.freeArea.y));
   }
 
   /** How high a key's origin sits when the model rests on the floor. */

@@ -126,6 +126,7 @@ export class TeachingViews {
       close.title = localizer.t('explain.close');
       this.explainLegend.textContent = localizer.t('construction.legend');
       this.ghosts.relabel();
+      scene.markers.setTags(this.ghosts.tags); // the key labels keep clear of the tags, measured anew in these words
       closeCaption.title = localizer.t('toast.close');
       this.captionMore.textContent = localizer.t('preset.more');
       this.showCaption(this.captioned);
