@@ -62,7 +62,9 @@ export class DocumentSession {
     window.addEventListener('pagehide', () => this.flush());
     document.addEventListener('visibilitychange', () => document.visibilityState === 'hidden' && this.flush());
     window.addEventListener('hashchange', () => this.followAddress());
-    this.address.writeNow();
+    // The address follows the start document once the page is up (encoding it is no work for the first frame),
+    // with the camera the start framed; a reload or a close before then writes it at once (flush above).
+    this.address.schedule();
     recordStart(d.storage, d.tab, start);
     if (start.openedLink) this.autosave.saveNow();
   }
