@@ -7,7 +7,7 @@
 // through the DevTools protocol as a lecture hall's Wi-Fi and a student's laptop would: CPU 4× slower, 1.6 Mb/s
 // down, 150 ms round trip, the files served gzip-compressed. Output is Markdown.
 import { cpus } from 'node:os';
-import { chromium, type Browser, type Page } from 'playwright-core';
+import { chromium, type Browser } from 'playwright-core';
 import { CHROMIUM_ARGS, CHROMIUM_PATH } from '../tests/e2e/chromium';
 import { startStaticServer } from '../tests/e2e/staticServer';
 import { manyKeysDocument } from '../tests/support/manyKeysDocument';
@@ -17,6 +17,7 @@ import { toSavedDocument } from '../web/state/persistence/documentIo';
 import { MAX_KEYS } from '../web/state/persistence/documentSchema';
 import { FIRST_FRAME_MARK } from '../web/app/TestHook';
 import { formatMs, markdownTable } from './report';
+import { THROTTLE, throttle } from './throttle';
 
 const dist = process.env.BENCH_DIST!;
 const LOADS = Math.max(1, Number(process.env.BENCH_LOADS ?? 5));
@@ -39,8 +40,6 @@ const MARK_READY = `(() => {
   };
 })();`;
 
-/** The issue's slow case, through the DevTools protocol. */
-const THROTTLE = { cpuRate: 4, latencyMs: 150, downloadBitsPerSecond: 1.6e6, uploadBitsPerSecond: 0.75e6 };
 const DEFAULT_LINK = encodeToHash(toSavedDocument(defaultDocument(), { model: { kind: 'builtin', name: 'airplane' } }));
 
 interface LoadCase {
@@ -55,19 +54,6 @@ const CASES: readonly LoadCase[] = [
   { name: 'default editor, throttled', suffix: '', throttled: true },
   { name: 'embedded player, throttled', suffix: `?embed${DEFAULT_LINK}`, throttled: true },
 ];
-
-/** Slows `page` before it loads: its renderer's CPU and its network. */
-async function throttle(page: Page): Promise<void> {
-  const cdp = await page.context().newCDPSession(page);
-  await cdp.send('Emulation.setCPUThrottlingRate', { rate: THROTTLE.cpuRate });
-  await cdp.send('Network.enable');
-  await cdp.send('Network.emulateNetworkConditions', {
-    offline: false,
-    latency: THROTTLE.latencyMs,
-    downloadThroughput: THROTTLE.downloadBitsPerSecond / 8,
-    uploadThroughput: THROTTLE.uploadBitsPerSecond / 8,
-  });
-}
 
 const median = (xs: readonly number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 

@@ -1,4 +1,5 @@
-// `BENCH_TRACE=1 npm run bench:load`: where a cold load of the editor goes, piece by piece. Three traced loads
+// `BENCH_TRACE=1 npm run bench:load`: where a cold load of the editor goes, piece by piece (`BENCH_TRACE=throttled`:
+// under the benchmark's throttling, the files served gzip-compressed). Three traced loads
 // (DevTools tracing: the timeline, GPU and V8 categories, and a sampling CPU profile) in the benchmark's Chromium;
 // of the median one it prints when each file came, the page's long main-thread tasks, the GPU process's long
 // frames, the first-frame mark and the first contentful paint, and the functions that took the most time before
@@ -10,6 +11,7 @@ import { chromium, type Browser } from 'playwright-core';
 import { CHROMIUM_ARGS, CHROMIUM_PATH } from '../tests/e2e/chromium';
 import { startStaticServer } from '../tests/e2e/staticServer';
 import { FIRST_FRAME_MARK } from '../web/app/TestHook';
+import { throttle } from './throttle';
 
 interface TraceEvent {
   readonly name: string;
@@ -49,6 +51,7 @@ async function tracedLoad(browser: Browser, url: string): Promise<TracedLoad> {
   const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, locale: 'en-US' });
   try {
     const page = await context.newPage();
+    if (THROTTLED) await throttle(page);
     const cdp = await context.newCDPSession(page);
     const events: TraceEvent[] = [];
     cdp.on('Tracing.dataCollected', (d) => events.push(...(d.value as unknown as TraceEvent[])));
@@ -126,7 +129,8 @@ function report(load: TracedLoad, tracePath: string): void {
 }
 
 const dist = process.env.BENCH_DIST!;
-const { url, server } = await startStaticServer(dist, ['/']);
+const THROTTLED = process.env.BENCH_TRACE === 'throttled';
+const { url, server } = await startStaticServer(dist, ['/'], {}, { gzip: THROTTLED });
 const browser = await chromium.launch({ executablePath: CHROMIUM_PATH, args: CHROMIUM_ARGS });
 try {
   await tracedLoad(browser, `${url}/`); // warm-up: starts the GPU process
@@ -136,7 +140,7 @@ try {
   const tracePath = join(process.cwd(), '.cache', 'bench', 'trace.json');
   writeFileSync(tracePath, JSON.stringify({ traceEvents: median.events }));
   writeFileSync(tracePath.replace(/json$/, 'cpuprofile'), JSON.stringify(median.profile));
-  console.log(`\n## A cold load of the editor, traced (the median of ${LOADS} by first contentful paint)\n`);
+  console.log(`\n## A cold load of the editor${THROTTLED ? ', throttled,' : ''} traced (the median of ${LOADS} by first contentful paint)\n`);
   report(median, tracePath);
 } finally {
   await browser.close();
