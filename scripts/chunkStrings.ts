@@ -15,8 +15,8 @@ export const WORD_CHUNKS: Readonly<Record<string, { readonly root: string; reado
   editor: {
     root: 'web/ui/editor/EditorApp.ts',
     words: [
-      'action', 'app', 'back', 'banner', 'copy', 'dialog', 'export.loadFailed', 'file', 'gesture', 'help', 'hint',
-      'homework.loadFailed', 'keyTools', 'video.loadFailed', 'legend', 'link', 'menu', 'notice', 'preset', 'slot', 'storage', 'teach',
+      'action', 'app', 'back', 'banner', 'copy', 'dialog', 'export.loadFailed', 'file', 'help.title', 'help.loading', 'help.loadFailed', 'hint',
+      'homework.loadFailed', 'keyTools', 'video.loadFailed', 'link', 'menu', 'notice', 'preset', 'slot', 'storage', 'teach',
       'theme', 'tool', 'model', 'refusal', 'trackError', 'state', 'toast', 'crowd.invalid',
       // The timing's words: the editor's settings and badge (the player's badge names the methods only).
       'timing', 'ease', 'easeScope', 'badge.timing',
@@ -40,6 +40,7 @@ export const WORD_CHUNKS: Readonly<Record<string, { readonly root: string; reado
     ],
   },
   crowd: { root: 'web/ui/crowd/CrowdPage.ts', words: ['crowd'] },
+  help: { root: 'web/ui/editor/HelpContent.ts', words: ['help', 'gesture', 'legend'] },
   offline: { root: 'web/ui/offline/offlineWorker.ts', words: ['update'] },
   exportDialog: { root: 'web/ui/export/ExportDialog.ts', words: ['export'] },
   motionFile: { root: 'web/ui/export/motionFile.ts', words: ['motion'] },

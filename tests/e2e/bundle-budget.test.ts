@@ -86,7 +86,7 @@ describe('bundle budget', () => {
       const kb = gzippedKb(files);
       console.log(`${name}: ${kb.toFixed(1)} KB gzipped JS at start (${files.join(', ')})`);
       expect(kb, `${name}'s first load (KB gzipped)`).toBeLessThanOrEqual(CEILING_KB[name]);
-      for (const lazy of [TEACHING, 'web/scene/ObjModelLoader.ts', 'web/ui/offline/offlineWorker.ts', ...Object.values(PAGES).filter((p) => p !== page)]) {
+      for (const lazy of [TEACHING, 'web/scene/ObjModelLoader.ts', 'web/ui/offline/offlineWorker.ts', 'web/ui/editor/HelpContent.ts', ...Object.values(PAGES).filter((p) => p !== page)]) {
         expect(files, `${name} does not load ${lazy} at start`).not.toContain(manifest[lazy].file);
       }
     }
@@ -209,6 +209,26 @@ describe('bundle budget', () => {
     block = false;
     await page.keyboard.press('c');
     await page.waitForFunction(() => window.__keyframeStudio!.teaching()?.fields.compare === true);
+    await page.context().close();
+  });
+
+  it('the help\'s contents come at its first opening; a failed fetch says so, closes it, and the next opening tries again', async () => {
+    let block = true;
+    const requests: string[] = [];
+    const route = async (page: Page) => {
+      page.on('request', (r) => requests.push(new URL(r.url()).pathname));
+      await page.route(/HelpContent-[^/]*\.js$/, (r) => (block ? r.abort('internetdisconnected') : r.continue()));
+    };
+    const { page } = await openApp(browser(), '', { reducedMotion: 'reduce', beforeLoad: route });
+    const helpJs = manifest['web/ui/editor/HelpContent.ts'].file;
+    expect(requests.some((r) => r.endsWith(`/${helpJs}`)), 'not fetched before the help is opened').toBe(false);
+    await page.keyboard.press('?');
+    await page.locator('.toast.error').getByText(/The help could not be loaded/).waitFor({ state: 'visible' });
+    expect(await page.locator('.help-overlay').isVisible(), 'closed after the failure').toBe(false);
+    block = false;
+    await page.keyboard.press('?');
+    await page.locator('.help-overlay .help-section h3').first().waitFor({ state: 'visible' });
+    expect(await page.locator('.help-loading').count(), 'the loading line is gone').toBe(0);
     await page.context().close();
   });
 

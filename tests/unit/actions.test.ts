@@ -5,7 +5,7 @@ import { ActionRegistry, type Action } from '../../web/ui/editor/ActionRegistry'
 import { ACTION_IDS, BINDINGS, matches, shortcutText, type ActionId, type KeyPress } from '../../web/ui/editor/actionTable';
 import { editorActions, type ActionDeps } from '../../web/ui/editor/EditorActions';
 import { documentActions, type DocumentActionDeps } from '../../web/ui/document/documentActions';
-import { helpKeyRows } from '../../web/ui/editor/HelpOverlay';
+import { helpKeyRows } from '../../web/ui/editor/helpTasks';
 import { fieldKeeps } from '../../web/ui/editor/KeyboardShortcuts';
 import { HOMEWORK_MENU_ACTIONS, MENU_ACTIONS, menuEntryName } from '../../web/ui/editor/Menu';
 import { TOOLBAR, toolButtons, toolWords } from '../../web/ui/editor/Toolbar';

@@ -126,6 +126,8 @@ const STRINGS = {
   'toast.more': { ja: 'ほかに {n} 件のメッセージ (閉じると次を表示)', en: '{n} more (close a message to see the next)' },
 
   'help.title': { ja: '操作方法', en: 'How to use' },
+  'help.loading': { ja: '操作方法を読み込んでいます…', en: 'Loading the help…' },
+  'help.loadFailed': { ja: '操作方法を読み込めませんでした ({detail})。接続を確かめて、もう一度開いてください。', en: 'The help could not be loaded ({detail}). Check the connection and open it again.' },
   'help.intro': {
     ja: 'キーフレーム (時刻・位置・向き) を置くと、補間で連続的な動きになります。',
     en: 'Place keyframes (time, position, orientation); interpolation turns them into continuous motion.',

@@ -111,7 +111,7 @@ export class EditorApp {
 
     // The UI: one registry of actions, which the keys, the toolbar, the menu and the help read.
     const registry = new ActionRegistry();
-    const help = new HelpOverlay(app, localizer, registry);
+    const help = new HelpOverlay(app, localizer, registry, (error) => toast.show(localizer.t('help.loadFailed', { detail: errorDetail(error) }), 'error'));
     // The teaching views: compare every method, plot the motion, show how the curve is built; the examples.
     // Their code comes on first use (TeachingLoader).
     const teaching = new TeachingLoader({

@@ -64,6 +64,11 @@ export function keyedActions(): ActionId[] {
   return ACTION_IDS.filter((id) => BINDINGS[id].length > 0);
 }
 
+/** The help's key rows, [keys, what they do], one per action with keys, in the table's order. */
+export function helpKeyRows(registry: ActionRegistry, l: Localizer): [string, string][] {
+  return keyedActions().map((id) => helpKeyRow(registry, l, id));
+}
+
 /** One key row: the keys, and what the action does. */
 export function helpKeyRow(registry: ActionRegistry, l: Localizer, id: ActionId): [string, string] {
   const action = registry.get(id);
