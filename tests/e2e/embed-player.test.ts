@@ -38,7 +38,7 @@ describe('embedded player', () => {
       return {
         canvas: box('canvas'), timeline: box('.timeline'), play: box('.tl-button.play'),
         editing: document.querySelectorAll('.toolbar, .lil-gui, dialog, .slot-banner').length,
-        keyField: getComputedStyle(document.querySelector('.tl-key-field')!).display,
+        keyFields: document.querySelectorAll('.tl-key-field, .tl-field').length,
       };
     });
     expect(layout.timeline!.bottom).toBe(270);
@@ -46,7 +46,7 @@ describe('embedded player', () => {
     expect(layout.timeline!.height).toBeLessThanOrEqual(56);
     expect(layout.play!.width).toBeGreaterThan(24);
     expect(layout.editing, 'no toolbar, no menu, no dialogs').toBe(0);
-    expect(layout.keyField).toBe('none');
+    expect(layout.keyFields, 'no field to type a key\'s time').toBe(0);
     expect(await frame.evaluate(() => localStorage.length), 'the player stores nothing (the user\'s work stays untouched)').toBe(0);
     expect(await read(frame, 'document()')).toEqual({ track: doc.track, view: doc.view });
     // The document's camera gives the direction of view; the path is framed from there.

@@ -1,13 +1,12 @@
 import { Vector3, type Camera } from 'three';
 import type { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
-import { LABEL_FULL, LABEL_HIDDEN, LabelDeclutter } from './LabelDeclutter';
-import { ScreenTags } from './ScreenTags';
+import { LABEL_FULL, LABEL_HIDDEN, LabelDeclutter, type LabelTags } from './LabelDeclutter';
 
 /** Measured text runs a little narrower than the page draws it (tabular digits, hinting): keep a margin. */
 const WIDTH_MARGIN = 1.04;
 
 /**
- * Keeps the key labels from overlapping, and from running into the tags drawn among them (ScreenTags): projects each
+ * Keeps the key labels from overlapping, and from running into the tags drawn among them (LabelTags): projects each
  * label's anchor, measures its text (with a canvas, so no page layout is forced), and lets LabelDeclutter pick full
  * text, the key number alone, or nothing, and where each tag moves. The labels are laid out again only when the
  * camera, the view's size, the keys or the texts changed; when only a tag moved (the playhead), the same labels are
@@ -15,7 +14,7 @@ const WIDTH_MARGIN = 1.04;
  */
 export class KeyLabelLayout {
   private readonly declutter = new LabelDeclutter();
-  private readonly tags = new ScreenTags();
+  private tags: LabelTags | null = null;
   private readonly point = new Vector3();
   private readonly view = new Float64Array(32);
   private width = 0;
@@ -43,9 +42,9 @@ export class KeyLabelLayout {
     this.dirty = true;
   }
 
-  /** Lays the labels out around these tags from now on (again after their words changed). */
-  useTags(tags: readonly CSS2DObject[]): void {
-    this.tags.use(tags);
+  /** Lays the labels out around these tags from now on (again after their words changed); null: no tags. */
+  useTags(tags: LabelTags | null): void {
+    this.tags = tags;
     this.dirty = true;
   }
 
@@ -58,18 +57,19 @@ export class KeyLabelLayout {
   apply(labels: readonly CSS2DObject[], texts: readonly string[], camera: Camera, width: number, height: number, top: number, selected: number | null): boolean {
     camera.updateMatrixWorld();
     const viewChanged = this.viewChanged(camera, width, height);
-    const tagsMoved = this.tags.project(camera, width, height) || top !== this.tags.top;
-    this.tags.top = top;
+    const tags = this.tags;
+    const tagsMoved = tags !== null && (tags.project(camera, width, height) || top !== tags.top);
+    if (tags) tags.top = top;
     const relayout = this.dirty || viewChanged || labels.length !== this.laidOut;
     if (!relayout && !tagsMoved) return true;
     let again = false;
     if (relayout) {
       again = this.measureLabels(labels, texts, camera, width, height, selected);
-      this.tags.readFont();
+      tags?.readFont();
     }
-    const tagsMeasured = this.tags.measure();
-    const state = this.declutter.place(this.x, this.y, this.full, this.short, this.boxHeight, this.tags);
-    this.tags.raise(this.declutter.lift);
+    const tagsMeasured = tags?.measure() ?? true;
+    const state = this.declutter.place(this.x, this.y, this.full, this.short, this.boxHeight, tags);
+    tags?.raise(this.declutter.lift);
     // After a tag's move, only the labels whose state it changed are touched (no DOM reads while playing).
     for (let i = 0; i < this.laidOut; i++) {
       if (!relayout && state[i] === this.shown[i]) continue;

@@ -4,6 +4,7 @@ import type { Key } from '../core/types';
 import { GhostInstances } from './GhostInstances';
 import { GhostMaterials } from './GhostMaterials';
 import { KeyLabelLayout } from './KeyLabelLayout';
+import type { LabelTags } from './LabelDeclutter';
 import { MODEL_SIZE } from './fitModel';
 
 /** Writes a key's label text (the UI owns the words). */
@@ -94,7 +95,7 @@ export class KeyMarkers {
    * selected key's label moves over it (or under it, near the top of the view), and the other key labels give way
    * to them. Call again after their words change.
    */
-  setTags(tags: readonly CSS2DObject[]): void {
+  setTags(tags: LabelTags | null): void {
     this.layout.useTags(tags);
   }
 

@@ -1,3 +1,5 @@
+import type { Camera } from 'three';
+
 /** What a label shows after decluttering. */
 export const LABEL_FULL = 0;
 export const LABEL_SHORT = 1;
@@ -18,6 +20,22 @@ export interface TagBoxes {
   readonly height: ArrayLike<number>;
   readonly count: number;
   readonly top: number;
+}
+
+/**
+ * Tags as KeyLabelLayout keeps them on screen every frame (compare mode's, web/scene/ScreenTags.ts, which the teaching
+ * views make: a page without them does not carry that code).
+ */
+export interface LabelTags extends TagBoxes {
+  top: number;
+  /** Puts each tag where `camera` shows it in a view of width × height; returns whether any moved. */
+  project(camera: Camera, width: number, height: number): boolean;
+  /** Reads the tags' font; a new font has every tag measured anew. */
+  readFont(): void;
+  /** Measures the tags not measured yet; false while one cannot be yet (the next frame tries again). */
+  measure(): boolean;
+  /** Moves each tag up by `lift` CSS pixels. */
+  raise(lift: ArrayLike<number>): void;
 }
 
 /**

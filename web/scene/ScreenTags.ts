@@ -1,6 +1,6 @@
 import { Vector3, type Camera, type Object3D } from 'three';
 import type { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
-import type { TagBoxes } from './LabelDeclutter';
+import type { LabelTags } from './LabelDeclutter';
 
 /**
  * Labels of another kind drawn among the key labels, which always stay whole (compare mode's method tags), as boxes
@@ -9,7 +9,7 @@ import type { TagBoxes } from './LabelDeclutter';
  * elements, so the page's layout is asked for rarely), and moved up or down as the declutter says (`center.y`, a
  * fraction of the tag's own height: the label renderer keeps writing the transform).
  */
-export class ScreenTags implements TagBoxes {
+export class ScreenTags implements LabelTags {
   x = new Float64Array(0);
   y = new Float64Array(0);
   width = new Float64Array(0);

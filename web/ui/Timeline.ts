@@ -1,6 +1,5 @@
 import type { Key } from '../core/types';
-import { MIN_KEY_GAP } from '../state/document/StudioDocument';
-import { button, element, followPointer, formatSeconds, timeText } from './dom';
+import { button, element, followPointer, timeText } from './dom';
 import { icon } from './icons';
 import type { Localizer } from './strings';
 import { TrackSwipe } from './TrackSwipe';
@@ -13,8 +12,6 @@ export interface TimelineHandlers {
   dragKeyTime(index: number, time: number): void;
   /** The marker drag ended. */
   releaseKeyTime(): void;
-  /** A time was typed for key `index`. */
-  typeKeyTime(index: number, time: number): void;
   playPause(): void;
   toStart(): void;
   toEnd(): void;
@@ -53,7 +50,7 @@ function niceStep(min: number): number {
 
 /**
  * The timeline at the bottom: transport buttons, the current time, a ruler to scrub, the keys
- * as markers at their times (drag to retime), and a field to type the selected key's time.
+ * as markers at their times (drag to retime; the editor adds a field to type the selected key's time: KeyTimeField).
  */
 export class Timeline {
   readonly root = element('div', 'timeline');
@@ -66,9 +63,6 @@ export class Timeline {
   private readonly lane = element('div', 'tl-lane');
   private readonly span = element('div', 'tl-span');
   private readonly playhead = element('div', 'tl-playhead');
-  private readonly fieldLabel = element('label', 'tl-field-label');
-  private readonly field = element('input', 'tl-field');
-  private readonly fieldUnit = element('span', 'tl-field-unit');
   private markers: HTMLElement[] = [];
   /** The shortest time between two keys (Infinity for one key). */
   private closestGap = Infinity;
@@ -94,11 +88,6 @@ export class Timeline {
   private rulerScale = '';
 
   constructor(parent: HTMLElement, private readonly localizer: Localizer, private readonly handlers: TimelineHandlers) {
-    this.field.type = 'number';
-    this.field.step = '0.05';
-    this.field.min = '0';
-    this.field.id = 'key-time-field';
-    this.fieldLabel.htmlFor = this.field.id;
     this.startButton.append(icon('toStart'));
     this.endButton.append(icon('toEnd'));
     // The playhead's line runs under the key markers, so it never hides a key's number.
@@ -109,15 +98,12 @@ export class Timeline {
     this.playhead.append(element('div', 'tl-playhead-handle'));
     const transport = element('div', 'tl-transport');
     transport.append(this.startButton, this.playButton, this.endButton, this.readout);
-    const keyField = element('div', 'tl-key-field');
-    keyField.append(this.fieldLabel, this.field, this.fieldUnit);
-    this.root.append(transport, this.track, keyField);
+    this.root.append(transport, this.track);
     this.root.setAttribute('role', 'group');
     parent.append(this.root);
 
     this.listenScrub();
     this.listenSliderKeys();
-    this.listenField();
     // Placing the markers reads the track's width: the first placing waits for its first layout (the observer's
     // first call, before that frame is painted), not a forced layout of a page still being built.
     new ResizeObserver(() => {
@@ -141,7 +127,6 @@ export class Timeline {
     while (this.markers.length < keys.length) this.markers.push(this.addMarker(this.markers.length));
     while (this.markers.length > keys.length) this.markers.pop()?.remove();
     this.layout();
-    this.updateField();
   }
 
   setSnap(on: boolean): void {
@@ -355,46 +340,12 @@ export class Timeline {
     });
   }
 
-  private listenField(): void {
-    const submit = (): void => {
-      if (this.selected === null) return;
-      const value = this.field.value.trim() === '' ? NaN : Number(this.field.value);
-      if (value !== this.keys[this.selected]?.time) this.handlers.typeKeyTime(this.selected, value);
-      this.updateField(true); // shows the time actually in force (unchanged when refused), so no second 'change'
-    };
-    this.field.addEventListener('change', submit);
-    this.field.addEventListener('keydown', (e) => {
-      if (e.key === 'Enter') {
-        e.preventDefault();
-        submit();
-        this.field.blur();
-      } else if (e.key === 'Escape') {
-        this.updateField(true);
-        this.field.blur();
-      }
-    });
-  }
-
-  /** Shows the selected key's time; `force` overwrites what is being typed. */
-  private updateField(force = false): void {
-    const key = this.selected !== null ? this.keys[this.selected] : undefined;
-    this.field.disabled = !key;
-    if (force || document.activeElement !== this.field || !key) this.field.value = key ? formatSeconds(key.time) : '';
-    if (key) {
-      const prev = this.keys[this.selected! - 1];
-      this.field.min = String(prev ? prev.time + MIN_KEY_GAP : 0);
-    }
-    this.relabelField();
-  }
-
   private relabel(): void {
     this.startButton.title = this.localizer.t('timeline.start') + ' (Home)';
     this.endButton.title = this.localizer.t('timeline.end') + ' (End)';
     this.root.setAttribute('aria-label', this.localizer.t('timeline.label'));
     this.ruler.setAttribute('aria-label', this.localizer.t('timeline.playhead'));
-    this.fieldUnit.textContent = this.localizer.t('timeline.seconds');
     this.relabelPlay();
-    this.relabelField();
     this.layout(); // the markers' names and the readout
   }
 
@@ -402,9 +353,5 @@ export class Timeline {
     this.playButton.replaceChildren(icon(this.playing ? 'pause' : 'play'));
     this.playButton.title = this.localizer.t(this.playing ? 'timeline.pause' : 'timeline.play') + ' (Space)';
     this.playButton.classList.toggle('playing', this.playing);
-  }
-
-  private relabelField(): void {
-    this.fieldLabel.textContent = this.selected !== null ? this.localizer.t('timeline.keyTime', { n: this.selected + 1 }) : this.localizer.t('timeline.noKey');
   }
 }

@@ -18,6 +18,7 @@ import { DocumentUi } from '../document/DocumentUi';
 import { ActionRegistry } from './ActionRegistry';
 import { editorActions } from './EditorActions';
 import { HelpOverlay } from './HelpOverlay';
+import { KeyTimeField } from './KeyTimeField';
 import { Menu } from './Menu';
 import { MethodBadge } from './MethodBadge';
 import { TimingBadge } from './TimingBadge';
@@ -238,11 +239,12 @@ export class EditorApp {
       selectKey: (index) => keys.select(index),
       dragKeyTime: (index, time) => store.preview({ type: 'retimeKey', index, time, clamp: true }),
       releaseKeyTime: () => store.commit(),
-      typeKeyTime: (index, time) => store.apply({ type: 'retimeKey', index, time, clamp: false }),
       playPause: () => registry.perform('playPause'),
       toStart: () => registry.perform('toStart'),
       toEnd: () => registry.perform('toEnd'),
     });
+    const keyTime = new KeyTimeField(localizer, (index, time) => store.apply({ type: 'retimeKey', index, time, clamp: false }));
+    timeline.root.append(keyTime.root);
     const passMarks = new TimelinePassMarks(timeline);
 
     runtime.onPose(() => timeline.setTime(playback.time, playback.playing));
@@ -260,6 +262,7 @@ export class EditorApp {
       lecture.show(doc.track, editor.selected);
       runtime.pose();
       timeline.setKeys(doc.track.keys, editor.selected);
+      keyTime.show(doc.track.keys, editor.selected);
       passMarks.set(doc.track);
       timeline.setSnap(editor.value.snap);
       menu.setDocument(doc);

@@ -88,7 +88,7 @@ export class EmbedPlayer {
 
     this.timeline = new Timeline(p.app, localizer, {
       seek: (time) => this.seek(time),
-      selectKey: noop, dragKeyTime: noop, releaseKeyTime: noop, typeKeyTime: noop,
+      selectKey: noop, dragKeyTime: noop, releaseKeyTime: noop,
       playPause: () => this.runtime.playPause(),
       toStart: () => this.seek(this.runtime.startTime),
       toEnd: () => this.seek(this.runtime.endTime),

@@ -10,6 +10,7 @@ import { CompareTrajectories } from '../../scene/CompareTrajectories';
 import { ConstructionOverlay } from '../../scene/ConstructionOverlay';
 import { MethodTracks, shownMethods } from '../../scene/MethodTracks';
 import type { StudioScene } from '../../scene/StudioScene';
+import { ScreenTags } from '../../scene/ScreenTags';
 import type { DocumentStore } from '../../state/document/DocumentStore';
 import { presetById, PRESETS, type Preset, type PresetId } from '../../state/presets';
 import type { TeachState, TeachFields } from '../../state/TeachState';
@@ -50,6 +51,8 @@ export class TeachingViews {
   private readonly paths = new CompareTrajectories();
   private readonly beside = new BesidePath();
   private readonly ghosts: CompareGhosts;
+  /** The ghosts' name tags on screen, which the key labels are laid out around. */
+  private readonly tags = new ScreenTags();
   private readonly construction = new ConstructionOverlay();
   private readonly legend: ComparePanel;
   private readonly plots: MotionPlots;
@@ -126,7 +129,8 @@ export class TeachingViews {
       close.title = localizer.t('explain.close');
       this.explainLegend.textContent = localizer.t('construction.legend');
       this.ghosts.relabel();
-      scene.markers.setTags(this.ghosts.tags); // the key labels keep clear of the tags, measured anew in these words
+      this.tags.use(this.ghosts.tags); // the key labels keep clear of the tags, measured anew in these words
+      scene.markers.setTags(this.tags);
       closeCaption.title = localizer.t('toast.close');
       this.captionMore.textContent = localizer.t('preset.more');
       this.showCaption(this.captioned);
