@@ -8,7 +8,7 @@
 // down, 150 ms round trip, the files served gzip-compressed. Output is Markdown.
 import { cpus } from 'node:os';
 import { chromium, type Browser } from 'playwright-core';
-import { CHROMIUM_ARGS, CHROMIUM_PATH } from '../tests/e2e/chromium';
+import { CHROMIUM_PATH } from '../tests/e2e/chromium';
 import { startStaticServer } from '../tests/e2e/staticServer';
 import { manyKeysDocument } from '../tests/support/manyKeysDocument';
 import { defaultDocument } from '../web/state/document/StudioDocument';
@@ -17,6 +17,7 @@ import { toSavedDocument } from '../web/state/persistence/documentIo';
 import { MAX_KEYS } from '../web/state/persistence/documentSchema';
 import { FIRST_FRAME_MARK } from '../web/app/TestHook';
 import { formatMs, markdownTable } from './report';
+import { BENCH_BROWSER_ARGS, BENCH_GRAPHICS_TEXT } from './benchBrowser';
 import { THROTTLE, throttle } from './throttle';
 
 const dist = process.env.BENCH_DIST!;
@@ -100,7 +101,7 @@ const served = await Promise.all(builds.map(async (b) => ({
   plain: await startStaticServer(b.dist, ['/']),
   gzipped: await startStaticServer(b.dist, ['/'], {}, { gzip: true }),
 })));
-const browser = await chromium.launch({ executablePath: CHROMIUM_PATH, args: CHROMIUM_ARGS });
+const browser = await chromium.launch({ executablePath: CHROMIUM_PATH, args: BENCH_BROWSER_ARGS });
 try {
   for (const s of served) await load(browser, `${s.plain.url}/`); // warm-up, untimed
   const rows: string[][] = [];
@@ -121,7 +122,7 @@ try {
     }
   }
   console.log(`\n## Load to first frame\n`);
-  console.log(`Headless Chromium ${browser.version()} (SwiftShader), ${VIEWPORT.width}×${VIEWPORT.height}, ${cpus().length} cores (${cpus()[0]?.model ?? '?'}), ${new Date().toISOString().slice(0, 10)}; median of ${LOADS} cold loads (a fresh context each), navigation start → the app's first drawn frame, and → the first contentful paint (on screen); throttled: CPU ${THROTTLE.cpuRate}× slower, ${THROTTLE.downloadBitsPerSecond / 1e6} Mb/s down, ${THROTTLE.latencyMs} ms round trip, gzip:\n`);
+  console.log(`Headless Chromium ${browser.version()}, ${BENCH_GRAPHICS_TEXT}, ${VIEWPORT.width}×${VIEWPORT.height}, ${cpus().length} cores (${cpus()[0]?.model ?? '?'}), ${new Date().toISOString().slice(0, 10)}; median of ${LOADS} cold loads (a fresh context each), navigation start → the app's first drawn frame, and → the first contentful paint (on screen); throttled: CPU ${THROTTLE.cpuRate}× slower, ${THROTTLE.downloadBitsPerSecond / 1e6} Mb/s down, ${THROTTLE.latencyMs} ms round trip, gzip:\n`);
   console.log(markdownTable(['load', 'first frame', 'fastest – slowest', 'on screen', 'fastest – slowest'], rows));
   console.log(`\n${lines.join('\n')}`);
 } finally {

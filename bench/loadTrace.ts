@@ -8,9 +8,10 @@
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { chromium, type Browser } from 'playwright-core';
-import { CHROMIUM_ARGS, CHROMIUM_PATH } from '../tests/e2e/chromium';
+import { CHROMIUM_PATH } from '../tests/e2e/chromium';
 import { startStaticServer } from '../tests/e2e/staticServer';
 import { FIRST_FRAME_MARK } from '../web/app/TestHook';
+import { BENCH_BROWSER_ARGS } from './benchBrowser';
 import { throttle } from './throttle';
 
 interface TraceEvent {
@@ -131,7 +132,7 @@ function report(load: TracedLoad, tracePath: string): void {
 const dist = process.env.BENCH_DIST!;
 const THROTTLED = process.env.BENCH_TRACE === 'throttled';
 const { url, server } = await startStaticServer(dist, ['/'], {}, { gzip: THROTTLED });
-const browser = await chromium.launch({ executablePath: CHROMIUM_PATH, args: CHROMIUM_ARGS });
+const browser = await chromium.launch({ executablePath: CHROMIUM_PATH, args: BENCH_BROWSER_ARGS });
 try {
   await tracedLoad(browser, `${url}/`); // warm-up: starts the GPU process
   const loads: TracedLoad[] = [];
