@@ -54,7 +54,7 @@ describe.each([{ width: 1280, height: 800 }, { width: 1920, height: 1080 }])('at
     await app.screenshot(`fonts-${width}-panels`);
     expect(await smallTexts(page), 'editor with panels').toEqual([]);
 
-    await app.press('?');
+    await app.openHelp();
     await app.frame();
     expect(await smallTexts(page), 'help').toEqual([]);
     await app.press('Escape');

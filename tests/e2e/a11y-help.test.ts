@@ -20,7 +20,7 @@ function helpSections(app: App) {
 describe('help', () => {
   it('is ordered by task, mouse and touch first, then keys, and every dt has its dd', async () => {
     const app = await App.open(browser());
-    await app.useTool('help');
+    await app.openHelp('button');
     await app.screenshot('help-1280x800');
     const sections = await helpSections(app);
     expect(sections.map((s) => s.heading)).toEqual([
@@ -40,7 +40,7 @@ describe('help', () => {
 
   it('in Japanese, the same order in the slides’ words', async () => {
     const app = await App.open(browser(), { locale: 'ja-JP' });
-    await app.press('?');
+    await app.openHelp();
     const sections = await helpSections(app);
     expect(sections.map((s) => s.heading).slice(0, 6)).toEqual(['キーを置く', 'キーを動かす・回す', '補間方法を選ぶ', '再生する', '見る・学ぶ', '保存・共有する']);
     expect(sections[0].lists[0].rows[0]).toBe('地面をクリック / タップ = そこにキーを追加 (選択中のキーの次、なければ最後)');
@@ -49,7 +49,7 @@ describe('help', () => {
 
   it('fits a 390 × 844 phone: nothing runs off to the side', async () => {
     const app = await App.open(browser(), { width: 390, height: 844 });
-    await app.press('?');
+    await app.openHelp();
     await app.frame();
     const overflow = await app.page.evaluate(() => {
       const panel = document.querySelector('.help-panel')!;

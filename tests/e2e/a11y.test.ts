@@ -57,7 +57,7 @@ describe('axe finds no critical or serious violation', () => {
     await app.frame();
     // The construction panel in front (opened last), the plots behind their tab.
     expect(await teachingViolations(page), 'every teaching view open').toEqual({ 'in front': [], 'Motion plots': [] });
-    await app.press('?');
+    await app.openHelp();
     expect(await axeViolations(page), 'the help').toEqual([]);
     await app.press('Escape');
     for (const tool of ['share', 'embed']) {

@@ -183,6 +183,13 @@ export class App {
     await tool.click();
   }
 
+  /** Opens the help with `?` (or its toolbar button) and waits for its contents, which come at its first opening. */
+  async openHelp(via: 'key' | 'button' = 'key'): Promise<void> {
+    if (via === 'key') await this.press('?');
+    else await this.useTool('help');
+    await this.page.locator('.help-panel .help-section').first().waitFor({ state: 'visible', timeout: 30_000 });
+  }
+
   /** Opens the dialog of toolbar action `action` (its code may come on first use) and waits until `shown` is visible. */
   async openDialog(action: string, shown: string): Promise<Locator> {
     await this.useTool(action);

@@ -80,7 +80,7 @@ describe('help and language', () => {
     const app = await App.open(browser());
     const help = app.page.getByRole('dialog', { name: 'How to use' });
     expect(await help.isVisible()).toBe(false);
-    await app.press('?');
+    await app.openHelp();
     await help.waitFor({ state: 'visible', timeout: 5000 });
     const shown = await help.innerText();
     for (const line of [
