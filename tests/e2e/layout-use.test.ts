@@ -64,6 +64,27 @@ describe('layout in use', () => {
     await page.context().close();
   }, 120_000);
 
+  it('the start frames the keys as Frame all (F) does: the free area is measured once the page, its toolbar fitted, is built', async () => {
+    const screens = [
+      { name: 'laptop', width: 1280, height: 800 }, { name: 'laptop', width: 1024, height: 768 },
+      { name: 'projector', width: 1920, height: 1080 }, { name: 'phone', width: 390, height: 844, touch: true, phone: true },
+    ];
+    const camera = (page: Page) => page.evaluate(() => window.__keyframeStudio!.camera()!);
+    for (const screen of screens) {
+      const { page, errors } = await openAt(browser(), screen);
+      const start = await camera(page);
+      await page.keyboard.press('f');
+      await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+      const framed = await camera(page);
+      const name = `${screen.width}×${screen.height}`;
+      for (const part of ['position', 'target'] as const) {
+        start[part].forEach((x, i) => expect(Math.abs(x - framed[part][i]), `${name}: the camera's ${part}[${i}] at the start against after F`).toBeLessThan(1e-6));
+      }
+      expect(errors).toEqual([]);
+      await page.context().close();
+    }
+  });
+
   it('phone: close keys stay a finger apart on the timeline; a tap on the sky deselects', async () => {
     const doc = defaultDocument();
     const keys = doc.track.keys.map((k, i) => ({ ...k, time: 1 + i * 0.1 }));

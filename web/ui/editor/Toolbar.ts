@@ -61,8 +61,9 @@ export class Toolbar {
   /** The labels shown, and those the row was last fitted with (a new word may not fit). */
   private words = '';
   private fittedWords = '';
-  /** Whether the row has been laid out (its observer called once). */
+  /** Whether the page is built (fitNow or the observer called once), and the row's width when last fitted. */
   private laidOut = false;
+  private fittedWidth = -1;
 
   constructor(parent: HTMLElement, private readonly localizer: Localizer, private readonly registry: ActionRegistry) {
     const brand = element('div', 'brand');
@@ -84,11 +85,11 @@ export class Toolbar {
     this.moreGroup.append(this.moreButton.button);
     this.root.append(this.moreGroup);
     parent.append(this.root);
-    // The first fit waits for the row's first layout (the observer's first call, before that frame is painted):
-    // measuring a page still being built would force a layout of it.
+    // The first fit waits until the page is built (fitNow, or the observer's first call): measuring a page still
+    // being built would force a layout of it. A row whose width and words are as last fitted is not fitted again.
     new ResizeObserver(() => {
       this.laidOut = true;
-      this.fit();
+      if (this.root.clientWidth !== this.fittedWidth || this.words !== this.fittedWords) this.fit();
     }).observe(this.root);
     localizer.bind(() => this.refresh());
   }
@@ -102,6 +103,12 @@ export class Toolbar {
   anchorFor(id: ActionId): HTMLElement {
     const b = this.button(id);
     return this.more.root.contains(b) ? this.moreButton.button : b;
+  }
+
+  /** Fits the row now (the editor, once its page is built and before the free area is measured: the row's height depends on it). */
+  fitNow(): void {
+    this.laidOut = true;
+    this.fit();
   }
 
   /** Shows each action's state: pressed, greyed out, and its label (a toggle names its state). */
@@ -153,6 +160,7 @@ export class Toolbar {
       }
     }
     this.root.classList.toggle('tight', this.overflows());
+    this.fittedWidth = this.root.clientWidth;
     this.more.setItems(moved);
     if (open && moved.length > 0) this.more.open(this.moreButton.button);
   }
