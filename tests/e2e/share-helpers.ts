@@ -46,7 +46,15 @@ export async function addressDocument(app: App): Promise<SavedDocument | null> {
 
 /** Waits until the address bar holds the current document (it follows edits after a short delay). */
 export async function waitForAddress(app: App): Promise<SavedDocument> {
-  await expect.poll(async () => JSON.stringify(await addressDocument(app)) === JSON.stringify(await app.read((h) => h.savedDocument())), { timeout: 20_000 }).toBe(true);
+  const differences = async (): Promise<string[]> => {
+    const [inAddress, current] = [await addressDocument(app), await app.read((h) => h.savedDocument())];
+    if (!inAddress) return ['the address holds no document'];
+    const keys = new Set([...Object.keys(inAddress), ...Object.keys(current)]) as Set<keyof SavedDocument>;
+    return [...keys].filter((k) => JSON.stringify(inAddress[k]) !== JSON.stringify(current[k]))
+      .map((k) => `${String(k)}: address ${JSON.stringify(inAddress[k])} / current ${JSON.stringify(current[k])}`);
+  };
+  // On failure the message says which fields differ (a camera moved by the app after the last write, for one).
+  await expect.poll(differences, { timeout: 20_000 }).toEqual([]);
   return (await addressDocument(app))!;
 }
 
