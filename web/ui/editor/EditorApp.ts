@@ -278,9 +278,8 @@ export class EditorApp {
       describeStage(scene.stage.renderer.domElement, localizer, store.document.track);
     });
     show();
-    // The page's layout at start, once all of it is built: the toolbar fitted to its row (its height depends on
-    // it), then the free area the first frame is framed in.
-    toolbar.fitNow();
+    // The page's one forced layout at start, once all of it is built (the toolbar fitted itself to its row when it
+    // was made, on a smaller page): the free area the first frame is framed in.
     dock.layout();
     // A document without a camera of its own opens framed in the free area (a phone's portrait view too).
     if (!start.document?.camera) scene.frameAll(store.document.track.keys);

@@ -58,12 +58,8 @@ export class Toolbar {
   private readonly moreGroup = element('div', 'tool-group tool-more-group');
   private readonly moreButton: ReturnType<typeof iconButton>;
   private readonly more: PopupMenu;
-  /** The labels shown, and those the row was last fitted with (a new word may not fit). */
-  private words = '';
+  /** The labels the row was last fitted with (a new word may not fit). */
   private fittedWords = '';
-  /** Whether the page is built (fitNow or the observer called once), and the row's width when last fitted. */
-  private laidOut = false;
-  private fittedWidth = -1;
 
   constructor(parent: HTMLElement, private readonly localizer: Localizer, private readonly registry: ActionRegistry) {
     const brand = element('div', 'brand');
@@ -85,12 +81,7 @@ export class Toolbar {
     this.moreGroup.append(this.moreButton.button);
     this.root.append(this.moreGroup);
     parent.append(this.root);
-    // The first fit waits until the page is built (fitNow, or the observer's first call): measuring a page still
-    // being built would force a layout of it. A row whose width and words are as last fitted is not fitted again.
-    new ResizeObserver(() => {
-      this.laidOut = true;
-      if (this.root.clientWidth !== this.fittedWidth || this.words !== this.fittedWords) this.fit();
-    }).observe(this.root);
+    new ResizeObserver(() => this.fit()).observe(this.root);
     localizer.bind(() => this.refresh());
   }
 
@@ -103,12 +94,6 @@ export class Toolbar {
   anchorFor(id: ActionId): HTMLElement {
     const b = this.button(id);
     return this.more.root.contains(b) ? this.moreButton.button : b;
-  }
-
-  /** Fits the row now (the editor, once its page is built and before the free area is measured: the row's height depends on it). */
-  fitNow(): void {
-    this.laidOut = true;
-    this.fit();
   }
 
   /** Shows each action's state: pressed, greyed out, and its label (a toggle names its state). */
@@ -132,8 +117,9 @@ export class Toolbar {
       view.setLabel(label, tooltip);
       words += `|${label}`;
     }
-    this.words = words;
-    if (this.laidOut && words !== this.fittedWords) this.fit();
+    if (words === this.fittedWords) return;
+    this.fittedWords = words;
+    this.fit();
   }
 
   /**
@@ -141,7 +127,6 @@ export class Toolbar {
    * (the label stays the tooltip and the name); then buttons from the right end under ⋯ until it fits.
    */
   private fit(): void {
-    this.fittedWords = this.words;
     const open = this.more.isOpen;
     this.more.close();
     for (const { view, group } of this.buttons) group.append(view.button);
@@ -160,7 +145,6 @@ export class Toolbar {
       }
     }
     this.root.classList.toggle('tight', this.overflows());
-    this.fittedWidth = this.root.clientWidth;
     this.more.setItems(moved);
     if (open && moved.length > 0) this.more.open(this.moreButton.button);
   }
