@@ -45,8 +45,10 @@ export class StudioScene {
       // A label or tag the label renderer first shows in this frame is measured in the next.
       if (!this.markers.declutter(this.stage.camera, this.stage.width, this.stage.height, this.freeTop)) this.stage.invalidate();
     });
-    this.stage.onFreeAreaChange(() => this.stage.framing && !this.keysFit(this.keys) && this.frameAll(this.keys));
-    this.stage.onFreeAreaChange(() => (this.freeTop = this.stage.freeArea.y));
+    this.stage.onFreeAreaChange(() => {
+      this.freeTop = this.stage.freeArea.y;
+      if (this.stage.framing && !this.keysFit(this.keys)) this.frameAll(this.keys);
+    });
   }
 
   /** How high a key's origin sits when the model rests on the floor. */
