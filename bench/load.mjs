@@ -4,7 +4,7 @@
 // .cache/bench/app/ (so the figures are the current code's), bundles bench/loadMain.ts and runs it.
 // Env: BENCH_DIST=folder times that build as it is instead (e.g. an older one, for a before/after);
 // BENCH_COMPARE=folder times that build too, load by load beside this one (a fair before/after on a busy machine);
-// BENCH_LOADS=n timed loads per case (default 5); BENCH_TRACE=1 (or =throttled) traces three cold loads of the
+// BENCH_LOADS=n timed loads per case (default 5); BENCH_CASES='editor, throttled' only the cases whose names hold one of the `|`-separated parts; BENCH_TRACE=1 (or =throttled) traces three cold loads of the
 // editor instead (bench/loadTrace.ts: where the time goes, piece by piece); BENCH_GRAPHICS=swiftshader-gpu runs
 // the browser with SwiftShader taken for a GPU, as the figures before 2026-12-15 (bench/benchBrowser.ts).
 import { spawnSync } from 'node:child_process';

@@ -48,13 +48,16 @@ interface LoadCase {
   readonly suffix: string;
   readonly throttled: boolean;
 }
-const CASES: readonly LoadCase[] = [
+const ALL_CASES: readonly LoadCase[] = [
   { name: 'default editor', suffix: '', throttled: false },
   { name: 'embedded player (the default document)', suffix: `?embed${DEFAULT_LINK}`, throttled: false },
   { name: `${MAX_KEYS.toLocaleString('en-US')}-key link`, suffix: encodeToHash(manyKeysDocument(MAX_KEYS)), throttled: false },
   { name: 'default editor, throttled', suffix: '', throttled: true },
   { name: 'embedded player, throttled', suffix: `?embed${DEFAULT_LINK}`, throttled: true },
 ];
+/** `BENCH_CASES='editor, throttled|player, throttled'` (parts of the names, `|` between): only those cases, for a quicker before/after. */
+const chosen = process.env.BENCH_CASES?.split('|').map((s) => s.trim()).filter(Boolean);
+const CASES = chosen ? ALL_CASES.filter((c) => chosen.some((part) => c.name.includes(part))) : ALL_CASES;
 
 const median = (xs: readonly number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
