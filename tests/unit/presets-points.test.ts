@@ -5,6 +5,7 @@ import { loadCore, type CompiledTrack, type Track } from '../../web/core/index';
 import { ContinuityScratch, positionContinuityAt } from '../../web/core/continuity';
 import { parseDocument } from '../../web/state/persistence/documentSchema';
 import { formatVersionOf } from '../../web/state/persistence/savedDocument';
+import { PRESET_IDS } from '../../web/state/presetIds';
 import { NEGATED_KEY, negated, PRESETS, presetById } from '../../web/state/presets';
 import { quatToEuler } from '../../web/core/eulerAngles';
 
@@ -27,6 +28,10 @@ const pose = (track: CompiledTrack, time: number) => track.sample(time, new Floa
 const distance = (a: ArrayLike<number>, b: ArrayLike<number>) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 
 describe('the presets', () => {
+  it('are built in the menus\' order, one for each id the start knows (presetIds.ts)', () => {
+    expect(PRESETS.map((p) => p.id)).toEqual([...PRESET_IDS]);
+  });
+
   it.each(PRESETS.map((p) => ({ id: p.id, preset: p })))('$id is a valid document the core accepts', ({ preset }) => {
     // As the app writes it: the oldest format version that holds it (the TCB and clamped examples need 2).
     const parsed = parseDocument({ v: formatVersionOf(preset.document.track), ...structuredClone(preset.document) });

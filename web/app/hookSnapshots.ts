@@ -3,7 +3,7 @@ import type { BesidePath } from '../scene/BesidePath';
 import type { CompareGhosts } from '../scene/CompareGhosts';
 import type { CompareTrajectories } from '../scene/CompareTrajectories';
 import type { ConstructionOverlay } from '../scene/ConstructionOverlay';
-import type { PresetId } from '../state/presets';
+import type { PresetId } from '../state/presetIds';
 import type { PlotId, TeachFields } from '../state/TeachState';
 
 // What the test hook reads of the views loaded on first use: plain data, written here so that web/app imports

@@ -4,8 +4,9 @@ import { canonicalize } from './persistence/canonicalDocument';
 import { DEFAULT_VIEW, freezeDocument, quatFromYawPitchRoll, type StudioDocument } from './document/StudioDocument';
 import { DEFAULT_TEACH_FIELDS, type TeachFields } from './TeachState';
 
-export type PresetId = 'bspline-loop' | 'bezier-joints' | 'euler-long-way' | 'gimbal-lock' | 'negated-quaternion'
-  | 'tcb-tension' | 'tcb-continuity' | 'clamped-overshoot' | 'squad-smooth' | 'bend-speed';
+import type { PresetId } from './presetIds';
+
+export type { PresetId } from './presetIds';
 
 /**
  * An example: its document and the teaching views that show its point, no more — only the plots it is about
@@ -221,7 +222,7 @@ function bendSpeed(): Preset {
   };
 }
 
-/** Every example, in menu order. */
+/** Every example, in menu order (PRESET_IDS's: tests/unit/presets-points.test.ts holds them equal). */
 export const PRESETS: readonly Preset[] = [
   bsplineLoop(), bezierJoints(), eulerLongWay(), gimbalLock(), negatedQuaternion(), tcbTension(), tcbContinuity(), clampedOvershoot(),
   squadSmooth(), bendSpeed(),

@@ -1,4 +1,4 @@
-import { PRESETS, type PresetId } from '../../state/presets';
+import { PRESET_IDS, type PresetId } from '../../state/presetIds';
 import { button } from '../dom';
 import type { Localizer } from '../strings';
 import { PopupMenu } from './PopupMenu';
@@ -9,13 +9,13 @@ export class ExamplesMenu {
 
   constructor(parent: HTMLElement, localizer: Localizer, open: (id: PresetId) => void) {
     this.menu = new PopupMenu(parent, 'examples-menu');
-    const items = PRESETS.map((p) => {
-      const b = button('popup-item', () => open(p.id));
-      b.dataset.preset = p.id;
+    const items = PRESET_IDS.map((id) => {
+      const b = button('popup-item', () => open(id));
+      b.dataset.preset = id;
       return b;
     });
     this.menu.setItems(items);
-    localizer.bind(() => items.forEach((b, i) => (b.textContent = localizer.t(`preset.${PRESETS[i].id}.title`))));
+    localizer.bind(() => items.forEach((b, i) => (b.textContent = localizer.t(`preset.${PRESET_IDS[i]}.title`))));
   }
 
   /** Opens under `anchor` (the toolbar's Examples button, or the ⋯ button when Examples is under it), or closes. */

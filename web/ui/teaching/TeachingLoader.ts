@@ -1,5 +1,5 @@
 import { LazyChunk } from '../../core/LazyChunk';
-import { PRESETS, type PresetId } from '../../state/presets';
+import { PRESET_IDS, type PresetId } from '../../state/presetIds';
 import { TeachState, type TeachFields } from '../../state/TeachState';
 import { element } from '../dom';
 import type { TeachingSnapshot } from '../../app/hookSnapshots';
@@ -63,15 +63,15 @@ export class TeachingLoader {
   }
 
   openPreset(id: PresetId): void {
-    this.presetIndex = PRESETS.findIndex((p) => p.id === id);
+    this.presetIndex = PRESET_IDS.indexOf(id);
     void this.load().then((views) => views?.openPreset(id));
   }
 
   /** Opens the next (1) or the previous (−1) example, round the list (a presenter's clicker: Page Down, Page Up). */
   stepPreset(step: 1 | -1): void {
-    const n = PRESETS.length;
+    const n = PRESET_IDS.length;
     const next = this.presetIndex < 0 ? (step > 0 ? 0 : n - 1) : (this.presetIndex + step + n) % n;
-    this.openPreset(PRESETS[next].id);
+    this.openPreset(PRESET_IDS[next]);
   }
 
   frame(time: number): void {

@@ -1,6 +1,6 @@
 import type GUI from 'lil-gui';
 import type { Controller } from 'lil-gui';
-import { PRESETS, type PresetId } from '../../state/presets';
+import { PRESET_IDS, type PresetId } from '../../state/presetIds';
 import type { TeachFields } from '../../state/TeachState';
 import type { Localizer } from '../strings';
 
@@ -29,13 +29,13 @@ export class TeachingMenu {
       }));
     const presets = folder.addFolder(t('menu.presets'));
     // A clicked button keeps the focus, and Space would open the example again instead of playing it.
-    const actions = Object.fromEntries(PRESETS.map((p) => [p.id, () => {
+    const actions = Object.fromEntries(PRESET_IDS.map((id) => [id, () => {
       blur();
-      this.handlers.openPreset(p.id);
+      this.handlers.openPreset(id);
     }]));
-    for (const p of PRESETS) {
-      const c = presets.add(actions, p.id).name(t(`preset.${p.id}.title`));
-      c.domElement.dataset.preset = p.id;
+    for (const id of PRESET_IDS) {
+      const c = presets.add(actions, id).name(t(`preset.${id}.title`));
+      c.domElement.dataset.preset = id;
     }
   }
 
