@@ -10,7 +10,7 @@ import { defaultDocument } from '../../state/document/StudioDocument';
 import { createBuiltinModel } from '../../scene/builtinModels';
 import { element, keyLabelText } from '../dom';
 import type { documentErrorText } from '../documentMessages';
-import { EmbedApi, type MethodChoice, type PlayerState } from './EmbedApi';
+import type { MethodChoice, PlayerState } from './EmbedApi';
 import type { EmbedMethodMenu } from './EmbedMethodMenu';
 import { MethodBadge } from '../editor/MethodBadge';
 import { describeStage } from '../methodWords';
@@ -47,7 +47,6 @@ const TOP_GAP = 4;
 export class EmbedPlayer {
   private readonly runtime: PlayerRuntime;
   private readonly timeline: Timeline;
-  private readonly api: EmbedApi;
   private readonly menu: EmbedMethodMenu | null = null;
   private readonly badge: MethodBadge | null = null;
   private readonly localizer: Localizer;
@@ -108,21 +107,26 @@ export class EmbedPlayer {
     const encodeEditorLink = this.addEditorLink(localizer);
     if (!link.ok) this.addNotice(link.empty ? localizer.t('embed.missing') : localizer.t('embed.refused', { reason: refusalText!(localizer, link.error) }));
 
-    this.api = new EmbedApi({
-      play: () => this.play(), pause: () => this.pause(), seek: (t) => this.seek(t),
-      setMethods: (choice) => this.setMethods(choice), state: () => this.state(),
-    }, link.ok ? undefined : link.empty ? 'noDocument' : link.error.reason);
-    this.playback.onPlayingChanged(() => this.api.announceState());
     this.runtime.onPose(() => this.timeline.setTime(this.playback.time, this.playback.playing));
     this.runtime.onFrame((time) => this.timeline.setTime(time, this.playback.playing));
     this.store.subscribe(() => this.show());
     this.listenKeys();
     this.show();
+    const linkError = link.ok ? undefined : link.empty ? 'noDocument' : link.error.reason;
     this.runtime.run(() => {
       this.connectHook();
-      this.p.hook.resolve();
-      this.api.announceReady();
       encodeEditorLink();
+      // The host page's API comes after the first frame (most course pages never script a player); 'ready' says
+      // that it listens, and the app is ready for a test once it does.
+      import('./EmbedApi').then(({ EmbedApi }) => {
+        const api = new EmbedApi({
+          play: () => this.play(), pause: () => this.pause(), seek: (t) => this.seek(t),
+          setMethods: (choice) => this.setMethods(choice), state: () => this.state(),
+        }, linkError);
+        this.playback.onPlayingChanged(() => api.announceState());
+        api.announceReady();
+      }, (error: unknown) => console.warn('Keyframe Studio: the host page\'s API could not be loaded; the player plays on without it', error))
+        .finally(() => this.p.hook.resolve());
     });
   }
 
