@@ -27,6 +27,9 @@ async function start(): Promise<void> {
   const mode = pageMode(location.search);
   const page = mode.kind === 'embed' ? import('./ui/embed/EmbedPlayer') : mode.kind === 'crowd' ? import('./ui/crowd/CrowdPage') : import('./ui/editor/EditorApp');
   page.catch(() => {}); // a failed core says so first; the page's failure is reported below
+  // The editor's 3D side is a chunk of its own (with three.js): its panels are built while it is on its way.
+  const editorScene = mode.kind === 'editor' ? import('./ui/editor/EditorScene') : null;
+  editorScene?.catch(() => {});
   const coreLoad = loadCore();
   coreLoad.catch(() => {}); // reported below, unless the browser lacks what the app needs
   const viewport = document.getElementById('viewport')!;
@@ -60,7 +63,7 @@ async function start(): Promise<void> {
     new CrowdPage(parts, mode.count, localizer);
   } else {
     const { EditorApp } = await import('./ui/editor/EditorApp');
-    new EditorApp({ ...parts, localizer, crowdInvalid: mode.crowdInvalid });
+    await new EditorApp({ ...parts, localizer, crowdInvalid: mode.crowdInvalid }, editorScene!).started;
   }
   registerOfflineAfterFirstFrame(localizer);
 }

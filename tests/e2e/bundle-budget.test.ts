@@ -30,18 +30,22 @@ function staticClosure(keys: readonly string[], seen = new Set<string>()): Set<s
   return seen;
 }
 
-/** The JS a first load of the page whose module is `page` fetches, file by file. */
-function firstLoad(page: string): string[] {
-  return [...staticClosure(['index.html', page])].map((key) => manifest[key].file);
+/** The JS a first load of the page whose modules are `page` fetches, file by file. */
+function firstLoad(page: readonly string[]): string[] {
+  return [...staticClosure(['index.html', ...page])].map((key) => manifest[key].file);
 }
+
+/** What the page's modules fetch on first use. */
+const dynamicImports = (page: readonly string[]) => page.flatMap((key) => manifest[key].dynamicImports ?? []);
 
 const gzippedKb = (files: readonly string[]) => files.reduce((sum, f) => sum + gzipSync(readFileSync(join(dist, f)), { level: 9 }).length, 0) / 1024;
 
-const PAGES = {
-  editor: 'web/ui/editor/EditorApp.ts',
-  embed: 'web/ui/embed/EmbedPlayer.ts',
-  crowd: 'web/ui/crowd/CrowdPage.ts',
-} as const;
+/** Each page's modules, which web/main.ts fetches at start: the editor's panels and, beside them, its 3D side. */
+const PAGES: Record<'editor' | 'embed' | 'crowd', readonly string[]> = {
+  editor: ['web/ui/editor/EditorApp.ts', 'web/ui/editor/EditorScene.ts'],
+  embed: ['web/ui/embed/EmbedPlayer.ts'],
+  crowd: ['web/ui/crowd/CrowdPage.ts'],
+};
 
 // The goals: 225, 180 and 170 KB (three.js's renderer and core, one chunk every page shares, are ~140 of them). These
 // are ceilings: a change that makes a first load heavier fails here.
@@ -80,13 +84,14 @@ const COUNT_FIRST_FRAME_PROGRAMS = `(() => {
 const FIRST_FRAME_PROGRAMS = 5;
 
 describe('bundle budget', () => {
-  it('each page\'s first load stays under its ceiling, and none carries the teaching views, the OBJ loader, the offline worker\'s registration or another page', () => {
-    for (const [name, page] of Object.entries(PAGES) as [keyof typeof PAGES, string][]) {
+  it('each page\'s first load stays under its ceiling, and none carries the teaching views, the OBJ loader, the offline worker\'s registration, the player\'s host API or another page', () => {
+    for (const [name, page] of Object.entries(PAGES) as [keyof typeof PAGES, readonly string[]][]) {
       const files = firstLoad(page);
       const kb = gzippedKb(files);
       console.log(`${name}: ${kb.toFixed(1)} KB gzipped JS at start (${files.join(', ')})`);
       expect(kb, `${name}'s first load (KB gzipped)`).toBeLessThanOrEqual(CEILING_KB[name]);
-      for (const lazy of [TEACHING, 'web/scene/ObjModelLoader.ts', 'web/ui/offline/offlineWorker.ts', 'web/ui/editor/HelpContent.ts', ...Object.values(PAGES).filter((p) => p !== page)]) {
+      const later = [TEACHING, 'web/scene/ObjModelLoader.ts', 'web/ui/offline/offlineWorker.ts', 'web/ui/editor/HelpContent.ts', 'web/ui/embed/EmbedApi.ts'];
+      for (const lazy of [...later, ...Object.values(PAGES).filter((p) => p !== page).flat()]) {
         expect(files, `${name} does not load ${lazy} at start`).not.toContain(manifest[lazy].file);
       }
     }
@@ -110,10 +115,19 @@ describe('bundle budget', () => {
     for (const id of common) expect(holds(firstLoads[0], id), `${id} is in every first load`).toBe(true);
   });
 
+  it('the editor\'s panels wait for no three.js: their files hold none (the 3D side\'s do), so they are built while it loads', () => {
+    const hasThree = (files: readonly string[]) => files.some((f) => readFileSync(join(dist, f), 'utf8').includes('WebGLRenderer'));
+    const [panels, scene] = PAGES.editor;
+    expect(hasThree(firstLoad([panels])), 'the panels and what they import').toBe(false);
+    expect(hasThree(firstLoad([scene])), 'the 3D side').toBe(true);
+    // A file for each part (scripts/startChunks.ts), not one for each set of pages sharing a module (22 files then).
+    expect(firstLoad(PAGES.editor).length, 'the editor\'s start files, each a request').toBeLessThanOrEqual(12);
+  });
+
   it('the key gizmo (three\'s TransformControls) is in no first load: the editor fetches it after its first frame, the player and the crowd page never', () => {
     const hasGizmo = (files: readonly string[]) => files.some((f) => readFileSync(join(dist, f), 'utf8').includes('isTransformControlsGizmo'));
-    for (const page of Object.values(PAGES)) expect(hasGizmo(firstLoad(page)), page).toBe(false);
-    expect(manifest[PAGES.editor].dynamicImports, 'the editor\'s lazy chunks').toContain('web/scene/KeyGizmo.ts');
+    for (const page of Object.values(PAGES)) expect(hasGizmo(firstLoad(page)), page.join(', ')).toBe(false);
+    expect(dynamicImports(PAGES.editor), 'the editor\'s lazy chunks').toContain('web/scene/KeyGizmo.ts');
     expect(hasGizmo([manifest['web/scene/KeyGizmo.ts'].file])).toBe(true);
   });
 
@@ -139,9 +153,9 @@ describe('bundle budget', () => {
     expect(hasFflate(firstLoad(PAGES.embed)), 'the player').toBe(false);
     expect(hasFflate(firstLoad(PAGES.crowd)), 'the crowd page').toBe(false);
     expect(hasFflate(firstLoad(PAGES.editor)), 'the editor').toBe(true);
-    const later = (manifest[PAGES.embed].dynamicImports ?? []).flatMap((key) => [...staticClosure([key])].map((k) => manifest[k].file));
+    const later = dynamicImports(PAGES.embed).flatMap((key) => [...staticClosure([key])].map((k) => manifest[k].file));
     expect(hasFflate(later), 'the player\'s editor link encodes after the first frame').toBe(true);
-    expect(manifest[PAGES.embed].dynamicImports, 'a refused link\'s words come on first use').toContain('web/ui/documentMessages.ts');
+    expect(dynamicImports(PAGES.embed), 'a refused link\'s words come on first use').toContain('web/ui/documentMessages.ts');
   });
 
   it('the teaching views, uPlot, KaTeX and its fonts are fetched only when asked for: the views\' code with the first C, uPlot with the first plot (P), KaTeX and a font with the first formula (B)', async () => {

@@ -11,6 +11,8 @@ export interface PlayerRuntimeParts {
   readonly viewport: HTMLElement;
   readonly store: DocumentModel;
   readonly labeler: KeyLabeler;
+  /** The playhead, when the page made it before its scene (the editor's panels are built while three.js loads). */
+  readonly playback?: Playback;
 }
 
 /** The hook readers that depend on the page's own widgets. */
@@ -34,7 +36,7 @@ export class PlayerRuntime {
 
   constructor(p: PlayerRuntimeParts) {
     this.store = p.store;
-    this.playback = new Playback(p.store.document.track.keys[0].time);
+    this.playback = p.playback ?? new Playback(p.store.document.track.keys[0].time);
     this.scene = new StudioScene(p.viewport, p.labeler);
     this.playback.onSeeked(() => this.pose());
   }

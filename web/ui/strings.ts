@@ -4,6 +4,7 @@ import { Emitter } from '../state/Emitter';
 const STRINGS = {
   'app.title': { ja: 'キーフレームスタジオ', en: 'Keyframe Studio' },
   'app.subtitle': { ja: 'キーフレームアニメーション', en: 'Keyframe animation' },
+  'app.sceneLoading': { ja: '3D ビューを読み込んでいます…', en: 'Loading the 3D view…' },
 
   'tool.addKey': { ja: 'キー追加', en: 'Add key' },
   'tool.duplicate': { ja: '複製', en: 'Duplicate' },

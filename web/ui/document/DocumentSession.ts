@@ -25,16 +25,20 @@ export interface SessionDeps {
   readonly store: DocumentStore;
   readonly history: UndoHistory;
   readonly playback: Playback;
-  readonly stage: Stage;
   readonly toast: Toast;
   readonly localizer: Localizer;
   readonly storage: SlotStorage;
   /** What this tab worked on (sessionStorage), for a reload. */
   readonly tab: TabMemory;
-  /** Shows the built-in model `name`; false when there is none of that name. */
-  readonly showBuiltinModel: (name: string) => boolean;
   /** When the animation starts (the playhead goes there in an opened document). */
   readonly startTime: () => number;
+}
+
+/** What the session needs of the 3D view, once its code has come. */
+export interface SessionView {
+  readonly stage: Stage;
+  /** Shows the built-in model `name`; false when there is none of that name. */
+  showBuiltinModel(name: string): boolean;
 }
 
 /**
@@ -49,24 +53,34 @@ export class DocumentSession {
   private readonly address: AddressBar;
   private readonly slotChanges = new Emitter<void>();
 
-  constructor(private readonly d: SessionDeps, start: StartDocument) {
+  /** The 3D view, once attached; until then the start document's camera is the one saved. */
+  private view: SessionView | null = null;
+
+  constructor(private readonly d: SessionDeps, private readonly start: StartDocument) {
     this.slot = start.slot;
     this.autosave = new Autosave(d.storage, d.tab, () => ({ slot: this.slot, document: this.current }), (p) => this.reportStorage(p));
     this.address = new AddressBar(() => this.current);
-    if (start.document) this.showScene(sceneOf(start.document));
     this.reportStart(start);
-
     d.store.subscribe((change) => change.transient || this.changed());
-    d.stage.orbit.addEventListener('change', () => d.stage.cameraByApp || this.changed());
     // Nothing pending is lost when the tab is closed, reloaded or sent to the background.
     window.addEventListener('pagehide', () => this.flush());
     document.addEventListener('visibilitychange', () => document.visibilityState === 'hidden' && this.flush());
+    recordStart(d.storage, d.tab, start);
+  }
+
+  /**
+   * The 3D view has come: the start document's camera and model go in place, the orbit's moves are saved, and
+   * links typed into the address open from now on.
+   */
+  attach(view: SessionView): void {
+    this.view = view;
+    if (this.start.document) this.showScene(sceneOf(this.start.document));
+    view.stage.orbit.addEventListener('change', () => view.stage.cameraByApp || this.changed());
     window.addEventListener('hashchange', () => this.followAddress());
     // The address follows the start document once the page is up (encoding it is no work for the first frame),
     // with the camera the start framed; a reload or a close before then writes it at once (flush above).
     this.address.schedule();
-    recordStart(d.storage, d.tab, start);
-    if (start.openedLink) this.autosave.saveNow();
+    if (this.start.openedLink) this.autosave.saveNow();
   }
 
   /** The document as saved and shared: the editor's document with the camera and the built-in model. */
@@ -153,7 +167,7 @@ export class DocumentSession {
   }
 
   private scene(): DocumentScene {
-    const camera = readCamera(this.d.stage);
+    const camera = this.view ? readCamera(this.view.stage) : this.start.document && sceneOf(this.start.document).camera;
     return { ...(camera && { camera }), ...(this.model !== null && { model: { kind: 'builtin' as const, name: this.model } }) };
   }
 
@@ -167,12 +181,18 @@ export class DocumentSession {
     this.address.schedule();
   }
 
+  private get attached(): SessionView {
+    if (!this.view) throw new Error('the document session has no 3D view yet');
+    return this.view;
+  }
+
   /** Puts the camera and the model of an opened document in place (a document without them keeps the current ones). */
   private showScene(scene: DocumentScene): void {
-    if (scene.camera) writeCamera(this.d.stage, scene.camera);
+    const view = this.attached;
+    if (scene.camera) writeCamera(view.stage, scene.camera);
     const name = scene.model?.name;
     if (name === undefined || name === this.model) return;
-    if (this.d.showBuiltinModel(name)) this.model = name;
+    if (view.showBuiltinModel(name)) this.model = name;
     else this.d.toast.show(this.d.localizer.t('model.unknownBuiltin', { name }), 'info');
   }
 

@@ -1,23 +1,20 @@
 import type { Object3D } from 'three';
 import type { StartDocument } from '../../state/persistence/startDocument';
-import { createBuiltinModel } from '../../scene/builtinModels';
 import type { Actions } from '../editor/ActionRegistry';
 import type { DocumentActionId } from '../editor/actionTable';
 import { documentActions } from './documentActions';
 import { DocumentFilePicker } from './DocumentFileIo';
-import { DocumentSession, type SessionDeps } from './DocumentSession';
+import { DocumentSession, type SessionDeps, type SessionView } from './DocumentSession';
 import { DocumentDialogs } from './DocumentDialogs';
 import { GltfTools } from '../export/GltfTools';
 import type { PoseSource } from '../../interchange/timedSamplers';
 import { SlotBanner } from './SlotBanner';
 import { errorDetail } from '../../core/errorDetail';
 
-export interface DocumentUiParts extends Omit<SessionDeps, 'showBuiltinModel'> {
+export interface DocumentUiParts extends SessionDeps {
   readonly app: HTMLElement;
   readonly overlay: HTMLElement;
   readonly start: StartDocument;
-  /** Shows a model (already fitted) in the scene. */
-  readonly showModel: (model: Object3D) => void;
   /** The model shown now (for the glTF export). */
   readonly currentModel: () => Object3D;
   /** The document's poses from the core, as shown (for the glTF export). */
@@ -33,14 +30,7 @@ export class DocumentUi {
   private readonly gltf: GltfTools;
 
   constructor(p: DocumentUiParts) {
-    this.session = new DocumentSession({
-      ...p,
-      showBuiltinModel: (name) => {
-        const model = createBuiltinModel(name);
-        if (model) p.showModel(model);
-        return model !== null;
-      },
-    }, p.start);
+    this.session = new DocumentSession(p, p.start);
     this.dialogs = new DocumentDialogs(p.app, p.localizer, (error) =>
       p.toast.show(p.localizer.t('dialog.loadFailed', { detail: errorDetail(error) }), 'error'));
     const files = new DocumentFilePicker(p.app, (file) => void this.session.openFile(file));
@@ -57,6 +47,11 @@ export class DocumentUi {
     const showBanner = () => banner.setShown(this.session.canGoBack);
     this.session.onSlotChanged(showBanner);
     showBanner();
+  }
+
+  /** The 3D view has come (DocumentSession.attach). */
+  attach(view: SessionView): void {
+    this.session.attach(view);
   }
 
   /** True while the share or the embed dialog is open (the app's keys wait). */

@@ -8,8 +8,8 @@ import { TabMemory } from '../../state/persistence/TabMemory';
 import { readStartDocument } from '../../state/persistence/startDocument';
 import { defaultDocument } from '../../state/document/StudioDocument';
 import { UndoHistory } from '../../state/document/UndoHistory';
-import { createBuiltinModel } from '../../scene/builtinModels';
-import { KeyTools } from '../../scene/KeyTools';
+import type { StudioScene } from '../../scene/StudioScene';
+import { Playback } from '../../state/Playback';
 import { element, keyLabelText } from '../dom';
 import { describeStage } from '../methodWords';
 import { editRefusalMessage } from '../documentMessages';
@@ -41,7 +41,7 @@ import { FirstUseHint } from './FirstUseHint';
 import { ExamplesMenu } from './ExamplesMenu';
 import { DisplayMenu } from './DisplayMenu';
 import { createDocumentModel } from '../../app/DocumentModel';
-import { PlayerRuntime } from '../../app/PlayerRuntime';
+import type { EditorScene } from './EditorScene';
 import { VideoTools } from '../export/VideoTools';
 import type { installTestHook } from '../../app/TestHook';
 import { errorDetail } from '../../core/errorDetail';
@@ -57,10 +57,19 @@ export interface EditorAppParts {
   readonly crowdInvalid: boolean;
 }
 
+/** The editor's 3D side's code (its chunk holds three.js). */
+export type EditorSceneCode = typeof import('./EditorScene');
 
-/** The editor: wires the document store, the 3D scene and the UI together. */
+/**
+ * The editor: wires the document store, the 3D scene and the UI together. The panels are built first, while
+ * three.js (the last code of a start to arrive) is on its way; the 3D view follows when its code has come,
+ * and only then does the page take input (the panels are inert until that).
+ */
 export class EditorApp {
-  constructor(parts: EditorAppParts) {
+  /** Settles when the 3D view is built and its frame loop runs (rejects if its code could not be fetched). */
+  readonly started: Promise<void>;
+
+  constructor(parts: EditorAppParts, sceneCode: Promise<EditorSceneCode>) {
     const { core, app, viewport, overlay, hook, localizer } = parts;
     const crowd: 'invalid' | null = parts.crowdInvalid ? 'invalid' : null;
     // State: the document (every edit through the store, which checks it and compiles its track), the editor.
@@ -72,42 +81,32 @@ export class EditorApp {
     const history = new UndoHistory(store);
     const editor = new EditorState();
     const keys = new KeyCommands(store, editor);
+    const playback = new Playback(store.document.track.keys[0].time);
     // Messages have a row of the layout to themselves, between the overlay's panels and the timeline.
     const toast = new Toast(app, localizer);
     store.onRefused(({ error }) => toast.show(editRefusalMessage(localizer, error), 'error'));
     if (crowd === 'invalid') toast.show(localizer.t('crowd.invalid'), 'error'); // and the editor opens as usual
 
-    // The playhead and the 3D scene.
-    const runtime = new PlayerRuntime({
-      viewport, store,
-      labeler: (i, t) => keyLabelText(localizer, i, t),
-    });
-    const { playback, scene } = runtime;
-    // What clicks and gizmo drags in the scene do.
-    const tools = new KeyTools(scene, {
-      onMove: (index, position) => store.preview({ type: 'moveKey', index, position }),
-      onRotate: (index, rotation) => store.preview({ type: 'rotateKey', index, rotation }),
-      onRelease: () => store.commit(),
-      onKey: (index) => keys.select(index),
-      onGround: (x, z, restingHeight) => {
-        keys.addAt(x, z, restingHeight);
-        hint.done();
-      },
-      onNothing: () => keys.select(null),
-    }, (error) => toast.show(localizer.t('keyTools.gizmoLoadFailed', { detail: errorDetail(error) }), 'error'));
-    const defaultModel = () => createBuiltinModel(DEFAULT_MODEL)!;
-    scene.setModel(defaultModel());
-    // The scene first: the GPU compiles its programs while the panels below are built.
-    scene.show(store.document, store.compiled, editor.value);
+    // The 3D view, once its code has come. The panels reach it only from what the user does, which waits for it.
+    let view: EditorScene | null = null;
+    const sceneNow = (): StudioScene => {
+      if (!view) throw new Error('the 3D view is not built yet');
+      return view.scene;
+    };
 
     // The panels dock beside the 3D view (or in a bottom sheet), and the camera frames the scene in what is left.
-    const canvas = scene.stage.renderer.domElement;
+    let freeArea: { x: number; y: number; width: number; height: number } | null = null;
+    const placeFreeArea = (): void => {
+      if (!view || !freeArea) return;
+      const c = view.scene.stage.renderer.domElement.getBoundingClientRect();
+      view.scene.stage.setFreeArea({ x: freeArea.x - c.left, y: freeArea.y - c.top, width: freeArea.width, height: freeArea.height });
+    };
     const dock = new PanelDock(overlay, (area) => {
-      const c = canvas.getBoundingClientRect();
-      scene.stage.setFreeArea({ x: area.x - c.left, y: area.y - c.top, width: area.width, height: area.height });
+      freeArea = area;
+      placeFreeArea();
     }, () => app.querySelector('.toasts'));
     const prefs = new Preferences();
-    const presentation = new PresentationMode(prefs, scene.stage, dock);
+    const presentation = new PresentationMode(prefs, dock);
     const hint = new FirstUseHint(dock.info, localizer, prefs);
 
     // The UI: one registry of actions, which the keys, the toolbar, the menu and the help read.
@@ -116,7 +115,10 @@ export class EditorApp {
     // The teaching views: compare every method, plot the motion, show how the curve is built; the examples.
     // Their code comes on first use (TeachingLoader).
     const teaching = new TeachingLoader({
-      core, store, scene, dock, localizer,
+      core, store, dock, localizer,
+      get scene() {
+        return sceneNow();
+      },
       loadFailed: (error, what) => toast.show(localizer.t(what === 'plots' ? 'teach.plotsLoadFailed' : 'teach.loadFailed', { detail: errorDetail(error) }), 'error'),
       seek: (time) => {
         playback.pause();
@@ -124,17 +126,17 @@ export class EditorApp {
       },
       presetOpened: () => {
         keys.select(null);
-        scene.frameAll(store.document.track.keys);
-        playback.seek(runtime.startTime);
-        runtime.playUnlessStill();
+        sceneNow().frameAll(store.document.track.keys);
+        playback.seek(store.compiled.startTime);
+        view?.runtime.playUnlessStill();
       },
     });
     const teachingMenu = new TeachingMenu(localizer, { set: (patch) => teaching.state.set(patch), openPreset: (id) => teaching.openPreset(id) });
     teaching.state.subscribe((fields) => teachingMenu.setState(fields));
     // Undo/redo, save/open, share, embed, autosave and the way back to the user's own work.
     const documents = new DocumentUi({
-      app, overlay: dock.info, store, history, playback, stage: scene.stage, toast, localizer, storage, tab, start,
-      showModel: (model) => scene.setModel(model), currentModel: () => scene.currentModel, startTime: () => runtime.startTime,
+      app, overlay: dock.info, store, history, playback, toast, localizer, storage, tab, start,
+      currentModel: () => sceneNow().currentModel, startTime: () => store.compiled.startTime,
       pose: (time, out) => store.compiled.sample(time, out),
     });
     registry.register(documents.actions);
@@ -143,7 +145,7 @@ export class EditorApp {
     const models = new ModelImport({
       localizer, toast,
       show: (model) => {
-        scene.setModel(model);
+        sceneNow().setModel(model);
         documents.session.modelShown(null);
       },
     });
@@ -153,7 +155,10 @@ export class EditorApp {
     // a program's output among dropped or picked files goes to the check before the document and model readers.
     const homework = new HomeworkLoader({
       exportKeys: () => registry.perform('exportCpp'),
-      store, scene, localizer, place: (column) => dock.add({ element: column }), notify: (text, kind) => toast.show(text, kind),
+      store, localizer, place: (column) => dock.add({ element: column }), notify: (text, kind) => toast.show(text, kind),
+      get scene() {
+        return sceneNow();
+      },
       seek: (time) => {
         playback.pause();
         playback.seek(time);
@@ -164,7 +169,7 @@ export class EditorApp {
       const rest = via === 'drop' ? await homework.claimOutputs(files) : files;
       if (rest.length > 0) await documents.session.openFiles(rest, (models) => void importModel(models));
     };
-    const fileInput = new ModelFileInput(app, localizer, (files, via) => void openFiles(files, via));
+    let fileInput: ModelFileInput | null = null;
 
     // The lecture's key tools: the keys at t = 1 … n, the selected key's numbers, the keys for the C++ program.
     const lecture = new LectureKeyTools({
@@ -175,6 +180,7 @@ export class EditorApp {
     const video = new VideoTools({
       parent: app, localizer, toast,
       source: () => {
+        const { runtime, scene } = view!;
         const { time, playing } = playback;
         return {
           stage: scene.stage, start: runtime.startTime, end: runtime.endTime, track: store.document.track,
@@ -192,22 +198,21 @@ export class EditorApp {
     });
     registry.register(editorActions({
       store, editor, keys, playback, help, teaching, homework, keyTools: lecture, video,
-      span: () => ({ start: runtime.startTime, end: runtime.endTime }),
-      openModelPicker: () => fileInput.open(),
+      span: () => ({ start: store.compiled.startTime, end: store.compiled.endTime }),
+      openModelPicker: () => fileInput?.open(),
       openExamples: () => examples.toggle(toolbar.anchorFor('examples')),
       presentation,
       frameAll: () => {
-        scene.frameAll(store.document.track.keys);
+        sceneNow().frameAll(store.document.track.keys);
         documents.session.viewChanged();
       },
       snapChanged: (on) => toast.show(localizer.t('notice.snap', { state: localizer.t(on ? 'state.on' : 'state.off') }), 'info'),
       showDefaultModel: () => {
-        scene.setModel(defaultModel());
+        view?.showBuiltinModel(DEFAULT_MODEL);
         documents.session.modelShown(DEFAULT_MODEL);
         toast.show(localizer.t('model.default'), 'info');
       },
     }));
-    new KeyboardShortcuts(registry, () => (help.isOpen ? 'help' : documents.dialogOpen || lecture.dialogOpen || video.dialogOpen ? 'dialog' : null));
     const toolbar = new Toolbar(overlay, localizer, registry);
     overlay.prepend(toolbar.root); // first in the keyboard's order
     history.subscribe(() => toolbar.refresh());
@@ -247,20 +252,15 @@ export class EditorApp {
     timeline.root.append(keyTime.root);
     const passMarks = new TimelinePassMarks(timeline);
 
-    runtime.onPose(() => timeline.setTime(playback.time, playback.playing));
-    runtime.onFrame((time) => {
-      timeline.setTime(time, playback.playing);
-      teaching.frame(time);
-      homework.frame(time);
-    });
-
     const show = (): void => {
       keys.keepSelectionValid();
       const doc = store.document;
-      scene.show(doc, store.compiled, editor.value);
-      tools.show(doc.track, editor.value);
+      if (view) {
+        view.scene.show(doc, store.compiled, editor.value);
+        view.tools.show(doc.track, editor.value);
+      }
       lecture.show(doc.track, editor.selected);
-      runtime.pose();
+      view?.runtime.pose();
       timeline.setKeys(doc.track.keys, editor.selected);
       keyTime.show(doc.track.keys, editor.selected);
       passMarks.set(doc.track);
@@ -269,41 +269,81 @@ export class EditorApp {
       toolbar.refresh();
       badge.setTrack(doc.track);
       timingBadge.setTrack(doc.track);
-      describeStage(scene.stage.renderer.domElement, localizer, doc.track);
+      if (view) describeStage(view.scene.stage.renderer.domElement, localizer, doc.track);
     };
     store.subscribe(show);
     editor.subscribe(show);
-    localizer.bind(() => {
-      scene.markers.relabel();
-      describeStage(scene.stage.renderer.domElement, localizer, store.document.track);
-    });
     show();
-    // The page's one forced layout at start, once all of it is built (the toolbar fitted itself to its row when it
-    // was made, on a smaller page): the free area the first frame is framed in.
+    // The page's one forced layout at start, once the panels are built (the toolbar fitted itself to its row when
+    // it was made, on a smaller page): the free area the first frame is framed in.
     dock.layout();
-    // A document without a camera of its own opens framed in the free area (a phone's portrait view too).
-    if (!start.document?.camera) scene.frameAll(store.document.track.keys);
-    if (new URLSearchParams(location.search).has('present')) presentation.set(true);
-    hook.connect(runtime.readers({
-      savedDocument: () => documents.session.current,
-      selectedKey: () => editor.selected,
-      language: () => localizer.language,
-      gizmoHandleScreenPosition: (axis) => tools.translateHandleScreenPosition(axis),
-      playheadScreenPosition: () => timeline.playheadScreenPosition(),
-      timelineTimeToScreenX: (t) => timeline.timeToScreenX(t),
-      timelineKeyScreenPosition: (i) => timeline.keyScreenPosition(i),
-      teaching: () => teaching.snapshot(),
-      teachingLoading: () => teaching.loading,
-      homework: () => homework.homeworkSnapshot(),
-      inspector: () => homework.inspectorSnapshot(),
-      homeworkLoading: () => homework.loading,
-    }));
-    // A newcomer sees motion at once; info messages shown while loading start their time with the first frame.
-    runtime.run(() => {
-      hook.firstFrame();
-      toast.firstFrameDrawn();
-      // The gizmo's code comes after the first frame; the app is ready for a test once it can drag.
-      void tools.load().then(() => hook.resolve());
+    const waiting = [overlay, timeline.root];
+    for (const part of waiting) part.inert = true;
+    const sceneLoading = element('p', 'stage-loading', localizer.t('app.sceneLoading'));
+    sceneLoading.setAttribute('role', 'status');
+    viewport.append(sceneLoading);
+
+    this.started = sceneCode.then(({ EditorScene }) => {
+      sceneLoading.remove();
+      const built = new EditorScene({
+        viewport, store, editor, playback, model: DEFAULT_MODEL,
+        labeler: (i, t) => keyLabelText(localizer, i, t),
+        handlers: {
+          onMove: (index, position) => store.preview({ type: 'moveKey', index, position }),
+          onRotate: (index, rotation) => store.preview({ type: 'rotateKey', index, rotation }),
+          onRelease: () => store.commit(),
+          onKey: (index) => keys.select(index),
+          onGround: (x, z, restingHeight) => {
+            keys.addAt(x, z, restingHeight);
+            hint.done();
+          },
+          onNothing: () => keys.select(null),
+        },
+        gizmoLoadFailed: (error) => toast.show(localizer.t('keyTools.gizmoLoadFailed', { detail: errorDetail(error) }), 'error'),
+      });
+      view = built;
+      const { runtime, scene, tools } = built;
+      built.followLook(presentation);
+      documents.attach({ stage: scene.stage, showBuiltinModel: (name) => built.showBuiltinModel(name) });
+      placeFreeArea();
+      runtime.onPose(() => timeline.setTime(playback.time, playback.playing));
+      runtime.onFrame((time) => {
+        timeline.setTime(time, playback.playing);
+        teaching.frame(time);
+        homework.frame(time);
+      });
+      fileInput = new ModelFileInput(app, localizer, (files, via) => void openFiles(files, via));
+      new KeyboardShortcuts(registry, () => (help.isOpen ? 'help' : documents.dialogOpen || lecture.dialogOpen || video.dialogOpen ? 'dialog' : null));
+      localizer.bind(() => {
+        scene.markers.relabel();
+        describeStage(scene.stage.renderer.domElement, localizer, store.document.track);
+      });
+      show();
+      // A document without a camera of its own opens framed in the free area (a phone's portrait view too).
+      if (!start.document?.camera) scene.frameAll(store.document.track.keys);
+      if (new URLSearchParams(location.search).has('present')) presentation.set(true);
+      hook.connect(runtime.readers({
+        savedDocument: () => documents.session.current,
+        selectedKey: () => editor.selected,
+        language: () => localizer.language,
+        gizmoHandleScreenPosition: (axis) => tools.translateHandleScreenPosition(axis),
+        playheadScreenPosition: () => timeline.playheadScreenPosition(),
+        timelineTimeToScreenX: (t) => timeline.timeToScreenX(t),
+        timelineKeyScreenPosition: (i) => timeline.keyScreenPosition(i),
+        teaching: () => teaching.snapshot(),
+        teachingLoading: () => teaching.loading,
+        homework: () => homework.homeworkSnapshot(),
+        inspector: () => homework.inspectorSnapshot(),
+        homeworkLoading: () => homework.loading,
+      }));
+      for (const part of waiting) part.inert = false;
+      // A newcomer sees motion at once; info messages shown while loading start their time with the first frame.
+      runtime.run(() => {
+        hook.firstFrame();
+        toast.firstFrameDrawn();
+        // The gizmo's code comes after the first frame; the app is ready for a test once it can drag.
+        void tools.load().then(() => hook.resolve());
+      });
     });
   }
 }

@@ -1,8 +1,6 @@
 import './theme.css';
-import { FatPolyline } from '../../scene/FatPolyline';
-import type { Stage } from '../../scene/Stage';
 import { Emitter } from '../../state/Emitter';
-import type { Preferences } from '../../state/Preferences';
+import type { Preferences, Theme } from '../../state/Preferences';
 import type { PanelDock } from '../PanelDock';
 
 /** The UI keeps at least this many of its own pixels across and down when scaled (a phone presents at 1×). */
@@ -18,7 +16,7 @@ export function uiScale(preferred: number, width: number, height: number): numbe
  * The looks a lecturer picks: presentation mode (the UI scaled by the preferred factor, key labels and
  * explanations at least 20 px, every line at least 4 px, the settings folded away) and the dark or light theme
  * (a preference of its own, in or out of presentation mode). The page's root carries `presenting`, `--ui-scale`
- * and `data-theme`; the styles do the rest.
+ * and `data-theme`; the styles do the rest, and the 3D view follows `onChange` (its colours, the lines' widths).
  */
 export class PresentationMode {
   private presenting = false;
@@ -26,7 +24,6 @@ export class PresentationMode {
 
   constructor(
     private readonly prefs: Preferences,
-    private readonly stage: Stage,
     private readonly dock: PanelDock,
   ) {
     prefs.subscribe(() => this.apply());
@@ -41,6 +38,10 @@ export class PresentationMode {
 
   get active(): boolean {
     return this.presenting;
+  }
+
+  get theme(): Theme {
+    return this.prefs.value.theme;
   }
 
   toggle(): void {
@@ -61,8 +62,6 @@ export class PresentationMode {
     root.style.setProperty('--ui-scale', String(this.presenting ? uiScale(presentScale, innerWidth, innerHeight) : 1));
     root.dataset.theme = theme;
     root.style.colorScheme = theme;
-    this.stage.setTheme(theme);
-    FatPolyline.setPresenting(this.presenting);
     this.changes.emit();
   }
 }
