@@ -4,7 +4,7 @@
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
-import { describe, expect, it } from 'vitest';
+import { describe, expect, inject, it } from 'vitest';
 import { FIRST_FRAME_MARK } from '../../web/app/TestHook';
 import { defaultDocument } from '../../web/state/document/StudioDocument';
 import { openApp, readHook, useBrowser } from './browser';
@@ -71,6 +71,47 @@ describe('the editor\'s start', () => {
     } finally {
       release();
       await page.context().close();
+    }
+  });
+
+  it.each([
+    { name: '390×844 with touch', width: 390, height: 844, touch: true },
+    { name: '1024×768', width: 1024, height: 768, touch: false },
+    { name: '1920×1080', width: 1920, height: 1080, touch: false },
+  ])('at $name the loading line stands in the free part of the view, clear of every panel', async ({ name, width, height, touch }) => {
+    const context = await browser().newContext({ viewport: { width, height }, hasTouch: touch, isMobile: touch, locale: 'en-US', reducedMotion: 'reduce', serviceWorkers: 'block' });
+    let release!: () => void;
+    const held = new Promise<void>((resolve) => (release = resolve));
+    try {
+      const page = await context.newPage();
+      await page.route(THREE_FILE, async (route) => {
+        await held;
+        await route.continue();
+      });
+      await page.goto(inject('appUrl'));
+      await page.waitForFunction(() => getComputedStyle(document.querySelector('.stage-loading') ?? document.body).opacity === '1' && document.querySelector('.stage-loading') !== null, null, { timeout: 20_000 });
+      const { line, panels } = await page.evaluate(() => {
+        const box = (e: Element) => e.getBoundingClientRect().toJSON() as DOMRect;
+        const shown = (e: Element) => e.getClientRects().length > 0;
+        return {
+          line: box(document.querySelector('.stage-loading')!),
+          panels: [...document.querySelectorAll('.toolbar, .method-badge, .dock-column, .timeline, .toasts > *')].filter(shown).map((e) => ({ name: e.className, ...box(e) })),
+        };
+      });
+      expect(line.left, 'inside the window').toBeGreaterThanOrEqual(0);
+      expect(line.right).toBeLessThanOrEqual(width);
+      for (const panel of panels) {
+        const apart = line.right <= panel.left || panel.right <= line.left || line.bottom <= panel.top || panel.bottom <= line.top;
+        expect(apart, `the loading line is clear of ${panel.name}`).toBe(true);
+      }
+      mkdirSync(SCREENSHOT_DIR, { recursive: true });
+      writeFileSync(join(SCREENSHOT_DIR, `editor-start-waiting-${width}x${height}.png`), await page.screenshot());
+      release();
+      await page.waitForFunction(() => window.__keyframeStudio?.ready === true, null, { timeout: 30_000 });
+      expect(await page.locator('.stage-loading').count(), name).toBe(0);
+    } finally {
+      release();
+      await context.close();
     }
   });
 

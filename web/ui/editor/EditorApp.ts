@@ -95,7 +95,7 @@ export class EditorApp {
     };
 
     // The panels dock beside the 3D view (or in a bottom sheet), and the camera frames the scene in what is left.
-    let freeArea: { x: number; y: number; width: number; height: number } | null = null;
+    let freeArea = null as { x: number; y: number; width: number; height: number } | null; // the dock's callback writes it
     const placeFreeArea = (): void => {
       if (!view || !freeArea) return;
       const c = view.scene.stage.renderer.domElement.getBoundingClientRect();
@@ -281,6 +281,11 @@ export class EditorApp {
     for (const part of waiting) part.inert = true;
     const sceneLoading = element('p', 'stage-loading', localizer.t('app.sceneLoading'));
     sceneLoading.setAttribute('role', 'status');
+    if (freeArea) {
+      // In the middle of what the panels leave free, where the view will be framed (the viewport is the page's).
+      sceneLoading.style.left = `${freeArea.x + freeArea.width / 2}px`;
+      sceneLoading.style.top = `${freeArea.y + freeArea.height / 2}px`;
+    }
     viewport.append(sceneLoading);
 
     this.started = sceneCode.then(({ EditorScene }) => {
