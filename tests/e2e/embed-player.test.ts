@@ -3,6 +3,7 @@
 // getState) while ignoring messages of any other shape.
 import type { Frame, Page } from 'playwright-core';
 import { describe, expect, inject, it } from 'vitest';
+import { FIRST_FRAME_MARK } from '../../web/app/TestHook';
 import type { PlayerEvent } from '../../web/ui/embed/EmbedApi';
 import { openPage, useBrowser } from './browser';
 import { ask, playerFrame, received, useCourseHost } from './embed-helpers';
@@ -33,6 +34,9 @@ describe('embedded player', () => {
       type: 'keyframe-studio', event: 'ready', version: 1, time: 1, playing: false, start: 1, end: 5, loop: true,
       position: 'bspline', orientation: 'euler', tangents: 'catmull-rom', eulerOrder: 'ZXY',
     });
+    // The first frame is marked when it is drawn, before the host API's code (fetched after it) says 'ready'.
+    const marks = await frame.evaluate((mark) => ({ frame: performance.getEntriesByName(mark).length, api: performance.getEntriesByType('resource').some((r) => /\/EmbedApi-[^/]*\.js$/.test(r.name)) }), FIRST_FRAME_MARK);
+    expect(marks).toEqual({ frame: 1, api: true });
     const layout = await frame.evaluate(() => {
       const box = (selector: string) => document.querySelector(selector)?.getBoundingClientRect().toJSON() ?? null;
       return {

@@ -139,7 +139,7 @@ export function installTestHook(): { connect(readers: HookReaders): void; firstF
     connect: (r) => (readers = r),
     firstFrame,
     resolve: () => {
-      firstFrame(); // a page ready at its first frame; the editor marks it before its gizmo's code comes
+      firstFrame(); // a page ready at its first frame; the editor and the player mark it before the code they fetch after it
       ready = true;
       settle.resolve();
     },

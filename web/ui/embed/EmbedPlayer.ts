@@ -114,6 +114,7 @@ export class EmbedPlayer {
     this.show();
     const linkError = link.ok ? undefined : link.empty ? 'noDocument' : link.error.reason;
     this.runtime.run(() => {
+      this.p.hook.firstFrame();
       this.connectHook();
       encodeEditorLink();
       // The host page's API comes after the first frame (most course pages never script a player); 'ready' says
