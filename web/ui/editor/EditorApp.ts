@@ -8,6 +8,7 @@ import { TabMemory } from '../../state/persistence/TabMemory';
 import { readStartDocument } from '../../state/persistence/startDocument';
 import { defaultDocument } from '../../state/document/StudioDocument';
 import { UndoHistory } from '../../state/document/UndoHistory';
+import type { ScreenArea } from '../../scene/Stage';
 import type { StudioScene } from '../../scene/StudioScene';
 import { Playback } from '../../state/Playback';
 import { element, keyLabelText } from '../dom';
@@ -95,7 +96,7 @@ export class EditorApp {
     };
 
     // The panels dock beside the 3D view (or in a bottom sheet), and the camera frames the scene in what is left.
-    let freeArea = null as { x: number; y: number; width: number; height: number } | null; // the dock's callback writes it
+    let freeArea = null as ScreenArea | null; // the dock's callback writes it
     const placeFreeArea = (): void => {
       if (!view || !freeArea) return;
       const c = view.scene.stage.renderer.domElement.getBoundingClientRect();
