@@ -7,7 +7,7 @@ import { serializeDocument } from '../../web/state/persistence/DocumentCodec';
 import { CURRENT_VERSION } from '../../web/state/persistence/savedDocument';
 import { App } from './appDriver';
 import { useBrowser } from './browser';
-import { closeToasts, sharedDocument, toastText } from './share-helpers';
+import { closeToasts, sameCamera, sharedDocument, toastText } from './share-helpers';
 
 const browser = useBrowser();
 
@@ -52,7 +52,9 @@ describe('.json files', () => {
     await openWithButton(other, 'keyframes.json', file.text);
     expect(await toastText(other, 'info', 'Opened')).toBe('Opened “keyframes.json” (Ctrl+Z undoes it).');
     expect(await other.document()).toEqual(await app.document());
-    expect(await other.read((h) => h.savedDocument())).toEqual(saved);
+    const received = await other.read((h) => h.savedDocument());
+    expect({ ...received, camera: undefined }).toEqual({ ...saved, camera: undefined });
+    expect(sameCamera(received.camera, saved.camera), 'the camera, to within rounding').toBe(true);
     // Opening is one step: undo brings the document before it back.
     await other.press('Control+z');
     expect((await other.document()).track.position).toBe('hermite');

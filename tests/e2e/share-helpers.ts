@@ -44,13 +44,25 @@ export async function addressDocument(app: App): Promise<SavedDocument | null> {
   return result.ok ? result.document : null;
 }
 
+/**
+ * Whether two saved cameras are the same to within rounding: the orbit controls clamp the target's length at each
+ * frame, which moves it by an ulp without telling (no 'change', so nothing is saved for it).
+ */
+export function sameCamera(a: SavedDocument['camera'], b: SavedDocument['camera']): boolean {
+  if (!a || !b) return a === b;
+  const close = (x: readonly number[], y: readonly number[]): boolean => x.every((v, i) => Math.abs(v - y[i]) <= 1e-9 * Math.max(1, Math.abs(v)));
+  return close(a.position, b.position) && close(a.target, b.target);
+}
+
 /** Waits until the address bar holds the current document (it follows edits after a short delay). */
 export async function waitForAddress(app: App): Promise<SavedDocument> {
+  const same = (k: keyof SavedDocument, a: SavedDocument, b: SavedDocument): boolean =>
+    k === 'camera' ? sameCamera(a.camera, b.camera) : JSON.stringify(a[k]) === JSON.stringify(b[k]);
   const differences = async (): Promise<string[]> => {
     const [inAddress, current] = [await addressDocument(app), await app.read((h) => h.savedDocument())];
     if (!inAddress) return ['the address holds no document'];
     const keys = new Set([...Object.keys(inAddress), ...Object.keys(current)]) as Set<keyof SavedDocument>;
-    return [...keys].filter((k) => JSON.stringify(inAddress[k]) !== JSON.stringify(current[k]))
+    return [...keys].filter((k) => !same(k, inAddress, current))
       .map((k) => `${String(k)}: address ${JSON.stringify(inAddress[k])} / current ${JSON.stringify(current[k])}`);
   };
   // On failure the message says which fields differ (a camera moved by the app after the last write, for one).

@@ -7,7 +7,7 @@ import { App } from './appDriver';
 import { useBrowser } from './browser';
 import {
   addressDocument, closeToasts, dragGizmo, linkTo, posesAt, reopen, SAMPLE_TIMES, settleCamera, sharedDocument,
-  storedDocument, toastText, waitForAddress,
+  sameCamera, storedDocument, toastText, waitForAddress,
 } from './share-helpers';
 
 const browser = useBrowser();
@@ -30,7 +30,7 @@ async function makeWork(app: App): Promise<void> {
 /** Expects the camera of `a` and `b` to be the same (the orbit controls recompute it, to within rounding). */
 function expectSameCamera(a: SavedDocument['camera'], b: SavedDocument['camera']): void {
   expect(a).toBeDefined();
-  for (const part of ['position', 'target'] as const) a![part].forEach((x, i) => expect(x, part).toBeCloseTo(b![part][i], 9));
+  expect(sameCamera(a, b), `${JSON.stringify(a)} / ${JSON.stringify(b)}`).toBe(true);
 }
 
 describe('share by URL', () => {
