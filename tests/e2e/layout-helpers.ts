@@ -89,8 +89,8 @@ export async function panelsOpen(page: Page): Promise<{ compare: boolean; plots:
  * the 3D view; a key of the document whose point on screen is not in the 3D
  * view (another element on top, or inside the box of a toolbar, panel, note or the timeline, or off the window); a
  * toolbar button outside the window or under another element at its centre; a panel's heading in view under
- * another element at its centre; with `phone`, timeline markers
- * closer than 24 px or a track narrower than 90 % of the window.
+ * another element at its centre; a compare legend shown whose first row is not in view; a note cut to a sliver;
+ * with `phone`, timeline markers closer than 24 px or a track narrower than 90 % of the window.
  */
 export function layoutProblems(page: Page, phone: boolean): Promise<string[]> {
   return page.evaluate((phone) => {
@@ -124,6 +124,21 @@ export function layoutProblems(page: Page, phone: boolean): Promise<string[]> {
       if (!inside(box, x, y) || x > innerWidth) continue;
       const top = document.elementFromPoint(x, y);
       if (!chip.contains(top)) problems.push(`the legend's ${chip.textContent}: ${name(top)} is on top`);
+    }
+    // A legend shown is in view: its first row whole where the notes or the column show it (unless the user
+    // unfolded the caption's words, which the notes scroll to).
+    const legend = document.querySelector('.compare-panel');
+    const unfolded = document.querySelector('.preset-caption-more[aria-expanded="true"]');
+    const firstChip = legend && [...legend.querySelectorAll('.compare-chip')].find(shown);
+    if (legend && firstChip && shown(legend) && !(unfolded && shown(unfolded))) {
+      const [box, r] = [seen(legend), firstChip.getBoundingClientRect()];
+      if (r.top < box.top - 0.5 || r.bottom > box.bottom + 0.5) problems.push(`the compare legend's first row (${Math.round(r.top)} to ${Math.round(r.bottom)}) is not in view (${Math.round(box.top)} to ${Math.round(box.bottom)})`);
+    }
+    // No note is cut to a sliver where the notes end (a bit of a border under the legend reads as a fault).
+    for (const note of document.querySelectorAll('.dock-info > *')) {
+      if (!shown(note) || (unfolded && shown(unfolded))) continue;
+      const [part, whole] = [seen(note).height, note.getBoundingClientRect().height];
+      if (part > 0 && part < Math.min(whole - 0.5, 24)) problems.push(`only ${part.toFixed(1)} px of ${name(note)} (${Math.round(whole)} high) is in view in the notes`);
     }
     // Nothing covers a panel's heading (nor the settings' title bar) where the dock shows it.
     const dock = document.querySelector('.dock')!.getBoundingClientRect();

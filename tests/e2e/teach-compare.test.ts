@@ -1,6 +1,6 @@
 // Compare mode in a real browser: the C key shows a path and a ghost per method (poses from the core), the
-// legend hides a method, the orientation ghosts line up without overlapping, no method's tag covers a key label
-// (a laptop with every view open, a phone), C again puts the editor back.
+// legend hides a method, the orientation ghosts line up without overlapping, no method's tag covers a key label or
+// another tag (a laptop with every view open, presenting too, a phone), C again puts the editor back.
 import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
@@ -15,7 +15,7 @@ const browser = useBrowser();
 const translation = (m: readonly number[]) => [m[12], m[13], m[14]];
 const distance = (a: readonly number[], b: readonly number[]) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 
-/** Each shown method tag that meets a shown key label, as "tag / label" (boxes as drawn, hidden or transparent ones apart). */
+/** Each shown method tag that meets a shown key label or another tag, as "tag / label" (boxes as drawn, hidden or transparent ones apart). */
 function tagsOverLabels(page: Page): Promise<string[]> {
   return page.evaluate(() => {
     const boxes = (selector: string) => [...document.querySelectorAll<HTMLElement>(selector)].filter((e) => {
@@ -23,10 +23,10 @@ function tagsOverLabels(page: Page): Promise<string[]> {
       const style = getComputedStyle(e);
       return style.visibility !== 'hidden' && parseFloat(style.opacity) > 0;
     }).map((e) => ({ r: e.getBoundingClientRect(), text: e.textContent ?? '' }));
-    const labels = boxes('.key-label');
+    const tags = boxes('.compare-tag');
     const found: string[] = [];
-    for (const tag of boxes('.compare-tag')) {
-      for (const label of labels) {
+    for (const [i, tag] of tags.entries()) {
+      for (const label of [...boxes('.key-label'), ...tags.slice(i + 1)]) {
         const [a, b] = [tag.r, label.r];
         if (a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom) found.push(`${tag.text} / ${label.text}`);
       }
@@ -116,16 +116,18 @@ describe('compare mode', () => {
   });
 
   // Where the tags ran into a key label before they were laid out together: the key named is selected in a second pass.
-  const screens: readonly (Screen & { key: number })[] = [
+  // Presenting, the tags' words are larger and the scene smaller: the line-up's tags are wider than its spacing.
+  const screens: readonly (Screen & { key: number; present?: boolean })[] = [
     { name: 'laptop 1024×768, every view open', width: 1024, height: 768, key: 2 },
+    { name: 'projector 1024×768 presenting, every view open', width: 1024, height: 768, key: 2, present: true },
     { name: 'phone 390×844', width: 390, height: 844, touch: true, phone: true, key: 3 },
   ];
   for (const screen of screens) {
-    it(`${screen.name}: no method's tag covers a key label, at the keys' times and between, with key ${screen.key} selected or none`, async () => {
+    it(`${screen.name}: no method's tag covers a key label or another tag, at the keys' times and between, with key ${screen.key} selected or none`, async () => {
       const { page, errors } = await openAt(browser(), screen);
-      for (const key of ['c', 'p', 'b']) await page.keyboard.press(key);
-      // The settings too, where they stay open beside the panels (a sheet folds them).
-      if (!screen.phone && !(await panelsOpen(page)).settings) await page.locator('.lil-gui.menu > .lil-title').click();
+      for (const key of ['c', 'p', 'b', ...screen.present ? ['g'] : []]) await page.keyboard.press(key);
+      // The settings too, where they stay open beside the panels (a sheet folds them, and so does presenting).
+      if (!screen.phone && !screen.present && !(await panelsOpen(page)).settings) await page.locator('.lil-gui.menu > .lil-title').click();
       await settle(page);
       const shots = join(process.cwd(), 'test-results', 'e2e');
       mkdirSync(shots, { recursive: true });
@@ -140,7 +142,7 @@ describe('compare mode', () => {
             const label = await page.locator('.key-label.selected').evaluate((e) => ({ text: e.textContent, shown: getComputedStyle(e).display !== 'none' }));
             if (!label.shown || !label.text?.includes('·')) found.push(`${when}: the selected key's label is ${label.shown ? `"${label.text}"` : 'hidden'}`);
           }
-          if (time === screen.key - 1) await page.screenshot({ path: join(shots, `compare-tags-${screen.width}x${screen.height}${selected ? '-selected' : ''}.png`) });
+          if (time === screen.key - 1) await page.screenshot({ path: join(shots, `compare-tags-${screen.width}x${screen.height}${screen.present ? '-presenting' : ''}${selected ? '-selected' : ''}.png`) });
         }
       }
       expect(found).toEqual([]);

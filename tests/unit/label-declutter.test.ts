@@ -1,6 +1,7 @@
 // Key labels never overlap (web/scene/LabelDeclutter.ts): each keeps its full text where it fits, else its short
 // text, else it is hidden; the lower of two gives way, the selected key's label never does. Nor do they meet the
-// tags among them (compare mode's method names): a label gives way to a tag, a tag rises over the selected label.
+// tags among them (compare mode's method names): a label gives way to a tag, a tag rises over the selected label
+// and over the tags it meets.
 import { describe, expect, it } from 'vitest';
 import { LABEL_FULL, LABEL_HIDDEN, LABEL_SHORT, LabelDeclutter, type TagBoxes } from '../../web/scene/LabelDeclutter';
 import { mulberry32 } from './random';
@@ -105,6 +106,17 @@ describe('LabelDeclutter', () => {
     expect(lift[0]).toBeCloseTo(104 - (76 - 18 - 2), 9);
   });
 
+  it('raises a tag off the lower tag it meets (a line-up seen from far), the lower one staying where it hangs', () => {
+    // Three tags of one line-up 40 px apart but 100 wide, the middle one 15 px higher (the line-up's stagger).
+    const tags = [{ x: 100, y: 100, width: 100, height: 18 }, { x: 140, y: 85, width: 100, height: 18 }, { x: 180, y: 100, width: 100, height: 18 }];
+    const { lift } = runWithTags([], tags);
+    expect(lift[0]).toBe(0);
+    // The lowest first: tag 2 meets tag 0 beside it and rises over it (top 82), to 2 px above; then tag 1, which
+    // met tag 0 too, rises over tag 0 and then over tag 2 (62 to 80).
+    expect(lift[2]).toBeCloseTo(100 - (82 - 2), 9);
+    expect(lift[1]).toBeCloseTo(85 - (62 - 2), 9);
+  });
+
   it('lowers a tag under the selected label where rising would take it above the free view', () => {
     // The label's top is at 80: a tag 18 high rising over it would reach 60, above the free view's top (70).
     const tags = [{ x: 100, y: 104, width: 120, height: 18 }];
@@ -147,14 +159,16 @@ describe('LabelDeclutter', () => {
         const box = { x: b.x, y: b.y, width: state[i] === LABEL_FULL ? b.full : b.short, height: H };
         for (const t of raised) expect(meet(box, t), `label ${i} ${JSON.stringify(box)} meets tag ${JSON.stringify(t)}`).toBe(false);
       });
-      // A tag moves only off the selected label, and a moved one meets no other tag; it rises only within the free view.
+      // No two tags meet, nor a tag the selected label; a tag moves only where it hung near one of them, and rises
+      // only within the free view.
+      const selected = first >= 0 ? { x: boxes[first].x, y: boxes[first].y, width: boxes[first].full, height: H } : null;
       raised.forEach((t, i) => {
+        raised.forEach((o, j) => j !== i && expect(meet(t, o), `tag ${i} ${JSON.stringify(t)} meets tag ${j} ${JSON.stringify(o)}`).toBe(false));
+        if (selected) expect(meet(t, selected), `tag ${i} meets the selected label`).toBe(false);
         if (lift[i] > 0) expect(t.y - t.height).toBeGreaterThanOrEqual(top);
         if (lift[i] === 0) return;
-        expect(first, 'a tag rose with no label selected').toBeGreaterThanOrEqual(0);
-        const b = boxes[first];
-        expect(meet({ x: b.x, y: b.y, width: b.full, height: H }, tags[i], 2), 'the tag came near the selected label where it hangs').toBe(true);
-        raised.forEach((o, j) => j !== i && expect(meet(t, o), `raised tag ${i} meets tag ${j}`).toBe(false));
+        const crowded = (selected !== null && meet(selected, tags[i], 2)) || tags.some((o, j) => j !== i && meet(o, tags[i], 2));
+        expect(crowded, `tag ${i} moved though it met nothing where it hangs`).toBe(true);
       });
     }
   });

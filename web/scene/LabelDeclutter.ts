@@ -10,8 +10,8 @@ const GAP = 2;
 
 /**
  * Boxes that are always shown among the labels (compare mode's method tags), each centred at x with its bottom at y
- * (x NaN: not on screen). A tag never hides or shortens; one that would meet the selected label moves: up, or down
- * where rising would take it above `top` (the top of the view that nothing covers).
+ * (x NaN: not on screen). A tag never hides or shortens; one that would meet the selected label or another tag
+ * moves: up, or down where rising would take it above `top` (the top of the view that nothing covers).
  */
 export interface TagBoxes {
   readonly x: ArrayLike<number>;
@@ -41,9 +41,10 @@ export interface LabelTags extends TagBoxes {
 /**
  * Keeps labels from overlapping on screen: every label is a box of one height whose bottom centre is at (x, y),
  * `full` wide, or `short` wide when shortened. The `first` label (the selected key's) is placed before all, with its
- * full text; then the tags, those that would meet it moved clear of everything placed (`lift`); then the labels from
- * the top of the screen down: each keeps its full text if that fits beside the boxes already placed, else its short
- * text, else it is hidden — so of two labels that would overlap, the lower gives way, and a label gives way to a tag.
+ * full text; then the tags, those that would meet it or each other moved clear of everything placed (`lift`); then
+ * the labels from the top of the screen down: each keeps its full text if that fits beside the boxes already placed,
+ * else its short text, else it is hidden — so of two labels that would overlap, the lower gives way, and a label
+ * gives way to a tag.
  * A label whose x is NaN (behind the camera) is hidden.
  *
  * Sorted by y, a label can only meet sorted labels less than one height above it, and those do not overlap each
@@ -110,9 +111,11 @@ export class LabelDeclutter {
   }
 
   /**
-   * Places every tag on screen: those clear of the selected label where they hang (their line-up keeps them apart,
-   * and they stay put while neighbours move), then the ones that meet it, the lowest first, each raised until it
-   * meets nothing placed, or, where that would take it above `top`, lowered until it meets nothing.
+   * Places every tag on screen: the lowest first, each where it hangs if it meets nothing placed (the selected label,
+   * the tags below it), so a line-up seen close stays put while the playhead moves it; then the ones that met
+   * something (the selected label, or a neighbour where the line-up is seen from far and its tags are wider than its
+   * spacing), the lowest first, each raised until it meets nothing placed, or, where that would take it above `top`,
+   * lowered until it meets nothing.
    */
   private placeTags(tags: TagBoxes): void {
     const { tagOrder, lift } = this;
@@ -125,11 +128,10 @@ export class LabelDeclutter {
       for (; k > 0 && tags.y[tagOrder[k - 1]] < tags.y[t]; k--) tagOrder[k] = tagOrder[k - 1];
       tagOrder[k] = t;
     }
-    const selected = this.placed; // 1 with a selected label, else 0
     let moving = 0;
     for (let k = 0; k < n; k++) {
       const t = tagOrder[k];
-      if (selected && this.meets(0, tags.x[t], tags.y[t], tags.width[t] / 2, tags.height[t])) tagOrder[moving++] = t;
+      if (this.hit(tags.x[t], tags.y[t], tags.width[t] / 2, tags.height[t]) >= 0) tagOrder[moving++] = t;
       else this.push(tags.x[t], tags.y[t], tags.width[t] / 2, tags.height[t]);
     }
     for (let k = 0; k < moving; k++) {

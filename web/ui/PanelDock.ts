@@ -16,6 +16,9 @@ export interface DockEntry {
 /** Below this width (CSS pixels of the overlay, after presentation mode's zoom) the dock is a bottom sheet. */
 const SHEET_WIDTH = 760;
 
+/** Marks the part of a note that unfolds on request (a caption's words): the notes' row does not grow for it. */
+export const NOTE_MORE_CLASS = 'dock-note-more';
+
 /**
  * Where the editor's panels go, so that none floats over the 3D view: a column at the right on wide screens, a
  * bottom sheet on narrow ones. Either shows one open panel at a time, the others waiting behind a tab (an example
@@ -47,6 +50,8 @@ export class PanelDock {
   /** The panel to scroll into view at that measure. */
   private revealPending: HTMLElement | null = null;
   private readonly observer = new MutationObserver(() => this.update());
+  /** Each note's size, for the notes' row on a sheet (a note shown, hidden or rewrapped). */
+  private readonly notesSize = new ResizeObserver(() => this.fitNotes());
 
   constructor(
     private readonly overlay: HTMLElement,
@@ -64,6 +69,7 @@ export class PanelDock {
     // The overlay's own width decides (a zoomed overlay is narrower in its own pixels than the window).
     new ResizeObserver(() => this.checkSheet()).observe(overlay);
     window.addEventListener('resize', () => this.measure());
+    new MutationObserver(() => this.observeNotes()).observe(this.info, { childList: true });
     this.checkSheet();
   }
 
@@ -109,7 +115,39 @@ export class PanelDock {
     this.overlay.classList.toggle('dock-sheet', sheet);
     this.placePinned();
     if (sheet) this.foldAll();
+    this.fitNotes();
     this.update();
+  }
+
+  private observeNotes(): void {
+    this.notesSize.disconnect();
+    for (const note of this.info.children) this.notesSize.observe(note);
+  }
+
+  /**
+   * On a sheet the notes' row is kept at least as tall as its notes with their words folded (the stylesheet caps it
+   * to what the scene and the sheet's title leave): the badge, the caption and the legend before the sheet's panel,
+   * which scrolls. A grid alone would share the height out evenly between the notes and the sheet.
+   */
+  private fitNotes(): void {
+    if (!this.sheet) return void this.overlay.style.removeProperty('--notes-floor');
+    let height = 0;
+    let shown = 0;
+    for (const note of this.info.children) {
+      const zoom = (note as HTMLElement).currentCSSZoom || 1;
+      const box = note.getBoundingClientRect().height;
+      if (box === 0) continue;
+      const more = note.querySelector(`.${NOTE_MORE_CLASS}`)?.getBoundingClientRect().height ?? 0;
+      height += (box - more) / zoom;
+      shown++;
+    }
+    const style = getComputedStyle(this.info);
+    const extra = parseFloat(style.paddingTop) + parseFloat(style.paddingBottom) + Math.max(0, shown - 1) * (parseFloat(style.rowGap) || 0);
+    // Down to the layout's unit (1/64 px): a floor a hair above the notes' own height would move the scene.
+    const floor = `${Math.floor((height + extra) * 64) / 64}px`;
+    if (floor !== this.overlay.style.getPropertyValue('--notes-floor')) this.overlay.style.setProperty('--notes-floor', floor);
+    // A note that grew may move the free area without changing its size (the scene at its least): its observer would not tell.
+    if (!this.starting) this.measure();
   }
 
   /** Folds every panel that folds (the settings). */

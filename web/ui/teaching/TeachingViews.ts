@@ -21,7 +21,7 @@ import { MethodExplainer } from './MethodExplainer';
 import { MotionPlots } from './MotionPlots';
 import { NaiveSlerp } from './NaiveSlerp';
 import type { Localizer } from '../strings';
-import type { PanelDock } from '../PanelDock';
+import { NOTE_MORE_CLASS, type PanelDock } from '../PanelDock';
 import './teaching.css';
 
 export interface TeachingDeps {
@@ -62,7 +62,7 @@ export class TeachingViews {
   /** The open example's title and point, kept on screen (a toast would vanish before the lecturer has read it out). */
   private readonly caption = element('aside', 'preset-caption');
   private readonly captionTitle = element('strong', 'preset-caption-title');
-  private readonly captionText = element('span', 'preset-caption-text');
+  private readonly captionText = element('span', `preset-caption-text ${NOTE_MORE_CLASS}`);
   /** On a phone's sheet the caption is its title: its words unfold on request (the scene keeps the room). */
   private readonly captionMore = button('preset-caption-more', () => this.unfoldCaption(this.captionMore.getAttribute('aria-expanded') !== 'true'));
   private captioned: PresetId | null = null;
