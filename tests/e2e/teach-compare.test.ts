@@ -1,6 +1,7 @@
 // Compare mode in a real browser: the C key shows a path and a ghost per method (poses from the core), the
-// legend hides a method, the orientation ghosts line up without overlapping, no method's tag covers a key label or
-// another tag (a laptop with every view open, presenting too, a phone), C again puts the editor back.
+// legend hides a method, the orientation ghosts line up without overlapping, no method's tag covers a key label,
+// another tag or a construction value, nor a key label a value (a laptop with every view open, presenting too, a
+// phone), C again puts the editor back.
 import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
@@ -15,24 +16,63 @@ const browser = useBrowser();
 const translation = (m: readonly number[]) => [m[12], m[13], m[14]];
 const distance = (a: readonly number[], b: readonly number[]) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 
-/** Each shown method tag that meets a shown key label or another tag, as "tag / label" (boxes as drawn, hidden or transparent ones apart). */
-function tagsOverLabels(page: Page): Promise<string[]> {
-  return page.evaluate(() => {
+type Box = { left: number; top: number; right: number; bottom: number };
+
+/**
+ * The construction's values as drawn (each point's text is its ::after, which the page's DOM cannot measure: the
+ * DevTools protocol's box model can), with the text.
+ */
+async function constructionTexts(page: Page): Promise<{ r: Box; text: string }[]> {
+  type DomNode = { nodeId: number; attributes?: string[]; children?: DomNode[]; pseudoElements?: (DomNode & { pseudoType?: string })[] };
+  const devtools = await page.context().newCDPSession(page);
+  try {
+    const { root } = await devtools.send('DOM.getDocument', { depth: -1 }) as { root: DomNode };
+    const texts: { nodeId: number; text: string }[] = [];
+    const walk = (node: DomNode): void => {
+      const attributes = new Map<string, string>();
+      for (let k = 0; k + 1 < (node.attributes?.length ?? 0); k += 2) attributes.set(node.attributes![k], node.attributes![k + 1]);
+      const after = node.pseudoElements?.find((e) => e.pseudoType === 'after');
+      if (after && attributes.get('class')?.split(' ').includes('cpoint') && attributes.get('data-label')) texts.push({ nodeId: after.nodeId, text: attributes.get('data-label')! });
+      node.children?.forEach(walk);
+    };
+    walk(root);
+    const found: { r: Box; text: string }[] = [];
+    for (const { nodeId, text } of texts) {
+      // A point the label renderer hides (display none) has no box.
+      const box = await devtools.send('DOM.getBoxModel', { nodeId }).catch(() => null) as { model: { border: number[] } } | null;
+      if (!box) continue;
+      const xs = [0, 2, 4, 6].map((k) => box.model.border[k]);
+      const ys = [1, 3, 5, 7].map((k) => box.model.border[k]);
+      found.push({ r: { left: Math.min(...xs), top: Math.min(...ys), right: Math.max(...xs), bottom: Math.max(...ys) }, text });
+    }
+    return found;
+  } finally {
+    await devtools.detach();
+  }
+}
+
+/**
+ * Each shown method tag that meets a shown key label, another tag or a construction value, and each key label but
+ * the selected one (placed first) that meets a construction value, as "tag / label" (boxes as drawn, hidden or
+ * transparent ones apart).
+ */
+async function tagsOverLabels(page: Page): Promise<string[]> {
+  const values = await constructionTexts(page);
+  return page.evaluate((values) => {
     const boxes = (selector: string) => [...document.querySelectorAll<HTMLElement>(selector)].filter((e) => {
       if (!e.isConnected || e.getClientRects().length === 0) return false;
       const style = getComputedStyle(e);
       return style.visibility !== 'hidden' && parseFloat(style.opacity) > 0;
-    }).map((e) => ({ r: e.getBoundingClientRect(), text: e.textContent ?? '' }));
+    }).map((e) => ({ r: e.getBoundingClientRect() as Box, text: e.textContent ?? '' }));
+    const meet = (a: Box, b: Box): boolean => a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
     const tags = boxes('.compare-tag');
     const found: string[] = [];
     for (const [i, tag] of tags.entries()) {
-      for (const label of [...boxes('.key-label'), ...tags.slice(i + 1)]) {
-        const [a, b] = [tag.r, label.r];
-        if (a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom) found.push(`${tag.text} / ${label.text}`);
-      }
+      for (const other of [...boxes('.key-label'), ...tags.slice(i + 1), ...values]) if (meet(tag.r, other.r)) found.push(`${tag.text} / ${other.text}`);
     }
+    for (const label of boxes('.key-label:not(.selected)')) for (const value of values) if (meet(label.r, value.r)) found.push(`${label.text} / the value ${value.text}`);
     return found;
-  });
+  }, values);
 }
 
 describe('compare mode', () => {
@@ -123,7 +163,7 @@ describe('compare mode', () => {
     { name: 'phone 390×844', width: 390, height: 844, touch: true, phone: true, key: 3 },
   ];
   for (const screen of screens) {
-    it(`${screen.name}: no method's tag covers a key label or another tag, at the keys' times and between, with key ${screen.key} selected or none`, async () => {
+    it(`${screen.name}: no method's tag covers a key label, another tag or a construction value, nor a key label a value, at the keys' times and between, with key ${screen.key} selected or none`, async () => {
       const { page, errors } = await openAt(browser(), screen);
       for (const key of ['c', 'p', 'b', ...screen.present ? ['g'] : []]) await page.keyboard.press(key);
       // The settings too, where they stay open beside the panels (a sheet folds them, and so does presenting).

@@ -1,9 +1,10 @@
 // Key labels never overlap (web/scene/LabelDeclutter.ts): each keeps its full text where it fits, else its short
 // text, else it is hidden; the lower of two gives way, the selected key's label never does. Nor do they meet the
-// tags among them (compare mode's method names): a label gives way to a tag, a tag rises over the selected label
-// and over the tags it meets.
+// boxes TagPlacement puts among them: a label gives way to a tag (compare mode's method names) or a fixed box (the
+// construction's values); a tag rises over the selected label, the fixed boxes and the tags it meets.
 import { describe, expect, it } from 'vitest';
-import { LABEL_FULL, LABEL_HIDDEN, LABEL_SHORT, LabelDeclutter, type TagBoxes } from '../../web/scene/LabelDeclutter';
+import { LABEL_FULL, LABEL_HIDDEN, LABEL_SHORT, LabelDeclutter } from '../../web/scene/LabelDeclutter';
+import { TagPlacement, type FixedBoxes, type TagBoxes } from '../../web/scene/TagPlacement';
 import { mulberry32 } from './random';
 
 const H = 20;
@@ -28,13 +29,20 @@ function expectApart(boxes: { x: number; y: number; full: number; short: number 
 
 type Tag = { x: number; y: number; width: number; height: number };
 
-/** The declutter of `boxes` (labels, H high) among `tags` in a view free from `top` down: each label's state, each tag's lift. */
-function runWithTags(boxes: { x: number; y: number; full?: number; short?: number }[], tags: Tag[], first = -1, d = new LabelDeclutter(), top = 0) {
-  const tagBoxes: TagBoxes = { x: tags.map((t) => t.x), y: tags.map((t) => t.y), width: tags.map((t) => t.width), height: tags.map((t) => t.height), count: tags.length, top };
-  const state = d.run(boxes.map((b) => b.x), boxes.map((b) => b.y), boxes.map((b) => b.full ?? 60), boxes.map((b) => b.short ?? 16), boxes.length, H, first, tagBoxes);
-  // (Read softly: a declutter without tags has no lift, and fails on the labels' states instead.)
-  const lift = (d as { lift?: Float64Array }).lift;
-  return { state: Array.from(state.subarray(0, boxes.length)), lift: lift ? Array.from(lift.subarray(0, tags.length)) : tags.map(() => 0) };
+/** Boxes in the declutter's layout (bottom centre, width, height). */
+function boxesOf(tags: Tag[]): FixedBoxes {
+  return { x: tags.map((t) => t.x), y: tags.map((t) => t.y), width: tags.map((t) => t.width), height: tags.map((t) => t.height), count: tags.length };
+}
+
+/**
+ * The declutter of `boxes` (labels, H high) among `tags` and `fixed` boxes in a view free from `top` down: each
+ * label's state, each tag's lift.
+ */
+function runWithTags(boxes: { x: number; y: number; full?: number; short?: number }[], tags: Tag[], first = -1, d = new LabelDeclutter(), top = 0, fixed: Tag[] = []) {
+  const tagBoxes: TagBoxes = { ...boxesOf(tags), top };
+  const placement = new TagPlacement(tagBoxes, boxesOf(fixed));
+  const state = d.run(boxes.map((b) => b.x), boxes.map((b) => b.y), boxes.map((b) => b.full ?? 60), boxes.map((b) => b.short ?? 16), boxes.length, H, first, placement);
+  return { state: Array.from(state.subarray(0, boxes.length)), lift: Array.from(placement.lift.subarray(0, tags.length)) };
 }
 
 /** Whether two boxes given by bottom centre, width and height overlap (or come closer than `gap` side by side). */
@@ -117,6 +125,15 @@ describe('LabelDeclutter', () => {
     expect(lift[1]).toBeCloseTo(85 - (62 - 2), 9);
   });
 
+  it('shortens or hides a label that would meet a fixed box (a construction value), and raises a tag off one', () => {
+    const value = { x: 100, y: 100, width: 50, height: 18 };
+    // Label 0 meets the value's right end when full, not when short; label 1 sits on it; label 2 is far.
+    const { state, lift } = runWithTags([{ x: 150, y: 104 }, { x: 100, y: 96 }, { x: 400, y: 100 }], [{ x: 100, y: 110, width: 120, height: 18 }], -1, new LabelDeclutter(), 0, [value]);
+    expect(state).toEqual([LABEL_SHORT, LABEL_HIDDEN, LABEL_FULL]);
+    // The tag hangs over the value (82 to 100 against 92 to 110): it rises to 2 px above it.
+    expect(lift[0]).toBeCloseTo(110 - (82 - 2), 9);
+  });
+
   it('lowers a tag under the selected label where rising would take it above the free view', () => {
     // The label's top is at 80: a tag 18 high rising over it would reach 60, above the free view's top (70).
     const tags = [{ x: 100, y: 104, width: 120, height: 18 }];
@@ -131,13 +148,13 @@ describe('LabelDeclutter', () => {
     const labels = [{ x: 100, y: 100 }];
     expect(runWithTags(labels, [{ x: NaN, y: 100, width: 120, height: 18 }], -1, d).state).toEqual([LABEL_FULL]);
     const x = [100];
-    const tags: TagBoxes = { x, y: [100], width: [120], height: [18], count: 1, top: 0 };
+    const tags = new TagPlacement({ x, y: [100], width: [120], height: [18], count: 1, top: 0 });
     expect(Array.from(d.place([100], [100], [60], [16], H, tags).subarray(0, 1))).toEqual([LABEL_HIDDEN]);
     x[0] = 400;
     expect(Array.from(d.place([100], [100], [60], [16], H, tags).subarray(0, 1))).toEqual([LABEL_FULL]);
   });
 
-  it('never shows a label over a tag, for random keys and line-ups of tags', () => {
+  it('never shows a label over a tag or a fixed box, for random keys, line-ups of tags and values', () => {
     const rand = mulberry32(11);
     for (let trial = 0; trial < 200; trial++) {
       const count = 1 + Math.floor(rand() * 30);
@@ -150,7 +167,9 @@ describe('LabelDeclutter', () => {
       const spacing = 30 + rand() * 100;
       const tags = Array.from({ length: 1 + Math.floor(rand() * 5) }, (_, i) => ({ x: base.x + i * spacing, y: base.y - (i % 2) * 15, width: 70 + rand() * 60, height: 16 + rand() * 6 }));
       const top = rand() < 0.5 ? 0 : rand() * spread * 0.5;
-      const { state, lift } = runWithTags(boxes, tags, first, new LabelDeclutter(), top);
+      // Construction values beside points, often among the keys.
+      const fixed = Array.from({ length: rand() < 0.5 ? 0 : Math.floor(rand() * 8) }, () => ({ x: rand() * spread, y: rand() * spread * 0.6, width: 30 + rand() * 30, height: 16 + rand() * 6 }));
+      const { state, lift } = runWithTags(boxes, tags, first, new LabelDeclutter(), top, fixed);
       const raised = tags.map((t, i) => ({ ...t, y: t.y - lift[i] }));
       if (first >= 0) expect(state[first]).toBe(LABEL_FULL);
       expectApart(boxes, state);
@@ -158,6 +177,7 @@ describe('LabelDeclutter', () => {
         if (state[i] === LABEL_HIDDEN) return;
         const box = { x: b.x, y: b.y, width: state[i] === LABEL_FULL ? b.full : b.short, height: H };
         for (const t of raised) expect(meet(box, t), `label ${i} ${JSON.stringify(box)} meets tag ${JSON.stringify(t)}`).toBe(false);
+        if (i !== first) for (const f of fixed) expect(meet(box, f), `label ${i} ${JSON.stringify(box)} meets fixed box ${JSON.stringify(f)}`).toBe(false);
       });
       // No two tags meet, nor a tag the selected label; a tag moves only where it hung near one of them, and rises
       // only within the free view.
@@ -165,9 +185,10 @@ describe('LabelDeclutter', () => {
       raised.forEach((t, i) => {
         raised.forEach((o, j) => j !== i && expect(meet(t, o), `tag ${i} ${JSON.stringify(t)} meets tag ${j} ${JSON.stringify(o)}`).toBe(false));
         if (selected) expect(meet(t, selected), `tag ${i} meets the selected label`).toBe(false);
+        for (const f of fixed) expect(meet(t, f), `tag ${i} meets fixed box ${JSON.stringify(f)}`).toBe(false);
         if (lift[i] > 0) expect(t.y - t.height).toBeGreaterThanOrEqual(top);
         if (lift[i] === 0) return;
-        const crowded = (selected !== null && meet(selected, tags[i], 2)) || tags.some((o, j) => j !== i && meet(o, tags[i], 2));
+        const crowded = (selected !== null && meet(selected, tags[i], 2)) || [...tags.filter((_, j) => j !== i), ...fixed].some((o) => meet(o, tags[i], 2));
         expect(crowded, `tag ${i} moved though it met nothing where it hangs`).toBe(true);
       });
     }

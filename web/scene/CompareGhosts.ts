@@ -87,7 +87,7 @@ export class CompareGhosts {
     }
   }
 
-  /** The orientation ghosts' name tags (the key labels are laid out around them: KeyMarkers.setTags). */
+  /** The orientation ghosts' name tags (the key labels are laid out around them: KeyMarkers.setCompanions). */
   get tags(): readonly CSS2DObject[] {
     return this.tagList;
   }

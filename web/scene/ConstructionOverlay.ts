@@ -35,6 +35,8 @@ const UP = new Vector3(0, 1, 0);
 /** How far above its key an inner point's label sits (clear of the key's weight label). */
 const INNER_LABEL_RISE = 0.6;
 
+const NO_POINTS: readonly CSS2DObject[] = [];
+
 /** A world point, readable without allocation. */
 type Point = { readonly [index: number]: number };
 
@@ -98,6 +100,16 @@ export class ConstructionOverlay {
 
   setVisible(visible: boolean): void {
     this.root.visible = visible;
+  }
+
+  /** The points drawn now, each with its text beside it (none while the construction is hidden). */
+  get shownPoints(): readonly CSS2DObject[] {
+    return this.root.visible ? this.points : NO_POINTS;
+  }
+
+  /** How many of `shownPoints` are drawn now (the rest of the pool waits, hidden). */
+  get shownPointCount(): number {
+    return this.root.visible ? this.usedPoints : 0;
   }
 
   /** The construction last drawn (for the basis plot and the test hook). */

@@ -1,20 +1,32 @@
 import { Vector3, type Camera } from 'three';
 import type { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
-import { LABEL_FULL, LABEL_HIDDEN, LabelDeclutter, type LabelTags } from './LabelDeclutter';
+import { LABEL_FULL, LABEL_HIDDEN, LabelDeclutter, type LabelNeighbours } from './LabelDeclutter';
 
 /** Measured text runs a little narrower than the page draws it (tabular digits, hinting): keep a margin. */
 const WIDTH_MARGIN = 1.04;
 
+/** Boxes drawn among the key labels and kept on screen every frame (the teaching views': web/scene/TeachingLabelBoxes.ts). */
+export interface LabelCompanions extends LabelNeighbours {
+  /** Reads their fonts anew (the view changed: presentation mode may have changed them). */
+  readFont(): void;
+  /** Puts each where `camera` shows it in a view of width × height whose part from `top` down nothing covers; returns whether any moved. */
+  project(camera: Camera, width: number, height: number, top: number): boolean;
+  /** Measures those not measured yet; false while one cannot be yet (the next frame tries again). */
+  measure(): boolean;
+  /** Moves them where the last placing put them. */
+  afterPlace(): void;
+}
+
 /**
- * Keeps the key labels from overlapping, and from running into the tags drawn among them (LabelTags): projects each
- * label's anchor, measures its text (with a canvas, so no page layout is forced), and lets LabelDeclutter pick full
- * text, the key number alone, or nothing, and where each tag moves. The labels are laid out again only when the
- * camera, the view's size, the keys or the texts changed; when only a tag moved (the playhead), the same labels are
- * placed again around it. A still frame only projects the tags (a few points).
+ * Keeps the key labels from overlapping, and from running into the boxes drawn among them (LabelCompanions):
+ * projects each label's anchor, measures its text (with a canvas, so no page layout is forced), and lets
+ * LabelDeclutter pick full text, the key number alone, or nothing, around the companions' boxes. The labels are laid
+ * out again only when the camera, the view's size, the keys or the texts changed; when only a companion moved (the
+ * playhead), the same labels are placed again around them. A still frame only projects the companions.
  */
 export class KeyLabelLayout {
   private readonly declutter = new LabelDeclutter();
-  private tags: LabelTags | null = null;
+  private companions: LabelCompanions | null = null;
   private readonly point = new Vector3();
   private readonly view = new Float64Array(32);
   private width = 0;
@@ -42,35 +54,30 @@ export class KeyLabelLayout {
     this.dirty = true;
   }
 
-  /** Lays the labels out around these tags from now on (again after their words changed); null: no tags. */
-  useTags(tags: LabelTags | null): void {
-    this.tags = tags;
+  /** Lays the labels out around these boxes from now on (again after their words changed); null: none. */
+  useCompanions(companions: LabelCompanions | null): void {
+    this.companions = companions;
     this.dirty = true;
   }
 
   /**
-   * Shows each label whole, as its number alone, or not at all, and moves a tag where it would meet the selected
-   * key's label (up, unless that takes it above `top`: the top of the view that nothing covers); `texts` are the
-   * full texts, `selected` wins. Returns false while a label or tag is not drawn yet and so cannot be measured: the
-   * caller draws another frame.
+   * Shows each label whole, as its number alone, or not at all, around the companions' boxes (whose part from `top`
+   * down nothing covers); `texts` are the full texts, `selected` wins. Returns false while a label or box is not
+   * drawn yet and so cannot be measured: the caller draws another frame.
    */
   apply(labels: readonly CSS2DObject[], texts: readonly string[], camera: Camera, width: number, height: number, top: number, selected: number | null): boolean {
     camera.updateMatrixWorld();
     const viewChanged = this.viewChanged(camera, width, height);
-    const tags = this.tags;
-    const tagsMoved = tags !== null && (tags.project(camera, width, height) || top !== tags.top);
-    if (tags) tags.top = top;
+    const companions = this.companions;
+    if (companions && (this.dirty || viewChanged)) companions.readFont();
+    const moved = companions !== null && companions.project(camera, width, height, top);
     const relayout = this.dirty || viewChanged || labels.length !== this.laidOut;
-    if (!relayout && !tagsMoved) return true;
-    let again = false;
-    if (relayout) {
-      again = this.measureLabels(labels, texts, camera, width, height, selected);
-      tags?.readFont();
-    }
-    const tagsMeasured = tags?.measure() ?? true;
-    const state = this.declutter.place(this.x, this.y, this.full, this.short, this.boxHeight, tags);
-    tags?.raise(this.declutter.lift);
-    // After a tag's move, only the labels whose state it changed are touched (no DOM reads while playing).
+    if (!relayout && !moved) return true;
+    const again = relayout && this.measureLabels(labels, texts, camera, width, height, selected);
+    const measured = companions?.measure() ?? true;
+    const state = this.declutter.place(this.x, this.y, this.full, this.short, this.boxHeight, companions);
+    companions?.afterPlace();
+    // After a companion's move, only the labels whose state it changed are touched (no DOM reads while playing).
     for (let i = 0; i < this.laidOut; i++) {
       if (!relayout && state[i] === this.shown[i]) continue;
       this.shown[i] = state[i];
@@ -79,12 +86,12 @@ export class KeyLabelLayout {
       const text = state[i] === LABEL_FULL ? texts[i] : shortText(i);
       if (label.visible && label.element.textContent !== text) label.element.textContent = text;
     }
-    return tagsMeasured && !again;
+    return measured && !again;
   }
 
   /**
    * Projects and measures the labels and sorts them for the declutter. While none is in the page yet (styled), none
-   * is taken and the layout stays dirty (the tags are placed alone): returns true when one will be drawn this frame,
+   * is taken and the layout stays dirty (the companions are placed alone): returns true when one will be drawn this frame,
    * so that the next frame lays them out.
    */
   private measureLabels(labels: readonly CSS2DObject[], texts: readonly string[], camera: Camera, width: number, height: number, selected: number | null): boolean {

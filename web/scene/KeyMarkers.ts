@@ -3,8 +3,7 @@ import { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import type { Key } from '../core/types';
 import { GhostInstances } from './GhostInstances';
 import { GhostMaterials } from './GhostMaterials';
-import { KeyLabelLayout } from './KeyLabelLayout';
-import type { LabelTags } from './LabelDeclutter';
+import { KeyLabelLayout, type LabelCompanions } from './KeyLabelLayout';
 import { MODEL_SIZE } from './fitModel';
 
 /** Writes a key's label text (the UI owns the words). */
@@ -12,7 +11,7 @@ export type KeyLabeler = (index: number, time: number) => string;
 
 const NORMAL = { opacity: 0.38, emissive: null };
 const SELECTED = { opacity: 0.62, emissive: 0x1d4f7a };
-/** What the layout takes while the labels are hidden (the tags then hang where their ghosts put them). */
+/** What the layout takes while the labels are hidden (the companions' boxes are then placed alone). */
 const NO_LABELS: readonly CSS2DObject[] = [];
 /** A label hangs this high above its key, upright. */
 export const LABEL_HEIGHT = MODEL_SIZE * 0.45;
@@ -82,7 +81,7 @@ export class KeyMarkers {
   }
 
   /**
-   * Keeps the labels from overlapping each other and the tags as seen by `camera` in a view of width × height whose
+   * Keeps the labels from overlapping each other and the companions' boxes as seen by `camera` in a view of width × height whose
    * part from `top` down nothing covers (call before drawing); false while one of them is not drawn yet: draw another frame.
    */
   declutter(camera: Camera, width: number, height: number, top: number): boolean {
@@ -91,12 +90,11 @@ export class KeyMarkers {
   }
 
   /**
-   * Other labels drawn among the keys' (compare mode's method tags): they stay whole, one that would meet the
-   * selected key's label moves over it (or under it, near the top of the view), and the other key labels give way
-   * to them. Call again after their words change.
+   * Boxes drawn among the keys' labels (the teaching views' method tags and construction values): the labels give
+   * way to them. Call again after their words change.
    */
-  setTags(tags: LabelTags | null): void {
-    this.layout.useTags(tags);
+  setCompanions(companions: LabelCompanions | null): void {
+    this.layout.useCompanions(companions);
   }
 
   setVisible(keys: boolean, labels: boolean): void {

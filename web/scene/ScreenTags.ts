@@ -1,15 +1,15 @@
 import { Vector3, type Camera, type Object3D } from 'three';
 import type { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
-import type { LabelTags } from './LabelDeclutter';
+import type { TagBoxes } from './TagPlacement';
 
 /**
  * Labels of another kind drawn among the key labels, which always stay whole (compare mode's method tags), as boxes
- * on screen for LabelDeclutter: each hangs with its bottom centre at its anchor (`center` (0.5, 1)). They are
+ * on screen for TagPlacement: each hangs with its bottom centre at its anchor (`center` (0.5, 1)). They are
  * projected every frame (the playhead moves them), measured as drawn only when their words or font changed (a few
  * elements, so the page's layout is asked for rarely), and moved up or down as the declutter says (`center.y`, a
  * fraction of the tag's own height: the label renderer keeps writing the transform).
  */
-export class ScreenTags implements LabelTags {
+export class ScreenTags implements TagBoxes {
   x = new Float64Array(0);
   y = new Float64Array(0);
   width = new Float64Array(0);

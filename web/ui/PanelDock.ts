@@ -130,24 +130,26 @@ export class PanelDock {
    * which scrolls. A grid alone would share the height out evenly between the notes and the sheet.
    */
   private fitNotes(): void {
-    if (!this.sheet) return void this.overlay.style.removeProperty('--notes-floor');
+    if (this.sheet) this.overlay.style.setProperty('--notes-floor', `${this.foldedNotesHeight()}px`);
+    else this.overlay.style.removeProperty('--notes-floor');
+    // A note that changed may move the free area without resizing it (the scene at its least): its observer would not tell.
+    if (!this.starting) this.measure();
+  }
+
+  /** The notes' height with their words folded, in the overlay's pixels, down to the layout's unit (1/64 px: a hair more would move the scene). */
+  private foldedNotesHeight(): number {
     let height = 0;
     let shown = 0;
     for (const note of this.info.children) {
-      const zoom = (note as HTMLElement).currentCSSZoom || 1;
       const box = note.getBoundingClientRect().height;
       if (box === 0) continue;
       const more = note.querySelector(`.${NOTE_MORE_CLASS}`)?.getBoundingClientRect().height ?? 0;
-      height += (box - more) / zoom;
+      height += (box - more) / ((note as HTMLElement).currentCSSZoom || 1);
       shown++;
     }
     const style = getComputedStyle(this.info);
-    const extra = parseFloat(style.paddingTop) + parseFloat(style.paddingBottom) + Math.max(0, shown - 1) * (parseFloat(style.rowGap) || 0);
-    // Down to the layout's unit (1/64 px): a floor a hair above the notes' own height would move the scene.
-    const floor = `${Math.floor((height + extra) * 64) / 64}px`;
-    if (floor !== this.overlay.style.getPropertyValue('--notes-floor')) this.overlay.style.setProperty('--notes-floor', floor);
-    // A note that grew may move the free area without changing its size (the scene at its least): its observer would not tell.
-    if (!this.starting) this.measure();
+    height += parseFloat(style.paddingTop) + parseFloat(style.paddingBottom) + Math.max(0, shown - 1) * (parseFloat(style.rowGap) || 0);
+    return Math.floor(height * 64) / 64;
   }
 
   /** Folds every panel that folds (the settings). */

@@ -7,10 +7,12 @@ import { ORIENTATION_METHODS, POSITION_METHODS, resolvedMethods, type Orientatio
 import { BesidePath } from '../../scene/BesidePath';
 import { CompareGhosts } from '../../scene/CompareGhosts';
 import { CompareTrajectories } from '../../scene/CompareTrajectories';
+import { ConstructionLabels } from '../../scene/ConstructionLabels';
 import { ConstructionOverlay } from '../../scene/ConstructionOverlay';
 import { MethodTracks, shownMethods } from '../../scene/MethodTracks';
 import type { StudioScene } from '../../scene/StudioScene';
 import { ScreenTags } from '../../scene/ScreenTags';
+import { TeachingLabelBoxes } from '../../scene/TeachingLabelBoxes';
 import type { DocumentStore } from '../../state/document/DocumentStore';
 import { presetById, PRESETS, type Preset, type PresetId } from '../../state/presets';
 import type { TeachState, TeachFields } from '../../state/TeachState';
@@ -53,6 +55,8 @@ export class TeachingViews {
   private readonly ghosts: CompareGhosts;
   /** The ghosts' name tags on screen, which the key labels are laid out around. */
   private readonly tags = new ScreenTags();
+  /** The tags and the construction's values, which the key labels are laid out around. */
+  private readonly labelBoxes: TeachingLabelBoxes;
   private readonly construction = new ConstructionOverlay();
   private readonly legend: ComparePanel;
   private readonly plots: MotionPlots;
@@ -87,6 +91,8 @@ export class TeachingViews {
     this.tracks = new MethodTracks(deps.core);
     this.ghosts = new CompareGhosts((kind, method) => localizer.t(kind === 'position' ? `position.${method as Track['position']}` : `orientation.${method as Track['orientation']}`));
     scene.stage.scene.add(this.paths.root, this.beside.root, this.ghosts.root, this.construction.root);
+    // The key labels give way to the compare tags and the construction's values; the tags rise over the values.
+    this.labelBoxes = new TeachingLabelBoxes(this.tags, new ConstructionLabels(this.construction));
     scene.stage.onResize((w, h) => {
       this.paths.setResolution(w, h);
       this.beside.setResolution(w, h);
@@ -130,7 +136,7 @@ export class TeachingViews {
       this.explainLegend.textContent = localizer.t('construction.legend');
       this.ghosts.relabel();
       this.tags.use(this.ghosts.tags); // the key labels keep clear of the tags, measured anew in these words
-      scene.markers.setTags(this.tags);
+      scene.markers.setCompanions(this.labelBoxes);
       closeCaption.title = localizer.t('toast.close');
       this.captionMore.textContent = localizer.t('preset.more');
       this.showCaption(this.captioned);

@@ -1,0 +1,87 @@
+import { LABEL_GAP, type LabelNeighbours, type PlacedBoxes } from './LabelDeclutter';
+
+/**
+ * Boxes the labels and tags keep clear of and that never move (the construction's values, each beside its point),
+ * each centred at x with its bottom at y (x NaN: not on screen).
+ */
+export interface FixedBoxes {
+  readonly x: ArrayLike<number>;
+  readonly y: ArrayLike<number>;
+  readonly width: ArrayLike<number>;
+  readonly height: ArrayLike<number>;
+  readonly count: number;
+}
+
+/**
+ * Boxes that are always shown among the labels (compare mode's method tags), laid out as fixed boxes are. A tag
+ * never hides or shortens; one that would meet the selected label, a fixed box or another tag moves: up, or down
+ * where rising would take it above `top` (the top of the view that nothing covers).
+ */
+export interface TagBoxes extends FixedBoxes {
+  readonly top: number;
+}
+
+/**
+ * Places the teaching views' boxes among the key labels (LabelDeclutter's neighbours): the fixed boxes where they
+ * are, then the tags, each where it hangs unless it meets a box placed, else moved clear of them (`lift`).
+ */
+export class TagPlacement implements LabelNeighbours {
+  /** The result per tag: how far up it moves (CSS pixels; 0 where it meets nothing, negative: down). */
+  lift = new Float64Array(0);
+  private tagOrder = new Uint32Array(0);
+
+  constructor(public tags: TagBoxes | null = null, public fixed: FixedBoxes | null = null) {}
+
+  placeAmong(boxes: PlacedBoxes): void {
+    const fixed = this.fixed;
+    if (fixed) for (let k = 0; k < fixed.count; k++) if (!Number.isNaN(fixed.x[k])) boxes.push(fixed.x[k], fixed.y[k], fixed.width[k] / 2, fixed.height[k]);
+    if (this.tags) this.placeTags(this.tags, boxes);
+  }
+
+  /**
+   * Places every tag on screen: the lowest first, each where it hangs if it meets nothing placed (the selected label,
+   * the fixed boxes, the tags below it), so a line-up seen close stays put while the playhead moves it; then the ones
+   * that met something (or a neighbour where the line-up is seen from far and its tags are wider than its spacing),
+   * the lowest first, each raised until it meets nothing placed, or, where that would take it above `top`, lowered
+   * until it meets nothing.
+   */
+  private placeTags(tags: TagBoxes, boxes: PlacedBoxes): void {
+    if (this.lift.length < tags.count) {
+      this.lift = new Float64Array(tags.count);
+      this.tagOrder = new Uint32Array(tags.count);
+    }
+    const { tagOrder, lift } = this;
+    let n = 0;
+    for (let t = 0; t < tags.count; t++) {
+      lift[t] = 0;
+      if (Number.isNaN(tags.x[t])) continue;
+      // Insertion by descending y (a handful of tags).
+      let k = n++;
+      for (; k > 0 && tags.y[tagOrder[k - 1]] < tags.y[t]; k--) tagOrder[k] = tagOrder[k - 1];
+      tagOrder[k] = t;
+    }
+    let moving = 0;
+    for (let k = 0; k < n; k++) {
+      const t = tagOrder[k];
+      if (boxes.hit(tags.x[t], tags.y[t], tags.width[t] / 2, tags.height[t]) >= 0) tagOrder[moving++] = t;
+      else boxes.push(tags.x[t], tags.y[t], tags.width[t] / 2, tags.height[t]);
+    }
+    for (let k = 0; k < moving; k++) {
+      const t = tagOrder[k];
+      const x = tags.x[t];
+      const half = tags.width[t] / 2;
+      const height = tags.height[t];
+      let bottom = tags.y[t];
+      // Each step puts the box above (below) the box met, so that one is never met again: at most one step per placed box.
+      for (let hit = boxes.hit(x, bottom, half, height); hit >= 0; hit = boxes.hit(x, bottom, half, height)) {
+        bottom = boxes.bottomOf(hit) - boxes.heightOf(hit) - LABEL_GAP;
+      }
+      if (bottom - height < tags.top) {
+        bottom = tags.y[t];
+        for (let hit = boxes.hit(x, bottom, half, height); hit >= 0; hit = boxes.hit(x, bottom, half, height)) bottom = boxes.bottomOf(hit) + LABEL_GAP + height;
+      }
+      lift[t] = tags.y[t] - bottom;
+      boxes.push(x, bottom, half, height);
+    }
+  }
+}
