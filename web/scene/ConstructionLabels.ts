@@ -36,8 +36,8 @@ export class ConstructionLabels implements FixedBoxes {
   count = 0;
   /** Each kind of point's text place, by the marker's class list. */
   private readonly places = new Map<string, TextPlace>();
-  /** Text widths, by font and text. */
-  private readonly widths = new Map<string, number>();
+  /** Text widths, by font, then by text (no key built per lookup: this runs for every point every frame). */
+  private readonly widths = new Map<string, Map<string, number>>();
   private fontSize = '';
   /** Whether every shown text had its place at the last projection (one the label renderer has not drawn yet has none). */
   private placedAll = true;
@@ -118,15 +118,16 @@ export class ConstructionLabels implements FixedBoxes {
   }
 
   private textWidth(font: string, text: string): number {
-    const key = `${font}\n${text}`;
-    const known = this.widths.get(key);
+    let inFont = this.widths.get(font);
+    const known = inFont?.get(text);
     if (known !== undefined) return known;
     this.context ??= document.createElement('canvas').getContext('2d');
     if (!this.context) return 0;
     this.context.font = font;
     const width = this.context.measureText(text).width * WIDTH_MARGIN;
-    if (this.widths.size >= MAX_MEASURED) this.widths.clear();
-    this.widths.set(key, width);
+    if (!inFont) this.widths.set(font, (inFont = new Map()));
+    if (inFont.size >= MAX_MEASURED) inFont.clear();
+    inFont.set(text, width);
     return width;
   }
 
