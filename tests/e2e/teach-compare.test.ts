@@ -52,9 +52,9 @@ async function constructionTexts(page: Page): Promise<{ r: Box; text: string }[]
 }
 
 /**
- * Each shown method tag that meets a shown key label, another tag or a construction value, and each key label but
- * the selected one (placed first) that meets a construction value, as "tag / label" (boxes as drawn, hidden or
- * transparent ones apart).
+ * Each shown method tag that meets a shown key label, another tag or a construction value, or runs off the window,
+ * and each key label but the selected one (placed first) that meets a construction value, as "tag / label" (boxes
+ * as drawn, hidden or transparent ones apart).
  */
 async function tagsOverLabels(page: Page): Promise<string[]> {
   const values = await constructionTexts(page);
@@ -69,6 +69,7 @@ async function tagsOverLabels(page: Page): Promise<string[]> {
     const found: string[] = [];
     for (const [i, tag] of tags.entries()) {
       for (const other of [...boxes('.key-label'), ...tags.slice(i + 1), ...values]) if (meet(tag.r, other.r)) found.push(`${tag.text} / ${other.text}`);
+      if (tag.r.left < -0.5 || tag.r.right > innerWidth + 0.5) found.push(`${tag.text} runs off the window (${Math.round(tag.r.left)} to ${Math.round(tag.r.right)})`);
     }
     for (const label of boxes('.key-label:not(.selected)')) for (const value of values) if (meet(label.r, value.r)) found.push(`${label.text} / the value ${value.text}`);
     return found;

@@ -38,11 +38,12 @@ function boxesOf(tags: Tag[]): FixedBoxes {
  * The declutter of `boxes` (labels, H high) among `tags` and `fixed` boxes in a view free from `top` down: each
  * label's state, each tag's lift.
  */
-function runWithTags(boxes: { x: number; y: number; full?: number; short?: number }[], tags: Tag[], first = -1, d = new LabelDeclutter(), top = 0, fixed: Tag[] = []) {
-  const tagBoxes: TagBoxes = { ...boxesOf(tags), top };
+function runWithTags(boxes: { x: number; y: number; full?: number; short?: number }[], tags: Tag[], first = -1, d = new LabelDeclutter(), top = 0, fixed: Tag[] = [], viewWidth = 1e6) {
+  const tagBoxes: TagBoxes = { ...boxesOf(tags), top, viewWidth };
   const placement = new TagPlacement(tagBoxes, boxesOf(fixed));
   const state = d.run(boxes.map((b) => b.x), boxes.map((b) => b.y), boxes.map((b) => b.full ?? 60), boxes.map((b) => b.short ?? 16), boxes.length, H, first, placement);
-  return { state: Array.from(state.subarray(0, boxes.length)), lift: Array.from(placement.lift.subarray(0, tags.length)) };
+  const of = (values: Float64Array) => Array.from(values.subarray(0, tags.length));
+  return { state: Array.from(state.subarray(0, boxes.length)), lift: of(placement.lift), shift: of(placement.shift) };
 }
 
 /** Whether two boxes given by bottom centre, width and height overlap (or come closer than `gap` side by side). */
@@ -134,6 +135,14 @@ describe('LabelDeclutter', () => {
     expect(lift[0]).toBeCloseTo(110 - (82 - 2), 9);
   });
 
+  it('moves a tag that would run off the view sideways into it, and centres one wider than the view', () => {
+    const tags = [{ x: 20, y: 100, width: 100, height: 18 }, { x: 380, y: 100, width: 100, height: 18 }, { x: 200, y: 60, width: 500, height: 18 }];
+    expect(runWithTags([], tags, -1, new LabelDeclutter(), 0, [], 400).shift).toEqual([30, -30, 0]);
+    // Moved in (0 to 100), the first one meets a label at 100 that it would have cleared where it hung (-30 to 70).
+    const { state } = runWithTags([{ x: 100, y: 100, full: 30, short: 10 }], [tags[0]], -1, new LabelDeclutter(), 0, [], 400);
+    expect(state).toEqual([LABEL_HIDDEN]);
+  });
+
   it('lowers a tag under the selected label where rising would take it above the free view', () => {
     // The label's top is at 80: a tag 18 high rising over it would reach 60, above the free view's top (70).
     const tags = [{ x: 100, y: 104, width: 120, height: 18 }];
@@ -148,7 +157,7 @@ describe('LabelDeclutter', () => {
     const labels = [{ x: 100, y: 100 }];
     expect(runWithTags(labels, [{ x: NaN, y: 100, width: 120, height: 18 }], -1, d).state).toEqual([LABEL_FULL]);
     const x = [100];
-    const tags = new TagPlacement({ x, y: [100], width: [120], height: [18], count: 1, top: 0 });
+    const tags = new TagPlacement({ x, y: [100], width: [120], height: [18], count: 1, top: 0, viewWidth: 1000 });
     expect(Array.from(d.place([100], [100], [60], [16], H, tags).subarray(0, 1))).toEqual([LABEL_HIDDEN]);
     x[0] = 400;
     expect(Array.from(d.place([100], [100], [60], [16], H, tags).subarray(0, 1))).toEqual([LABEL_FULL]);
@@ -169,8 +178,15 @@ describe('LabelDeclutter', () => {
       const top = rand() < 0.5 ? 0 : rand() * spread * 0.5;
       // Construction values beside points, often among the keys.
       const fixed = Array.from({ length: rand() < 0.5 ? 0 : Math.floor(rand() * 8) }, () => ({ x: rand() * spread, y: rand() * spread * 0.6, width: 30 + rand() * 30, height: 16 + rand() * 6 }));
-      const { state, lift } = runWithTags(boxes, tags, first, new LabelDeclutter(), top, fixed);
-      const raised = tags.map((t, i) => ({ ...t, y: t.y - lift[i] }));
+      // The view ends a little after the keys' spread: a line-up at its edge moves in.
+      const viewWidth = spread + 100;
+      const { state, lift, shift } = runWithTags(boxes, tags, first, new LabelDeclutter(), top, fixed, viewWidth);
+      const hung = tags.map((t, i) => ({ ...t, x: t.x + shift[i] }));
+      const raised = hung.map((t, i) => ({ ...t, y: t.y - lift[i] }));
+      raised.forEach((t, i) => {
+        if (t.width <= viewWidth) expect(t.x - t.width / 2 >= -1e-9 && t.x + t.width / 2 <= viewWidth + 1e-9, `tag ${i} ${JSON.stringify(t)} is in the view`).toBe(true);
+        expect(shift[i] === 0 || tags[i].x - t.width / 2 < 0 || tags[i].x + t.width / 2 > viewWidth, `tag ${i} moved sideways though it was in the view`).toBe(true);
+      });
       if (first >= 0) expect(state[first]).toBe(LABEL_FULL);
       expectApart(boxes, state);
       boxes.forEach((b, i) => {
@@ -188,7 +204,7 @@ describe('LabelDeclutter', () => {
         for (const f of fixed) expect(meet(t, f), `tag ${i} meets fixed box ${JSON.stringify(f)}`).toBe(false);
         if (lift[i] > 0) expect(t.y - t.height).toBeGreaterThanOrEqual(top);
         if (lift[i] === 0) return;
-        const crowded = (selected !== null && meet(selected, tags[i], 2)) || [...tags.filter((_, j) => j !== i), ...fixed].some((o) => meet(o, tags[i], 2));
+        const crowded = (selected !== null && meet(selected, hung[i], 2)) || [...hung.filter((_, j) => j !== i), ...fixed].some((o) => meet(o, hung[i], 2));
         expect(crowded, `tag ${i} moved though it met nothing where it hangs`).toBe(true);
       });
     }

@@ -6,8 +6,8 @@ import type { TagBoxes } from './TagPlacement';
  * Labels of another kind drawn among the key labels, which always stay whole (compare mode's method tags), as boxes
  * on screen for TagPlacement: each hangs with its bottom centre at its anchor (`center` (0.5, 1)). They are
  * projected every frame (the playhead moves them), measured as drawn only when their words or font changed (a few
- * elements, so the page's layout is asked for rarely), and moved up or down as the declutter says (`center.y`, a
- * fraction of the tag's own height: the label renderer keeps writing the transform).
+ * elements, so the page's layout is asked for rarely), and moved as TagPlacement says (`center`, fractions of the
+ * tag's own size: the label renderer keeps writing the transform).
  */
 export class ScreenTags implements TagBoxes {
   x = new Float64Array(0);
@@ -17,6 +17,8 @@ export class ScreenTags implements TagBoxes {
   count = 0;
   /** The top of the view that nothing covers (a moved tag stays under it where it can). */
   top = 0;
+  /** The view's width at the last projection (a tag stays within it). */
+  viewWidth = 0;
   private tags: readonly CSS2DObject[] = [];
   /** Whether each tag's size is measured in the current font. */
   private sized = new Uint8Array(0);
@@ -40,7 +42,8 @@ export class ScreenTags implements TagBoxes {
 
   /** Puts each tag where `camera` shows it in a view of width × height (x NaN: hidden or behind); returns whether any moved. */
   project(camera: Camera, width: number, height: number): boolean {
-    let moved = false;
+    let moved = width !== this.viewWidth;
+    this.viewWidth = width;
     for (let i = 0; i < this.count; i++) {
       const tag = this.tags[i];
       let x = NaN;
@@ -97,11 +100,11 @@ export class ScreenTags implements TagBoxes {
     return all;
   }
 
-  /** Moves each tag up by `lift` CSS pixels (0: at its anchor; negative: down). */
-  raise(lift: ArrayLike<number>): void {
+  /** Moves each tag up by `lift` and right by `shift` CSS pixels (0: at its anchor; negative: down, left). */
+  raise(lift: ArrayLike<number>, shift: ArrayLike<number>): void {
     for (let i = 0; i < this.count; i++) {
-      const up = Number.isNaN(this.x[i]) || !this.sized[i] ? 0 : lift[i];
-      this.tags[i].center.y = 1 + up / (this.height[i] || 1);
+      const placed = !Number.isNaN(this.x[i]) && this.sized[i] === 1;
+      this.tags[i].center.set(0.5 - (placed ? shift[i] : 0) / (this.width[i] || 1), 1 + (placed ? lift[i] : 0) / (this.height[i] || 1));
     }
   }
 }

@@ -14,11 +14,13 @@ export interface FixedBoxes {
 
 /**
  * Boxes that are always shown among the labels (compare mode's method tags), laid out as fixed boxes are. A tag
- * never hides or shortens; one that would meet the selected label, a fixed box or another tag moves: up, or down
- * where rising would take it above `top` (the top of the view that nothing covers).
+ * never hides or shortens; it moves sideways into the view (0 to `viewWidth`) where it would run off its edge, and
+ * one that would meet the selected label, a fixed box or another tag moves: up, or down where rising would take it
+ * above `top` (the top of the view that nothing covers).
  */
 export interface TagBoxes extends FixedBoxes {
   readonly top: number;
+  readonly viewWidth: number;
 }
 
 /**
@@ -28,6 +30,8 @@ export interface TagBoxes extends FixedBoxes {
 export class TagPlacement implements LabelNeighbours {
   /** The result per tag: how far up it moves (CSS pixels; 0 where it meets nothing, negative: down). */
   lift = new Float64Array(0);
+  /** The result per tag: how far right it moves to be wholly in the view (CSS pixels; negative: left). */
+  shift = new Float64Array(0);
   private tagOrder = new Uint32Array(0);
 
   constructor(public tags: TagBoxes | null = null, public fixed: FixedBoxes | null = null) {}
@@ -39,7 +43,7 @@ export class TagPlacement implements LabelNeighbours {
   }
 
   /**
-   * Places every tag on screen: the lowest first, each where it hangs if it meets nothing placed (the selected label,
+   * Places every tag on screen, each in the view sideways: the lowest first, each where it hangs if it meets nothing placed (the selected label,
    * the fixed boxes, the tags below it), so a line-up seen close stays put while the playhead moves it; then the ones
    * that met something (or a neighbour where the line-up is seen from far and its tags are wider than its spacing),
    * the lowest first, each raised until it meets nothing placed, or, where that would take it above `top`, lowered
@@ -48,13 +52,19 @@ export class TagPlacement implements LabelNeighbours {
   private placeTags(tags: TagBoxes, boxes: PlacedBoxes): void {
     if (this.lift.length < tags.count) {
       this.lift = new Float64Array(tags.count);
+      this.shift = new Float64Array(tags.count);
       this.tagOrder = new Uint32Array(tags.count);
     }
-    const { tagOrder, lift } = this;
+    const { tagOrder, lift, shift } = this;
     let n = 0;
     for (let t = 0; t < tags.count; t++) {
       lift[t] = 0;
+      shift[t] = 0;
       if (Number.isNaN(tags.x[t])) continue;
+      // Into the view sideways (one wider than the view is centred in it).
+      const half = tags.width[t] / 2;
+      const x = 2 * half > tags.viewWidth ? tags.viewWidth / 2 : Math.min(Math.max(tags.x[t], half), tags.viewWidth - half);
+      shift[t] = x - tags.x[t];
       // Insertion by descending y (a handful of tags).
       let k = n++;
       for (; k > 0 && tags.y[tagOrder[k - 1]] < tags.y[t]; k--) tagOrder[k] = tagOrder[k - 1];
@@ -63,12 +73,13 @@ export class TagPlacement implements LabelNeighbours {
     let moving = 0;
     for (let k = 0; k < n; k++) {
       const t = tagOrder[k];
-      if (boxes.hit(tags.x[t], tags.y[t], tags.width[t] / 2, tags.height[t]) >= 0) tagOrder[moving++] = t;
-      else boxes.push(tags.x[t], tags.y[t], tags.width[t] / 2, tags.height[t]);
+      const x = tags.x[t] + shift[t];
+      if (boxes.hit(x, tags.y[t], tags.width[t] / 2, tags.height[t]) >= 0) tagOrder[moving++] = t;
+      else boxes.push(x, tags.y[t], tags.width[t] / 2, tags.height[t]);
     }
     for (let k = 0; k < moving; k++) {
       const t = tagOrder[k];
-      const x = tags.x[t];
+      const x = tags.x[t] + shift[t];
       const half = tags.width[t] / 2;
       const height = tags.height[t];
       let bottom = tags.y[t];

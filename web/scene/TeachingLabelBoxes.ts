@@ -38,6 +38,6 @@ export class TeachingLabelBoxes implements LabelCompanions {
   }
 
   afterPlace(): void {
-    this.tags.raise(this.placement.lift);
+    this.tags.raise(this.placement.lift, this.placement.shift);
   }
 }
