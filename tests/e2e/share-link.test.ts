@@ -51,6 +51,25 @@ describe('share by URL', () => {
     await app.finish();
   });
 
+  it('keeps a move of the view alone across a reload right after it (the address follows it a moment later)', async () => {
+    const app = await App.open(browser());
+    await makeWork(app);
+    await waitForAddress(app);
+    // Zoomed in (the view glides, then rests), then framed again at once and reloaded before the address follows.
+    await app.page.mouse.move(640, 400);
+    for (let i = 0; i < 4; i++) await app.page.mouse.wheel(0, -300);
+    await settleCamera(app);
+    await waitForAddress(app);
+    const zoomed = await app.read((h) => h.camera());
+    await app.press('f');
+    await app.waitFor((h, c) => JSON.stringify(h.camera()) !== JSON.stringify(c), zoomed);
+    const saved = await app.read((h) => h.savedDocument());
+    await app.page.reload();
+    await app.page.waitForFunction(() => window.__keyframeStudio?.ready === true);
+    expectSameCamera((await app.read((h) => h.savedDocument())).camera, saved.camera);
+    await app.finish();
+  });
+
   it('the address bar follows edits; opened in another browser it gives the same poses at the same times', async () => {
     const app = await App.open(browser());
     await makeWork(app);

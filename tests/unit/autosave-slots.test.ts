@@ -154,6 +154,16 @@ describe('chooseStartDocument', () => {
       .toEqual({ document: older, slot: 'link', openedLink: false, notes: [], problems: [] });
   });
 
+  it('after a reload right after a move of the view alone, takes the autosaved copy with its camera', () => {
+    // The address has the work with the camera before the move (it follows a moment later); the slot has both.
+    const before = { ...shared, camera: { position: [9, 9, 9] as [number, number, number], target: [0, 0, 0] as [number, number, number] } };
+    expect(chooseStartDocument({ link: link(before), mine: ok(mine), linked: ok(shared), active: 'link', tab: { slot: 'link', saved: true } }))
+      .toEqual({ document: shared, slot: 'link', openedLink: false, notes: [], problems: [] });
+    // Not written (storage full): the address is the tab's newest copy.
+    expect(chooseStartDocument({ link: link(before), mine: ok(mine), linked: ok(shared), active: 'link', tab: { slot: 'link', saved: false } }))
+      .toEqual({ document: before, slot: 'link', openedLink: false, notes: [], problems: [] });
+  });
+
   it('opens the user\'s own work after a refused link, and says why', () => {
     const refused = { ok: false as const, error: { reason: 'badLink' as const, path: '', params: { stage: 'checksum' }, message: '' } };
     expect(chooseStartDocument({ link: refused, mine: ok(mine), linked: ok(shared), active: 'link' }))

@@ -52,7 +52,9 @@ export function chooseStartDocument(input: StartInput): StartDocument {
     const key = workKey(link.document);
     const same = (['mine', 'link'] as const).find((slot) => docs[slot] !== null && workKey(docs[slot]) === key);
     const { tab } = input;
-    if (same === undefined && tab) {
+    // A reload of the tab's own address: its autosaved copy, once written, is newer, the camera too (a move of the
+    // view alone leaves the work the same, and the address may not have followed it yet).
+    if (tab && (same === undefined || same === tab.slot)) {
       const stored = tab.saved ? docs[tab.slot] : null;
       return stored ? { document: stored, slot: tab.slot, openedLink: false, notes: [], problems } : { document: link.document, slot: tab.slot, openedLink: false, notes: link.notes, problems };
     }
