@@ -1,7 +1,7 @@
 // Compare mode in a real browser: the C key shows a path and a ghost per method (poses from the core), the
 // legend hides a method, the orientation ghosts line up without overlapping, no method's tag covers a key label,
-// another tag or a construction value, nor a key label a value (a laptop with every view open, presenting too, a
-// phone), C again puts the editor back.
+// another tag or a construction value, nor a key label or a value another value (a laptop with every view open,
+// presenting too, a phone), C again puts the editor back.
 import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
@@ -53,8 +53,8 @@ async function constructionTexts(page: Page): Promise<{ r: Box; text: string }[]
 
 /**
  * Each shown method tag that meets a shown key label, another tag or a construction value, or runs off the window,
- * and each key label but the selected one (placed first) that meets a construction value, as "tag / label" (boxes
- * as drawn, hidden or transparent ones apart).
+ * each key label but the selected one (placed first) that meets a construction value, and each two values that
+ * meet, as "tag / label" (boxes as drawn, hidden or transparent ones apart).
  */
 async function tagsOverLabels(page: Page): Promise<string[]> {
   const values = await constructionTexts(page);
@@ -72,6 +72,7 @@ async function tagsOverLabels(page: Page): Promise<string[]> {
       if (tag.r.left < -0.5 || tag.r.right > innerWidth + 0.5) found.push(`${tag.text} runs off the window (${Math.round(tag.r.left)} to ${Math.round(tag.r.right)})`);
     }
     for (const label of boxes('.key-label:not(.selected)')) for (const value of values) if (meet(label.r, value.r)) found.push(`${label.text} / the value ${value.text}`);
+    for (const [i, value] of values.entries()) for (const other of values.slice(i + 1)) if (meet(value.r, other.r)) found.push(`the values ${value.text} / ${other.text}`);
     return found;
   }, values);
 }

@@ -1,5 +1,6 @@
 import { Vector3, type Camera } from 'three';
 import type { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
+import { LABEL_GAP } from './LabelDeclutter';
 import type { FixedBoxes } from './TagPlacement';
 
 /** Measured text runs a little narrower than the page draws it (tabular digits, hinting): keep a margin. */
@@ -27,6 +28,8 @@ interface TextPlace {
  * screen for TagPlacement: the key labels give way to them and compare mode's tags rise over them. Projected
  * every frame (the playhead moves the points); each text is measured with a canvas in the font the stylesheet gives
  * it, read per kind of point when presentation mode may have changed it, so that playing forces no page layout.
+ * A value that would meet one before it (a tangent's tip near its key, where both show a weight) rises over it
+ * (`--value-lift` on its point, written only when it changes).
  */
 export class ConstructionLabels implements FixedBoxes {
   x = new Float64Array(0);
@@ -41,6 +44,8 @@ export class ConstructionLabels implements FixedBoxes {
   private fontSize = '';
   /** Whether every shown text had its place at the last projection (one the label renderer has not drawn yet has none). */
   private placedAll = true;
+  /** How far each point's text is raised now (CSS pixels), as last written to its element. */
+  private lifts = new Float64Array(0);
   private context: CanvasRenderingContext2D | null = null;
   private readonly point = new Vector3();
 
@@ -65,12 +70,16 @@ export class ConstructionLabels implements FixedBoxes {
       let h = 0;
       const v = place && p.getWorldPosition(this.point).project(camera);
       // As the label renderer draws it: only between the near and far planes.
+      let lift = 0;
       if (place && v && v.z >= -1 && v.z <= 1) {
         w = this.textWidth(place.font, text) + place.padding;
         h = place.height;
         x = ((v.x + 1) / 2) * width + place.left + w / 2;
-        y = ((1 - v.y) / 2) * height + place.top + h;
+        const hanging = ((1 - v.y) / 2) * height + place.top + h;
+        y = this.clearOfEarlier(i, x, hanging, w / 2, h);
+        lift = hanging - y;
       }
+      this.lift(p.element, i, lift);
       if (!Object.is(x, this.x[i]) || !Object.is(y, this.y[i]) || w !== this.width[i]) moved = true;
       this.x[i] = x;
       this.y[i] = y;
@@ -78,6 +87,32 @@ export class ConstructionLabels implements FixedBoxes {
       this.height[i] = h;
     }
     return moved;
+  }
+
+  /** The bottom, from `bottom` up, at which text `i` (centred at x) meets none of the texts before it. */
+  private clearOfEarlier(i: number, x: number, bottom: number, half: number, height: number): number {
+    // Each step puts it above the text met, so that one is never met again: at most one step per earlier text.
+    for (let j = this.earlierMet(i, x, bottom, half, height); j >= 0; j = this.earlierMet(i, x, bottom, half, height)) {
+      bottom = this.y[j] - this.height[j] - LABEL_GAP;
+    }
+    return bottom;
+  }
+
+  /** An earlier text that a box centred at x (half width `half`), bottom at `bottom`, meets; -1 if none. */
+  private earlierMet(i: number, x: number, bottom: number, half: number, height: number): number {
+    for (let j = 0; j < i; j++) {
+      if (Number.isNaN(this.x[j])) continue;
+      if (bottom - height < this.y[j] && this.y[j] - this.height[j] < bottom && Math.abs(x - this.x[j]) < half + this.width[j] / 2 + LABEL_GAP) return j;
+    }
+    return -1;
+  }
+
+  /** Raises point `i`'s text by `lift` CSS pixels (its style is written only when that changes). */
+  private lift(element: HTMLElement, i: number, lift: number): void {
+    if (lift === this.lifts[i]) return;
+    this.lifts[i] = lift;
+    if (lift === 0) element.style.removeProperty('--value-lift');
+    else element.style.setProperty('--value-lift', `${lift}px`);
   }
 
   /** False while a shown text could not be placed (its point not drawn yet): the next frame projects it again. */
@@ -138,5 +173,8 @@ export class ConstructionLabels implements FixedBoxes {
     this.y = new Float64Array(size);
     this.width = new Float64Array(size);
     this.height = new Float64Array(size);
+    const lifts = new Float64Array(size);
+    lifts.set(this.lifts);
+    this.lifts = lifts;
   }
 }
