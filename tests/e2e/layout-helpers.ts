@@ -89,8 +89,9 @@ export async function panelsOpen(page: Page): Promise<{ compare: boolean; plots:
  * the 3D view; a key of the document whose point on screen is not in the 3D
  * view (another element on top, or inside the box of a toolbar, panel, note or the timeline, or off the window); a
  * toolbar button outside the window or under another element at its centre; a panel's heading in view under
- * another element at its centre; a compare legend shown whose first row is not in view; a note cut to a sliver;
- * with `phone`, timeline markers closer than 24 px or a track narrower than 90 % of the window.
+ * another element at its centre; a compare legend shown whose first row is not in view; a compare tag out of the
+ * free area; a note cut to a sliver; with `phone`, timeline markers closer than 24 px or a track narrower than 90 %
+ * of the window.
  */
 export function layoutProblems(page: Page, phone: boolean): Promise<string[]> {
   return page.evaluate((phone) => {
@@ -133,6 +134,12 @@ export function layoutProblems(page: Page, phone: boolean): Promise<string[]> {
     if (legend && firstChip && shown(legend) && !(unfolded && shown(unfolded))) {
       const [box, r] = [seen(legend), firstChip.getBoundingClientRect()];
       if (r.top < box.top - 0.5 || r.bottom > box.bottom + 0.5) problems.push(`the compare legend's first row (${Math.round(r.top)} to ${Math.round(r.bottom)}) is not in view (${Math.round(box.top)} to ${Math.round(box.bottom)})`);
+    }
+    // Compare mode's method tags stay in the free view (not under the notes, a panel or off the side).
+    for (const tag of document.querySelectorAll('.compare-tag')) {
+      if (!shown(tag) || parseFloat(getComputedStyle(tag).opacity) === 0) continue;
+      const r = tag.getBoundingClientRect();
+      if (r.left < free.left - 0.5 || r.right > free.right + 0.5 || r.top < free.top - 0.5) problems.push(`the tag ${tag.textContent} (${Math.round(r.left)} to ${Math.round(r.right)}, top ${Math.round(r.top)}) is out of the free view (${Math.round(free.left)} to ${Math.round(free.right)}, top ${Math.round(free.top)})`);
     }
     // No note is cut to a sliver where the notes end (a bit of a border under the legend reads as a fault).
     for (const note of document.querySelectorAll('.dock-info > *')) {

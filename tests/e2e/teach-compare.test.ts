@@ -52,7 +52,8 @@ async function constructionTexts(page: Page): Promise<{ r: Box; text: string }[]
 }
 
 /**
- * Each shown method tag that meets a shown key label, another tag or a construction value, or runs off the window,
+ * Each shown method tag that meets a shown key label, another tag or a construction value, or is not wholly in the
+ * free view (off the window's side, under a panel or the notes),
  * each key label but the selected one (placed first) that meets a construction value, and each two values that
  * meet, as "tag / label" (boxes as drawn, hidden or transparent ones apart).
  */
@@ -66,10 +67,12 @@ async function tagsOverLabels(page: Page): Promise<string[]> {
     }).map((e) => ({ r: e.getBoundingClientRect() as Box, text: e.textContent ?? '' }));
     const meet = (a: Box, b: Box): boolean => a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
     const tags = boxes('.compare-tag');
+    // The part of the view no toolbar, note or panel covers.
+    const free = document.querySelector('.scene-free')!.getBoundingClientRect();
     const found: string[] = [];
     for (const [i, tag] of tags.entries()) {
       for (const other of [...boxes('.key-label'), ...tags.slice(i + 1), ...values]) if (meet(tag.r, other.r)) found.push(`${tag.text} / ${other.text}`);
-      if (tag.r.left < -0.5 || tag.r.right > innerWidth + 0.5) found.push(`${tag.text} runs off the window (${Math.round(tag.r.left)} to ${Math.round(tag.r.right)})`);
+      if (tag.r.left < free.left - 0.5 || tag.r.right > free.right + 0.5 || tag.r.top < free.top - 0.5) found.push(`${tag.text} (${Math.round(tag.r.left)} to ${Math.round(tag.r.right)}, top ${Math.round(tag.r.top)}) is out of the free view (${Math.round(free.left)} to ${Math.round(free.right)}, top ${Math.round(free.top)})`);
     }
     for (const label of boxes('.key-label:not(.selected)')) for (const value of values) if (meet(label.r, value.r)) found.push(`${label.text} / the value ${value.text}`);
     for (const [i, value] of values.entries()) for (const other of values.slice(i + 1)) if (meet(value.r, other.r)) found.push(`the values ${value.text} / ${other.text}`);

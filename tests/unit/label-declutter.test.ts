@@ -39,7 +39,7 @@ function boxesOf(tags: Tag[]): FixedBoxes {
  * label's state, each tag's lift.
  */
 function runWithTags(boxes: { x: number; y: number; full?: number; short?: number }[], tags: Tag[], first = -1, d = new LabelDeclutter(), top = 0, fixed: Tag[] = [], viewWidth = 1e6) {
-  const tagBoxes: TagBoxes = { ...boxesOf(tags), top, viewWidth };
+  const tagBoxes: TagBoxes = { ...boxesOf(tags), top, left: 0, right: viewWidth };
   const placement = new TagPlacement(tagBoxes, boxesOf(fixed));
   const state = d.run(boxes.map((b) => b.x), boxes.map((b) => b.y), boxes.map((b) => b.full ?? 60), boxes.map((b) => b.short ?? 16), boxes.length, H, first, placement);
   const of = (values: Float64Array) => Array.from(values.subarray(0, tags.length));
@@ -143,6 +143,14 @@ describe('LabelDeclutter', () => {
     expect(state).toEqual([LABEL_HIDDEN]);
   });
 
+  it('lowers a tag that would hang above the free view (under the notes) to just under its top, clear of the tags there', () => {
+    // Tag 0 hangs 10 px into the notes (top 50); tag 1 hangs just under the top where tag 0 comes down.
+    const tags = [{ x: 100, y: 58, width: 100, height: 18 }, { x: 120, y: 75, width: 100, height: 18 }];
+    const { lift } = runWithTags([], tags, -1, new LabelDeclutter(), 50);
+    expect(lift[1]).toBe(0);
+    expect(lift[0]).toBeCloseTo(58 - (75 + 2 + 18), 9);
+  });
+
   it('lowers a tag under the selected label where rising would take it above the free view', () => {
     // The label's top is at 80: a tag 18 high rising over it would reach 60, above the free view's top (70).
     const tags = [{ x: 100, y: 104, width: 120, height: 18 }];
@@ -157,7 +165,7 @@ describe('LabelDeclutter', () => {
     const labels = [{ x: 100, y: 100 }];
     expect(runWithTags(labels, [{ x: NaN, y: 100, width: 120, height: 18 }], -1, d).state).toEqual([LABEL_FULL]);
     const x = [100];
-    const tags = new TagPlacement({ x, y: [100], width: [120], height: [18], count: 1, top: 0, viewWidth: 1000 });
+    const tags = new TagPlacement({ x, y: [100], width: [120], height: [18], count: 1, top: 0, left: 0, right: 1000 });
     expect(Array.from(d.place([100], [100], [60], [16], H, tags).subarray(0, 1))).toEqual([LABEL_HIDDEN]);
     x[0] = 400;
     expect(Array.from(d.place([100], [100], [60], [16], H, tags).subarray(0, 1))).toEqual([LABEL_FULL]);
@@ -184,6 +192,7 @@ describe('LabelDeclutter', () => {
       const hung = tags.map((t, i) => ({ ...t, x: t.x + shift[i] }));
       const raised = hung.map((t, i) => ({ ...t, y: t.y - lift[i] }));
       raised.forEach((t, i) => {
+        expect(t.y - t.height, `tag ${i} is under the free view's top`).toBeGreaterThanOrEqual(top - 1e-9);
         if (t.width <= viewWidth) expect(t.x - t.width / 2 >= -1e-9 && t.x + t.width / 2 <= viewWidth + 1e-9, `tag ${i} ${JSON.stringify(t)} is in the view`).toBe(true);
         expect(shift[i] === 0 || tags[i].x - t.width / 2 < 0 || tags[i].x + t.width / 2 > viewWidth, `tag ${i} moved sideways though it was in the view`).toBe(true);
       });
@@ -205,7 +214,7 @@ describe('LabelDeclutter', () => {
         if (lift[i] > 0) expect(t.y - t.height).toBeGreaterThanOrEqual(top);
         if (lift[i] === 0) return;
         const crowded = (selected !== null && meet(selected, hung[i], 2)) || [...hung.filter((_, j) => j !== i), ...fixed].some((o) => meet(o, hung[i], 2));
-        expect(crowded, `tag ${i} moved though it met nothing where it hangs`).toBe(true);
+        expect(crowded || hung[i].y - hung[i].height < top, `tag ${i} moved though it met nothing where it hangs, under the top`).toBe(true);
       });
     }
   });

@@ -1,6 +1,7 @@
 import { Vector3, type Camera } from 'three';
 import type { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import { LABEL_FULL, LABEL_HIDDEN, LabelDeclutter, type LabelNeighbours } from './LabelDeclutter';
+import type { ScreenArea } from './Stage';
 
 /** Measured text runs a little narrower than the page draws it (tabular digits, hinting): keep a margin. */
 const WIDTH_MARGIN = 1.04;
@@ -9,8 +10,8 @@ const WIDTH_MARGIN = 1.04;
 export interface LabelCompanions extends LabelNeighbours {
   /** Reads their fonts anew (the view changed: presentation mode may have changed them). */
   readFont(): void;
-  /** Puts each where `camera` shows it in a view of width × height whose part from `top` down nothing covers; returns whether any moved. */
-  project(camera: Camera, width: number, height: number, top: number): boolean;
+  /** Puts each where `camera` shows it in a view of width × height whose part `free` nothing covers; returns whether any moved. */
+  project(camera: Camera, width: number, height: number, free: ScreenArea): boolean;
   /** Measures those not measured yet; false while one cannot be yet (the next frame tries again). */
   measure(): boolean;
   /** Moves them where the last placing put them. */
@@ -61,16 +62,16 @@ export class KeyLabelLayout {
   }
 
   /**
-   * Shows each label whole, as its number alone, or not at all, around the companions' boxes (whose part from `top`
-   * down nothing covers); `texts` are the full texts, `selected` wins. Returns false while a label or box is not
+   * Shows each label whole, as its number alone, or not at all, around the companions' boxes (kept in the part
+   * `free` that nothing covers); `texts` are the full texts, `selected` wins. Returns false while a label or box is not
    * drawn yet and so cannot be measured: the caller draws another frame.
    */
-  apply(labels: readonly CSS2DObject[], texts: readonly string[], camera: Camera, width: number, height: number, top: number, selected: number | null): boolean {
+  apply(labels: readonly CSS2DObject[], texts: readonly string[], camera: Camera, width: number, height: number, free: ScreenArea, selected: number | null): boolean {
     camera.updateMatrixWorld();
     const viewChanged = this.viewChanged(camera, width, height);
     const companions = this.companions;
     if (companions && (this.dirty || viewChanged)) companions.readFont();
-    const moved = companions !== null && companions.project(camera, width, height, top);
+    const moved = companions !== null && companions.project(camera, width, height, free);
     const relayout = this.dirty || viewChanged || labels.length !== this.laidOut;
     if (!relayout && !moved) return true;
     const again = relayout && this.measureLabels(labels, texts, camera, width, height, selected);

@@ -4,6 +4,7 @@ import type { Key } from '../core/types';
 import { GhostInstances } from './GhostInstances';
 import { GhostMaterials } from './GhostMaterials';
 import { KeyLabelLayout, type LabelCompanions } from './KeyLabelLayout';
+import type { ScreenArea } from './Stage';
 import { MODEL_SIZE } from './fitModel';
 
 /** Writes a key's label text (the UI owns the words). */
@@ -82,11 +83,11 @@ export class KeyMarkers {
 
   /**
    * Keeps the labels from overlapping each other and the companions' boxes as seen by `camera` in a view of width × height whose
-   * part from `top` down nothing covers (call before drawing); false while one of them is not drawn yet: draw another frame.
+   * part `free` no panel or note covers (call before drawing); false while one of them is not drawn yet: draw another frame.
    */
-  declutter(camera: Camera, width: number, height: number, top: number): boolean {
+  declutter(camera: Camera, width: number, height: number, free: ScreenArea): boolean {
     const shown = this.root.visible && this.labelRoot.visible;
-    return this.layout.apply(shown ? this.labels : NO_LABELS, this.texts, camera, width, height, top, this.selectedIndex);
+    return this.layout.apply(shown ? this.labels : NO_LABELS, this.texts, camera, width, height, free, this.selectedIndex);
   }
 
   /**

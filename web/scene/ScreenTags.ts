@@ -1,5 +1,6 @@
 import { Vector3, type Camera, type Object3D } from 'three';
 import type { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
+import type { ScreenArea } from './Stage';
 import type { TagBoxes } from './TagPlacement';
 
 /**
@@ -15,10 +16,10 @@ export class ScreenTags implements TagBoxes {
   width = new Float64Array(0);
   height = new Float64Array(0);
   count = 0;
-  /** The top of the view that nothing covers (a moved tag stays under it where it can). */
+  /** The part of the view that nothing covers, at the last projection (a tag is kept in it where it can be). */
   top = 0;
-  /** The view's width at the last projection (a tag stays within it). */
-  viewWidth = 0;
+  left = 0;
+  right = 0;
   private tags: readonly CSS2DObject[] = [];
   /** Whether each tag's size is measured in the current font. */
   private sized = new Uint8Array(0);
@@ -40,10 +41,15 @@ export class ScreenTags implements TagBoxes {
     this.sized.fill(0);
   }
 
-  /** Puts each tag where `camera` shows it in a view of width × height (x NaN: hidden or behind); returns whether any moved. */
-  project(camera: Camera, width: number, height: number): boolean {
-    let moved = width !== this.viewWidth;
-    this.viewWidth = width;
+  /**
+   * Puts each tag where `camera` shows it in a view of width × height (x NaN: hidden or behind), whose part `free`
+   * nothing covers; returns whether any moved (or the free part did).
+   */
+  project(camera: Camera, width: number, height: number, free: ScreenArea): boolean {
+    let moved = free.y !== this.top || free.x !== this.left || free.x + free.width !== this.right;
+    this.top = free.y;
+    this.left = free.x;
+    this.right = free.x + free.width;
     for (let i = 0; i < this.count; i++) {
       const tag = this.tags[i];
       let x = NaN;

@@ -28,8 +28,6 @@ export class StudioScene {
   /** The keys last shown (a new free area frames them again while `stage.framing` holds). */
   private keys: readonly Key[] = [];
   private readonly onScreen = { x: 0, y: 0 };
-  /** Where the view that no panel or note covers begins (canvas CSS pixels from the top). */
-  private freeTop = 0;
   /** Whether the first shown document's programs were handed to the GPU ahead of the first frame. */
   private shadersPrepared = false;
   private readonly position: number[] = [0, 0, 0];
@@ -43,10 +41,9 @@ export class StudioScene {
     this.stage.onBeforeDraw(() => {
       this.markers.sortFrom(this.stage.camera.position);
       // A label or tag the label renderer first shows in this frame is measured in the next.
-      if (!this.markers.declutter(this.stage.camera, this.stage.width, this.stage.height, this.freeTop)) this.stage.invalidate();
+      if (!this.markers.declutter(this.stage.camera, this.stage.width, this.stage.height, this.stage.freeArea)) this.stage.invalidate();
     });
     this.stage.onFreeAreaChange(() => {
-      this.freeTop = this.stage.freeArea.y;
       if (this.stage.framing && !this.keysFit(this.keys)) this.frameAll(this.keys);
     });
   }

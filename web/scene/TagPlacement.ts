@@ -14,13 +14,14 @@ export interface FixedBoxes {
 
 /**
  * Boxes that are always shown among the labels (compare mode's method tags), laid out as fixed boxes are. A tag
- * never hides or shortens; it moves sideways into the view (0 to `viewWidth`) where it would run off its edge, and
- * one that would meet the selected label, a fixed box or another tag moves: up, or down where rising would take it
- * above `top` (the top of the view that nothing covers).
+ * never hides or shortens; it is kept in the part of the view that nothing covers (`left` to `right`, from `top`
+ * down): moved sideways into it, and down under `top` where it would hang above it; one that would meet the
+ * selected label, a fixed box or another tag moves up, or down where rising would take it above `top`.
  */
 export interface TagBoxes extends FixedBoxes {
   readonly top: number;
-  readonly viewWidth: number;
+  readonly left: number;
+  readonly right: number;
 }
 
 /**
@@ -43,11 +44,11 @@ export class TagPlacement implements LabelNeighbours {
   }
 
   /**
-   * Places every tag on screen, each in the view sideways: the lowest first, each where it hangs if it meets nothing placed (the selected label,
-   * the fixed boxes, the tags below it), so a line-up seen close stays put while the playhead moves it; then the ones
-   * that met something (or a neighbour where the line-up is seen from far and its tags are wider than its spacing),
-   * the lowest first, each raised until it meets nothing placed, or, where that would take it above `top`, lowered
-   * until it meets nothing.
+   * Places every tag on screen, each in the free view sideways: the lowest first, each where it hangs if it meets
+   * nothing placed (the selected label, the fixed boxes, the tags below it) and hangs under `top`, so a line-up seen
+   * close stays put while the playhead moves it; then the others (one that met something, also where the line-up
+   * is seen from far and its tags are wider than its spacing), the lowest first, each raised until it meets nothing
+   * placed, or, where that would take it above `top`, lowered from under `top` until it meets nothing.
    */
   private placeTags(tags: TagBoxes, boxes: PlacedBoxes): void {
     if (this.lift.length < tags.count) {
@@ -61,9 +62,9 @@ export class TagPlacement implements LabelNeighbours {
       lift[t] = 0;
       shift[t] = 0;
       if (Number.isNaN(tags.x[t])) continue;
-      // Into the view sideways (one wider than the view is centred in it).
+      // Into the free view sideways (one wider than it is centred in it).
       const half = tags.width[t] / 2;
-      const x = 2 * half > tags.viewWidth ? tags.viewWidth / 2 : Math.min(Math.max(tags.x[t], half), tags.viewWidth - half);
+      const x = 2 * half > tags.right - tags.left ? (tags.left + tags.right) / 2 : Math.min(Math.max(tags.x[t], tags.left + half), tags.right - half);
       shift[t] = x - tags.x[t];
       // Insertion by descending y (a handful of tags).
       let k = n++;
@@ -74,7 +75,7 @@ export class TagPlacement implements LabelNeighbours {
     for (let k = 0; k < n; k++) {
       const t = tagOrder[k];
       const x = tags.x[t] + shift[t];
-      if (boxes.hit(x, tags.y[t], tags.width[t] / 2, tags.height[t]) >= 0) tagOrder[moving++] = t;
+      if (tags.y[t] - tags.height[t] < tags.top || boxes.hit(x, tags.y[t], tags.width[t] / 2, tags.height[t]) >= 0) tagOrder[moving++] = t;
       else boxes.push(x, tags.y[t], tags.width[t] / 2, tags.height[t]);
     }
     for (let k = 0; k < moving; k++) {
@@ -88,7 +89,7 @@ export class TagPlacement implements LabelNeighbours {
         bottom = boxes.bottomOf(hit) - boxes.heightOf(hit) - LABEL_GAP;
       }
       if (bottom - height < tags.top) {
-        bottom = tags.y[t];
+        bottom = Math.max(tags.y[t], tags.top + height);
         for (let hit = boxes.hit(x, bottom, half, height); hit >= 0; hit = boxes.hit(x, bottom, half, height)) bottom = boxes.bottomOf(hit) + LABEL_GAP + height;
       }
       lift[t] = tags.y[t] - bottom;

@@ -3,6 +3,7 @@ import type { LabelCompanions } from './KeyLabelLayout';
 import type { PlacedBoxes } from './LabelDeclutter';
 import type { ConstructionLabels } from './ConstructionLabels';
 import type { ScreenTags } from './ScreenTags';
+import type { ScreenArea } from './Stage';
 import { TagPlacement } from './TagPlacement';
 
 /**
@@ -22,9 +23,8 @@ export class TeachingLabelBoxes implements LabelCompanions {
     this.values.readFont();
   }
 
-  project(camera: Camera, width: number, height: number, top: number): boolean {
-    const tagsMoved = this.tags.project(camera, width, height) || top !== this.tags.top;
-    this.tags.top = top;
+  project(camera: Camera, width: number, height: number, free: ScreenArea): boolean {
+    const tagsMoved = this.tags.project(camera, width, height, free);
     const valuesMoved = this.values.project(camera, width, height);
     return tagsMoved || valuesMoved;
   }
