@@ -31,7 +31,7 @@ export interface TagBoxes extends FixedBoxes {
 export class TagPlacement implements LabelNeighbours {
   /** The result per tag: how far up it moves (CSS pixels; 0 where it meets nothing, negative: down). */
   lift = new Float64Array(0);
-  /** The result per tag: how far right it moves to be wholly in the view (CSS pixels; negative: left). */
+  /** The result per tag: how far right it moves to be wholly in the free view (CSS pixels; negative: left). */
   shift = new Float64Array(0);
   private tagOrder = new Uint32Array(0);
 
