@@ -81,7 +81,7 @@ describe(`a link with ${MAX_KEYS} keys`, () => {
     expect.soft(manyCalls, `draw calls in a frame: ${MAX_KEYS} keys vs 5 (${fewCalls})`).toBeLessThanOrEqual(fewCalls + 4);
     expect.soft(many.layouts, `layouts until ready: ${MAX_KEYS} keys vs 5 (${few.layouts})`).toBeLessThanOrEqual(few.layouts + 10);
     await app.finish();
-  });
+  }, 120_000); // two loads, one of 1000 keys drawn in software: ~40 s alone, more beside the other test files
 
   it('edits as usual: the last key is selected on the timeline, its copy picked in the view, and deleted', async () => {
     const app = await App.open(browser(), { suffix: linkTo('', manyKeysDocument(MAX_KEYS)) });
